@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.21)
+project(musclesim
+    VERSION 0.1.0
+    DESCRIPTION "Millard 2012 equilibrium muscles and activation dynamics as Simbody force elements"
+    LANGUAGES CXX)
+
+# Tests, benchmarks and the app are built when musclesim is the top-level project; a parent that
+# pulls musclesim in with add_subdirectory gets only the library unless it asks for more.
+option(MUSCLESIM_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
+option(MUSCLESIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(MUSCLESIM_BUILD_APPS "Build the musclesim command-line app" ${PROJECT_IS_TOP_LEVEL})
+
+if(PROJECT_IS_TOP_LEVEL)
+    if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+        set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+    endif()
+    set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+    set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
+
+find_package(Simbody CONFIG REQUIRED)
+
+include(${PROJECT_SOURCE_DIR}/cmake/MusclesimWarnings.cmake)
+
+add_subdirectory(plugin)
+
+if(MUSCLESIM_BUILD_APPS)
+    add_subdirectory(apps)
+endif()
+
+if(MUSCLESIM_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+
+if(MUSCLESIM_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+endif()

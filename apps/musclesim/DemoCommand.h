@@ -1,0 +1,17 @@
+#pragma once
+// `musclesim demo`: a short tour of the activation dynamics and the Millard curves, printed and
+// written as CSV tables.
+
+#include <string>
+
+namespace musclesim::app {
+
+struct DemoOptions {
+    std::string output_directory = "results"; // where the CSV tables go
+};
+
+/// Runs the demo; returns the process exit code. Throws std::runtime_error if a file cannot be
+/// written.
+int runDemo(const DemoOptions& options);
+
+} // namespace musclesim::app

@@ -1,0 +1,6 @@
+# Google Benchmark programs: built by default, never part of the test run (no add_test here).
+find_package(benchmark CONFIG REQUIRED)
+
+add_executable(musclesim_physics_benchmark PhysicsBenchmark.cpp)
+target_link_libraries(musclesim_physics_benchmark PRIVATE musclesim::plugin benchmark::benchmark)
+musclesim_set_warnings(musclesim_physics_benchmark)

@@ -1,0 +1,13 @@
+# A stand-in for an embedder's project: links musclesim::plugin found either way.
+cmake_minimum_required(VERSION 3.21)
+project(musclesim_consumer LANGUAGES CXX)
+
+set(MUSCLESIM_CONSUME "find_package" CACHE STRING "find_package or add_subdirectory")
+if(MUSCLESIM_CONSUME STREQUAL "add_subdirectory")
+    add_subdirectory(${MUSCLESIM_SOURCE_DIR} musclesim)
+else()
+    find_package(musclesim 0.1 CONFIG REQUIRED)
+endif()
+
+add_executable(musclesim_consumer main.cpp)
+target_link_libraries(musclesim_consumer PRIVATE musclesim::plugin)
