@@ -19,6 +19,8 @@ if(PROJECT_IS_TOP_LEVEL)
 endif()
 
 find_package(Simbody CONFIG REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/SimbodyBuildFlavor.cmake)
+musclesim_detect_simbody_flavor()
 
 include(${PROJECT_SOURCE_DIR}/cmake/MusclesimWarnings.cmake)
 

@@ -3,9 +3,15 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(musclesim
     musclesim/main.cpp
-    musclesim/DemoCommand.cpp)
-target_link_libraries(musclesim PRIVATE musclesim::plugin CLI11::CLI11)
+    musclesim/DemoCommand.cpp
+    musclesim/StudyCommand.cpp)
+target_link_libraries(musclesim PRIVATE musclesim::plugin musclesim::io CLI11::CLI11)
 musclesim_set_warnings(musclesim)
 
 include(GNUInstallDirs)
 install(TARGETS musclesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The embedding example (docs/EMBEDDING.md): the library used from a plain Simbody program.
+add_executable(musclesim_embed_example examples/EmbedMuscle.cpp)
+target_link_libraries(musclesim_embed_example PRIVATE musclesim::plugin)
+musclesim_set_warnings(musclesim_embed_example)

@@ -1,7 +1,18 @@
 # The musclesim library: physics (activation dynamics, Millard curves) and, later, the Simbody force
 # elements. Exported as musclesim::plugin for find_package(musclesim) and add_subdirectory alike.
 add_library(musclesim_plugin
+    src/Log.cpp
+    src/ModelBuilder.cpp
+    src/ModelSpec.cpp
+    src/MuscleForce.cpp
+    src/MusclePath.cpp
+    src/Simulation.cpp
+    src/TrajectoryStatistics.cpp
+    src/physics/Excitation.cpp
     src/physics/ActivationDynamics.cpp
+    src/physics/FixedWidthPennation.cpp
+    src/physics/MillardConfiguration.cpp
+    src/physics/MillardMuscle.cpp
     src/physics/ParameterError.cpp
     src/physics/curves/CurveCorner.cpp
     src/physics/curves/ForceVelocityKnots.cpp
@@ -28,13 +39,28 @@ target_include_directories(musclesim_plugin
     PRIVATE
         ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(musclesim_plugin PUBLIC SimTKcommon SimTKmath SimTKsimbody)
+if(MUSCLESIM_SIMBODY_WITHOUT_NDEBUG)
+    # Simbody was built without NDEBUG (Debian's package is): everything that includes its headers,
+    # here and in consumers, must be too, or State internals disagree (cmake/SimbodyBuildFlavor.cmake).
+    target_compile_options(musclesim_plugin PUBLIC -UNDEBUG)
+endif()
 musclesim_set_warnings(musclesim_plugin)
+
+# The file formats, a separate target so embedders need not link them.
+add_library(musclesim_io
+    src/io/CsvWriter.cpp
+)
+add_library(musclesim::io ALIAS musclesim_io)
+set_target_properties(musclesim_io PROPERTIES OUTPUT_NAME musclesim_io EXPORT_NAME io
+                                              POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(musclesim_io PUBLIC musclesim_plugin)
+musclesim_set_warnings(musclesim_io)
 
 # ---- install and package export ----
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS musclesim_plugin EXPORT musclesimTargets
+install(TARGETS musclesim_plugin musclesim_io EXPORT musclesimTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -21,5 +21,24 @@ musclesim_add_test(CurveReferenceTest)
 musclesim_add_test(CurveInvariantsTest)
 musclesim_add_test(CurveParameterValidationTest)
 musclesim_add_test(SegmentedQuinticBezierCurveTest)
+musclesim_add_test(MillardMuscleReferenceTest)
+musclesim_add_test(MillardMuscleTest)
+musclesim_add_test(ArmSimulationReferenceTest)
+musclesim_add_test(MuscleForceTest)
+
+# The embedding example runs and reproduces OpenSim's initial fiber force of the study arm.
+add_test(NAME example.embed_muscle COMMAND musclesim_embed_example)
+set_tests_properties(example.embed_muscle PROPERTIES
+    PASS_REGULAR_EXPRESSION "t = 0.0 s  elbow 1.5708 rad  activation 0.0500  fiber force 2.961 N")
 
 add_subdirectory(package)
+
+# The app as a user meets it: the README's main job and the demo run and say what they made.
+add_test(NAME app.study
+    COMMAND musclesim study --out-dir ${CMAKE_CURRENT_BINARY_DIR}/app_study)
+set_tests_properties(app.study PROPERTIES PASS_REGULAR_EXPRESSION
+    "Simulation 3: excitation 0.5 -> 1 over \\[1, 10\\] s.*Wrote .*study_sim1.csv")
+add_test(NAME app.demo COMMAND musclesim demo --out-dir ${CMAKE_CURRENT_BINARY_DIR}/app_demo)
+set_tests_properties(app.demo PROPERTIES PASS_REGULAR_EXPRESSION "Wrote .*demo_curves.csv")
+add_test(NAME app.no_subcommand COMMAND musclesim)
+set_tests_properties(app.no_subcommand PROPERTIES WILL_FAIL TRUE)

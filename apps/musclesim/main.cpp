@@ -2,6 +2,7 @@
 // commands and the library.
 
 #include "DemoCommand.h"
+#include "StudyCommand.h"
 
 #include <CLI/CLI.hpp>
 
@@ -20,10 +21,24 @@ int main(int argc, char** argv) {
                      "Folder for demo_activation.csv and demo_curves.csv")
         ->capture_default_str();
 
+    musclesim::app::StudyOptions study_options;
+    CLI::App* study = app.add_subcommand(
+        "study", "Run the study's three simulations and summarize elbow angle and fiber force");
+    study
+        ->add_option("--out-dir", study_options.output_directory,
+                     "Folder for study_sim1.csv, study_sim2.csv, study_sim3.csv")
+        ->capture_default_str();
+    study->add_option("--accuracy", study_options.accuracy, "Integrator accuracy")
+        ->check(CLI::Range(1e-14, 0.1))
+        ->capture_default_str();
+
     CLI11_PARSE(app, argc, argv);
     try {
         if (demo->parsed()) {
             return musclesim::app::runDemo(demo_options);
+        }
+        if (study->parsed()) {
+            return musclesim::app::runStudy(study_options);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "musclesim: error: %s\n", e.what());

@@ -26,10 +26,14 @@ endif()
 
 run_step("configuring the consumer (${MODE})"
     ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${consumer_build}
-        -DCMAKE_BUILD_TYPE=${BUILD_TYPE} ${configure_args})
+        -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DEXAMPLE_SOURCE=${EXAMPLE_SOURCE} ${configure_args})
 run_step("building the consumer (${MODE})" ${CMAKE_COMMAND} --build ${consumer_build} --parallel 2)
 run_step("running the consumer (${MODE})" ${consumer_build}/musclesim_consumer)
 message(STATUS "${step_output}")
 if(NOT step_output MATCHES "consumer ok")
     message(FATAL_ERROR "the consumer ran but did not report success:\n${step_output}")
+endif()
+run_step("running the embedding example (${MODE})" ${consumer_build}/musclesim_embed_example)
+if(NOT step_output MATCHES "fiber force 2.961 N")
+    message(FATAL_ERROR "the embedding example gave unexpected output:\n${step_output}")
 endif()

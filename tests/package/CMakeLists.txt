@@ -8,6 +8,7 @@ foreach(mode find_package add_subdirectory)
             -DMUSCLESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DMUSCLESIM_BUILD_DIR=${PROJECT_BINARY_DIR}
             -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+            -DEXAMPLE_SOURCE=${PROJECT_SOURCE_DIR}/apps/examples/EmbedMuscle.cpp
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${mode}
             -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/BuildConsumer.cmake)

@@ -11,3 +11,7 @@ endif()
 
 add_executable(musclesim_consumer main.cpp)
 target_link_libraries(musclesim_consumer PRIVATE musclesim::plugin)
+
+# The documented embedding example, built exactly as an embedder would build it.
+add_executable(musclesim_embed_example ${EXAMPLE_SOURCE})
+target_link_libraries(musclesim_embed_example PRIVATE musclesim::plugin)

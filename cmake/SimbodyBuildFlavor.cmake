@@ -1,0 +1,25 @@
+# Simbody's headers change the layout of its State internals with NDEBUG (StateImpl.h keeps extra
+# debugging members when NDEBUG is not defined). Code that includes them must agree with how the
+# library was compiled, or it reads the wrong fields and crashes. Debian's libsimbody-dev is built
+# without NDEBUG, while a CMake Release build of musclesim defines it.
+#
+# This finds out which flavor the Simbody found here is, by checking whether a symbol that exists
+# only in builds without NDEBUG links, and sets MUSCLESIM_SIMBODY_WITHOUT_NDEBUG accordingly.
+include(CheckCXXSourceCompiles)
+include(CMakePushCheckState)
+
+function(musclesim_detect_simbody_flavor)
+    cmake_push_check_state(RESET)
+    set(CMAKE_REQUIRED_LIBRARIES SimTKcommon)
+    set(CMAKE_REQUIRED_FLAGS "-UNDEBUG")
+    check_cxx_source_compiles([[
+        #include <SimTKcommon.h>
+        #include <SimTKcommon/internal/StateImpl.h>
+        int main() {
+            void (SimTK::CacheEntryInfo::*check)(const SimTK::StateImpl&) const =
+                &SimTK::CacheEntryInfo::validatePrerequisiteVersions;
+            return check == nullptr;
+        }]] MUSCLESIM_SIMBODY_WITHOUT_NDEBUG)
+    cmake_pop_check_state()
+    set(MUSCLESIM_SIMBODY_WITHOUT_NDEBUG ${MUSCLESIM_SIMBODY_WITHOUT_NDEBUG} PARENT_SCOPE)
+endfunction()

@@ -1,0 +1,59 @@
+#pragma once
+/** @file
+A muscle's path: straight segments through points fixed on bodies (origin, optional via points,
+insertion), as OpenSim's GeometryPath with plain PathPoints.
+
+Frame notation: p_BP is point P's location in body B's frame [m]; quantities "in G" are expressed
+in Ground. The path length L is the sum of segment lengths; its lengthening speed dL/dt the sum of
+the segments' relative point velocities along their unit vectors. A tension T >= 0 pulls each
+pair of consecutive points toward each other: point i receives T·e_i and point i+1 receives −T·e_i,
+with e_i the unit vector from point i to point i+1 (MODEL_SPEC §8).
+*/
+
+#include <Simbody.h>
+
+#include <string>
+#include <vector>
+
+namespace musclesim {
+
+/// A point fixed on a body.
+struct PathPoint {
+    std::string name;          ///< e.g. "origin", "insertion"
+    SimTK::MobilizedBody body; ///< the body it moves with
+    SimTK::Vec3 p_BP;          ///< its location in the body frame [m]
+};
+
+/// Length [m] and lengthening speed [m/s] of a path at one state.
+struct PathKinematics {
+    double length_m;
+    double lengthening_speed_mps;
+};
+
+class MusclePath {
+public:
+    /// At least two points; throws std::invalid_argument naming the path otherwise.
+    MusclePath(std::string name, std::vector<PathPoint> points);
+
+    const std::string& getName() const { return m_name; }
+    const std::vector<PathPoint>& getPoints() const { return m_points; }
+
+    /// L [m]; the state must be realized to Stage::Position.
+    double calcLength(const SimTK::State& state) const;
+    /// L and dL/dt; the state must be realized to Stage::Velocity.
+    PathKinematics calcKinematics(const SimTK::State& state) const;
+    /// Adds the forces of tension T [N] along the path to `body_forces_G` (Stage::Position).
+    void applyTension(const SimTK::State& state, double tension_N,
+                      SimTK::Vector_<SimTK::SpatialVec>& body_forces_G) const;
+    /// The generalized force per unit tension, r = −∂L/∂u for every mobility u [m or m/rad],
+    /// from the system Jacobian transpose (Stage::Position). Entry i is the moment arm about the
+    /// i-th generalized speed.
+    SimTK::Vector calcMomentArms(const SimTK::State& state,
+                                 const SimTK::SimbodyMatterSubsystem& matter) const;
+
+private:
+    std::string m_name;
+    std::vector<PathPoint> m_points;
+};
+
+} // namespace musclesim

@@ -1,0 +1,16 @@
+#pragma once
+/** @file
+Writes a Trajectory as CSV: a header line of column names, then one line per row, every number
+with the 17 significant digits that read back as the same double.
+*/
+
+#include "musclesim/Simulation.h"
+
+#include <string>
+
+namespace musclesim::io {
+
+/// Writes `trajectory` to `path`; throws std::runtime_error naming the file if it cannot.
+void writeCsv(const Trajectory& trajectory, const std::string& path);
+
+} // namespace musclesim::io

@@ -1,0 +1,72 @@
+#pragma once
+/** @file
+Excitation sources: the muscle's neural command u(t) [normalized, 0 = none, 1 = full] as a
+function of time. musclesim evaluates the source at the state's time and uses the value raw, as
+OpenSim's PrescribedController does (MODEL_SPEC §2, §11): no clamping.
+
+Implement ExcitationSource to drive a muscle with anything else (a feedback controller reads the
+state through MuscleForce instead).
+*/
+
+#include <memory>
+#include <string>
+
+namespace musclesim {
+
+class ExcitationSource {
+public:
+    virtual ~ExcitationSource() = default;
+    /// u(t) [normalized] at time t [s].
+    virtual double calcValue(double time_s) const = 0;
+    /// A copy, so a model can be built many times from one description.
+    virtual std::unique_ptr<ExcitationSource> clone() const = 0;
+    /// One line for logs and reports, e.g. "step 0.3 -> 1 over [0.5, 3] s".
+    virtual std::string describe() const = 0;
+};
+
+/// A constant excitation.
+class ConstantExcitation final : public ExcitationSource {
+public:
+    explicit ConstantExcitation(double value) : m_value(value) {}
+    double calcValue(double) const override { return m_value; }
+    std::unique_ptr<ExcitationSource> clone() const override {
+        return std::make_unique<ConstantExcitation>(*this);
+    }
+    std::string describe() const override;
+    double getValue() const { return m_value; }
+
+private:
+    double m_value;
+};
+
+/// OpenSim's StepFunction (Simbody's Function::Step): start_value before transition_start_time,
+/// end_value after transition_end_time, and between them the quintic smooth step
+/// S(ξ) = 10ξ³ − 15ξ⁴ + 6ξ⁵ of ξ = (t − t0)/(t1 − t0), whose first and second derivatives vanish at
+/// both ends (MODEL_SPEC §11). Defaults are OpenSim's.
+class StepExcitation final : public ExcitationSource {
+public:
+    struct Parameters {
+        double transition_start_time_s = 0.99; ///< t0 [s]
+        double transition_end_time_s = 1.01;   ///< t1 [s], != t0 (t1 < t0 steps backward in time)
+        double start_value = 0.0;              ///< u before t0 [normalized]
+        double end_value = 1.0;                ///< u after t1 [normalized]
+    };
+    StepExcitation() : StepExcitation(Parameters{}) {}
+    /// Throws InvalidParameterError if t0 == t1 or a value is not finite.
+    explicit StepExcitation(const Parameters& parameters);
+
+    double calcValue(double time_s) const override;
+    /// du/dt [1/s].
+    double calcDerivative(double time_s) const;
+    std::unique_ptr<ExcitationSource> clone() const override {
+        return std::make_unique<StepExcitation>(*this);
+    }
+    std::string describe() const override;
+    const Parameters& getParameters() const { return m_parameters; }
+
+private:
+    Parameters m_parameters;
+    double m_inverse_duration_per_s; // 1 / (t1 − t0), multiplied rather than divided, as Simbody
+};
+
+} // namespace musclesim

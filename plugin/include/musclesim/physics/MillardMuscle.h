@@ -1,0 +1,238 @@
+#pragma once
+/** @file
+The Millard 2012 equilibrium muscle (Millard, Uchida, Seth, Delp 2013, J. Biomech. Eng.
+135(2):021005, doi:10.1115/1.4023390) as OpenSim 4.5.2's Millard2012EquilibriumMuscle computes it
+(MODEL_SPEC §1.3, §4-§10). Plain code of scalars: no Simbody state. MuscleForce maps a Simbody
+state onto calcOutputs() and back.
+
+A Hill-type fiber (active force a f_L(l̃) f_V(ṽ), passive elastic f_PE(l̃), damping β ṽ, all times
+the maximum isometric force F_o) in series with a tendon (f_SE(l̃_T) F_o), with fixed-width
+pennation. At every evaluation the fiber velocity is solved so fiber and tendon are in equilibrium
+along the tendon:
+
+    F_o (ā f_L f_V(ṽ) + f_PE + β ṽ) cos φ = F_o f_SE(l̃_T)
+
+Three formulations, chosen by `ignore_tendon_compliance` and `fiber_damping` as in OpenSim:
+- ElasticDamped (β >= 0.001, OpenSim's default): Newton on ṽ (MODEL_SPEC §6.3). State: fiber
+  length.
+- ElasticUndamped (β < 0.001, resolved to 0): ṽ from the inverse force-velocity curve
+  (MODEL_SPEC §6.2); needs ā > 0 and f_L > 0, hence a_min >= 0.01 and f_L's floor >= 0.1.
+- RigidTendon: tendon length fixed at slack; no fiber-length state (MODEL_SPEC §6.1).
+
+Units: lengths m, velocities m/s, forces N, stiffnesses N/m, powers W, energies J, angles rad.
+"Normalized" fiber length and velocity are divided by l_o and l_o v_max; tendon length by l_s;
+forces by F_o.
+
+Construction resolves the configuration as OpenSim's finalize does (MODEL_SPEC §1.3): it may
+change the active force-length floor and the force-velocity end slopes, and sets damping below
+0.001 to 0. Each change is recorded (getConfigurationNotes()) and logged, as a warning when it
+overrides a value the caller marked as explicitly set.
+
+The evaluation path allocates nothing and does no string work except when it throws.
+*/
+
+#include "musclesim/physics/ActivationDynamics.h"
+#include "musclesim/physics/FixedWidthPennation.h"
+#include "musclesim/physics/curves/ActiveForceLengthCurve.h"
+#include "musclesim/physics/curves/FiberForceLengthCurve.h"
+#include "musclesim/physics/curves/ForceVelocityInverseCurve.h"
+#include "musclesim/physics/curves/TendonForceLengthCurve.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace musclesim {
+
+namespace detail {
+struct ResolvedMillardConfiguration;
+}
+
+/// Every property of OpenSim's Millard2012EquilibriumMuscle that affects its dynamics, with
+/// OpenSim 4.5.2's defaults (MODEL_SPEC §1). Field names are OpenSim's property names.
+struct MillardMuscleParameters {
+    double max_isometric_force = 1000.0;     ///< F_o [N], > 0
+    double optimal_fiber_length = 0.1;       ///< l_o [m], > 0
+    double tendon_slack_length = 0.2;        ///< l_s [m], > 0
+    double pennation_angle_at_optimal = 0.0; ///< α_o [rad], [0, π/2)
+    double max_contraction_velocity = 10.0;  ///< v_max [optimal fiber lengths / s], > 0
+    double fiber_damping = 0.1;              ///< β [normalized force / normalized velocity]
+    double maximum_pennation_angle = 1.4706289056333368; ///< φ_max [rad] = acos(0.1)
+    bool ignore_tendon_compliance = false;               ///< true: rigid tendon
+    bool ignore_activation_dynamics = false;             ///< true: activation = clamped excitation
+    double default_activation = 0.05;                    ///< initial activation state [normalized]
+    double default_fiber_length = 0.1; ///< initial fiber length [m] before equilibrium
+    double min_control = 0.01;         ///< lowest allowed excitation (validated only)
+    double max_control = 1.0;          ///< highest allowed excitation (validated only)
+    /// τ_a, τ_d, a_min (OpenSim: activation_time_constant, deactivation_time_constant,
+    /// minimum_activation) and the activation formulation.
+    ActivationParameters activation;
+    ActiveForceLengthParameters active_force_length;
+    ForceVelocityParameters force_velocity;
+    FiberForceLengthParameters fiber_force_length;
+    TendonForceLengthParameters tendon_force_length;
+    /// Property paths the user set explicitly (e.g. "ActiveForceLengthCurve.minimum_value"). A
+    /// configuration rule that overrides one of these is logged as a warning, not as info.
+    std::vector<std::string> explicitly_set;
+};
+
+enum class MillardFormulation { ElasticDamped, ElasticUndamped, RigidTendon };
+const char* toString(MillardFormulation formulation);
+
+/// A value the configuration resolution changed (MODEL_SPEC §1.3).
+struct ConfigurationNote {
+    std::string property;          ///< e.g. "ActiveForceLengthCurve.minimum_value"
+    double given;                  ///< the value before resolution
+    double resolved;               ///< the value in use
+    std::string reason;            ///< why, in OpenSim's terms
+    bool overrides_explicit_value; ///< the property was in `explicitly_set`
+};
+
+/// The muscle's inputs at one instant.
+struct MuscleInputs {
+    double activation;                 ///< activation state (or excitation if activation
+                                       ///< dynamics are ignored) [normalized], unclamped
+    double fiber_length_m;             ///< fiber-length state [m] (ignored for a rigid tendon)
+    double path_length_m;              ///< musculotendon length L [m]
+    double path_lengthening_speed_mps; ///< dL/dt [m/s]
+};
+
+/// Everything OpenSim reports for this muscle (MODEL_SPEC §10), after §5-§7.
+struct MuscleOutputs {
+    double activation;                       ///< ā, the clamped activation used [normalized]
+    double fiber_length_m;                   ///< l (>= the minimum fiber length)
+    double normalized_fiber_length;          ///< l / l_o
+    double pennation_angle_rad;              ///< φ
+    double cos_pennation_angle;              ///< cos φ
+    double fiber_length_along_tendon_m;      ///< l cos φ
+    double tendon_length_m;                  ///< l_T = L − l cos φ
+    double normalized_tendon_length;         ///< l_T / l_s
+    double tendon_strain;                    ///< l_T / l_s − 1
+    double active_force_length_multiplier;   ///< f_L(l̃)
+    double passive_force_multiplier;         ///< f_PE(l̃)
+    double force_velocity_multiplier;        ///< f_V (1 when clamped)
+    double fiber_velocity_mps;               ///< v (0 when clamped)
+    double normalized_fiber_velocity;        ///< ṽ = v / (l_o v_max)
+    double fiber_velocity_along_tendon_mps;  ///< v_AT
+    double tendon_velocity_mps;              ///< v_T
+    double normalized_tendon_velocity;       ///< v_T / l_s [1/s]
+    double pennation_angular_velocity_radps; ///< φ̇
+    double active_fiber_force_N;             ///< F_o ā f_L f_V
+    double passive_fiber_elastic_force_N;    ///< F_o f_PE
+    double passive_fiber_damping_force_N;    ///< F_o β ṽ (saturated for the rigid tendon)
+    double passive_fiber_force_N;            ///< elastic + damping
+    double fiber_force_N;                    ///< F_M = active + passive
+    double fiber_force_along_tendon_N;       ///< F_M cos φ
+    double tendon_force_multiplier;          ///< f_SE (elastic) or F_M cos φ / F_o (rigid)
+    double tendon_force_N;                   ///< T, the tension the muscle applies along its path
+    double fiber_stiffness_Npm;              ///< ∂F_M/∂l
+    double fiber_stiffness_along_tendon_Npm; ///< ∂(F_M cos φ)/∂(l cos φ)
+    double tendon_stiffness_Npm;             ///< ∂T/∂l_T (+inf for the rigid tendon, 0 clamped)
+    double muscle_stiffness_Npm;             ///< series stiffness of fiber and tendon
+    double fiber_active_power_W;             ///< −(F_act + F_d) v
+    double fiber_passive_power_W;            ///< −F_pe v
+    double tendon_power_W;                   ///< −T v_T
+    double muscle_power_W;                   ///< −T dL/dt
+    double fiber_length_derivative_mps;      ///< d(fiber-length state)/dt: v, 0 when clamped
+    double equilibrium_residual_N;           ///< F_M cos φ − T (0 to the solver tolerance unless
+                                             ///< clamped or rigid)
+    bool clamped;                            ///< fiber at its minimum length and not lengthening
+};
+
+/// Raised when the damped fiber-velocity Newton does not converge (MODEL_SPEC §6.3) or an input
+/// is outside where the model is defined. Inside an integrator trial step the step is rejected.
+class MuscleSolveError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Outcome of the initial-equilibrium solve (MODEL_SPEC §9.2).
+struct EquilibriumResult {
+    enum class Status {
+        Converged,            ///< |residual| < tolerance
+        FiberAtMinimumLength, ///< did not converge, fiber at its lower bound: uses l_min (warning)
+        RigidTendon           ///< nothing to solve
+    };
+    Status status;
+    double fiber_length_m; ///< the fiber-length state to use
+    double tendon_force_N;
+    double residual_N; ///< F_M cos φ − T at the solution (static: f_V = 1, no damping)
+    int iterations;
+};
+
+/// Raised when the initial equilibrium does not converge and the fiber is not at its bound
+/// (OpenSim's MuscleCannotEquilibrate).
+class MuscleCannotEquilibrateError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class MillardMuscle {
+public:
+    /// A muscle with OpenSim's defaults.
+    MillardMuscle();
+    /// Validates and resolves `parameters` (MODEL_SPEC §1.3); `name` appears in messages.
+    /// Throws InvalidParameterError naming the parameter when one is out of range.
+    MillardMuscle(std::string name, const MillardMuscleParameters& parameters);
+
+    const std::string& getName() const { return m_name; }
+    /// The parameters as resolved (what OpenSim would write back into the model).
+    const MillardMuscleParameters& getParameters() const { return m_parameters; }
+    MillardFormulation getFormulation() const { return m_formulation; }
+    const std::vector<ConfigurationNote>& getConfigurationNotes() const { return m_notes; }
+
+    const ActivationDynamics& getActivationDynamics() const { return m_activation; }
+    const FixedWidthPennation& getPennation() const { return m_pennation; }
+    const ActiveForceLengthCurve& getActiveForceLengthCurve() const {
+        return m_active_force_length;
+    }
+    const ForceVelocityCurve& getForceVelocityCurve() const { return m_force_velocity; }
+    const ForceVelocityInverseCurve& getForceVelocityInverseCurve() const {
+        return m_force_velocity_inverse;
+    }
+    const FiberForceLengthCurve& getFiberForceLengthCurve() const { return m_fiber_force_length; }
+    const TendonForceLengthCurve& getTendonForceLengthCurve() const {
+        return m_tendon_force_length;
+    }
+
+    bool hasActivationState() const { return !m_parameters.ignore_activation_dynamics; }
+    bool hasFiberLengthState() const { return m_formulation != MillardFormulation::RigidTendon; }
+    /// l_min [m]: max(min_norm_active_fiber_length l_o, the pennation bound) (MODEL_SPEC §4.3).
+    double getMinimumFiberLength() const { return m_minimum_fiber_length_m; }
+    /// The initial activation state: clamp(a_min, default_activation, 1).
+    double getDefaultActivationState() const;
+    /// The initial fiber-length state: max(default_fiber_length, l_min).
+    double getDefaultFiberLengthState() const;
+
+    /// Solves the muscle at one instant (MODEL_SPEC §5-§7). Throws MuscleSolveError if the
+    /// fiber-velocity solve fails or the state is outside the model's domain.
+    void calcOutputs(const MuscleInputs& inputs, MuscleOutputs& outputs) const;
+    MuscleOutputs calcOutputs(const MuscleInputs& inputs) const;
+
+    /// The fiber length at which fiber and tendon are in static equilibrium (f_V = 1, no
+    /// damping) at `activation` and path length L, by OpenSim's damped Newton (MODEL_SPEC §9.2).
+    /// Throws MuscleCannotEquilibrateError if it fails with the fiber above its lower bound.
+    EquilibriumResult calcInitialEquilibrium(double activation, double path_length_m) const;
+
+    /// Elastic potential energy [J] stored in the fiber and tendon at this fiber and path length.
+    double calcPotentialEnergy(double fiber_length_m, double path_length_m) const;
+
+private:
+    MillardMuscle(detail::ResolvedMillardConfiguration&& resolved, const std::string& name);
+    double calcUsedActivation(double activation) const;
+
+    std::string m_name;
+    MillardMuscleParameters m_parameters;
+    MillardFormulation m_formulation;
+    std::vector<ConfigurationNote> m_notes;
+    ActivationDynamics m_activation;
+    FixedWidthPennation m_pennation;
+    ActiveForceLengthCurve m_active_force_length;
+    ForceVelocityCurve m_force_velocity;
+    ForceVelocityInverseCurve m_force_velocity_inverse;
+    FiberForceLengthCurve m_fiber_force_length;
+    TendonForceLengthCurve m_tendon_force_length;
+    double m_minimum_fiber_length_m;
+};
+
+} // namespace musclesim

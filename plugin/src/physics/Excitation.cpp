@@ -1,0 +1,64 @@
+#include "musclesim/physics/Excitation.h"
+
+#include "musclesim/physics/ParameterError.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace musclesim {
+
+std::string ConstantExcitation::describe() const {
+    return "constant " + formatNumber(m_value);
+}
+
+StepExcitation::StepExcitation(const Parameters& parameters) : m_parameters(parameters) {
+    const Parameters& p = m_parameters;
+    const char* kName = "StepFunction";
+    requireParameter(std::isfinite(p.transition_start_time_s), kName, "transition_start_time",
+                     p.transition_start_time_s, "a finite time in s");
+    requireParameter(std::isfinite(p.transition_end_time_s) &&
+                         p.transition_end_time_s != p.transition_start_time_s,
+                     kName, "transition_end_time", p.transition_end_time_s,
+                     "a finite time in s different from transition_start_time = " +
+                         formatNumber(p.transition_start_time_s));
+    requireParameter(std::isfinite(p.start_value), kName, "start_value", p.start_value,
+                     "a finite value");
+    requireParameter(std::isfinite(p.end_value), kName, "end_value", p.end_value, "a finite value");
+    m_inverse_duration_per_s = 1.0 / (p.transition_end_time_s - p.transition_start_time_s);
+}
+
+double StepExcitation::calcValue(double time_s) const {
+    const Parameters& p = m_parameters;
+    const double direction = m_inverse_duration_per_s > 0.0 ? 1.0 : -1.0;
+    if ((time_s - p.transition_start_time_s) * direction <= 0.0) {
+        return p.start_value;
+    }
+    if ((time_s - p.transition_end_time_s) * direction >= 0.0) {
+        return p.end_value;
+    }
+    const double xi = std::min(
+        1.0, std::max(0.0, (time_s - p.transition_start_time_s) * m_inverse_duration_per_s));
+    return p.start_value +
+           (p.end_value - p.start_value) * (xi * xi * xi * (10.0 + xi * (6.0 * xi - 15.0)));
+}
+
+double StepExcitation::calcDerivative(double time_s) const {
+    const Parameters& p = m_parameters;
+    const double direction = m_inverse_duration_per_s > 0.0 ? 1.0 : -1.0;
+    if ((time_s - p.transition_start_time_s) * direction <= 0.0 ||
+        (time_s - p.transition_end_time_s) * direction >= 0.0) {
+        return 0.0;
+    }
+    const double xi = (time_s - p.transition_start_time_s) * m_inverse_duration_per_s;
+    return (p.end_value - p.start_value) * m_inverse_duration_per_s * 30.0 * xi * xi * (xi - 1.0) *
+           (xi - 1.0);
+}
+
+std::string StepExcitation::describe() const {
+    const Parameters& p = m_parameters;
+    return "step " + formatNumber(p.start_value) + " -> " + formatNumber(p.end_value) + " over [" +
+           formatNumber(p.transition_start_time_s) + ", " + formatNumber(p.transition_end_time_s) +
+           "] s";
+}
+
+} // namespace musclesim
