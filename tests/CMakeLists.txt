@@ -25,6 +25,7 @@ musclesim_add_test(MillardMuscleReferenceTest)
 musclesim_add_test(MillardMuscleTest)
 musclesim_add_test(ArmSimulationReferenceTest)
 musclesim_add_test(MuscleForceTest)
+musclesim_add_test(ModelSpecTest)
 
 # The embedding example runs and reproduces OpenSim's initial fiber force of the study arm.
 add_test(NAME example.embed_muscle COMMAND musclesim_embed_example)
