@@ -25,6 +25,8 @@ required_packages=(
     libgtest-dev     # GoogleTest: the test suites
     libbenchmark-dev # Google Benchmark: the benchmarks
     libcli11-dev     # CLI11: command-line parsing of the musclesim app (header-only)
+    libtinyxml2-dev  # tinyxml2: reading OpenSim .osim model files (keeps line numbers)
+    gnuplot-nox      # gnuplot: the study's figures (PNG through its cairo terminal)
 )
 
 missing_packages=()

@@ -47,13 +47,20 @@ endif()
 musclesim_set_warnings(musclesim_plugin)
 
 # The file formats, a separate target so embedders need not link them.
+# tinyxml2 (Debian libtinyxml2-dev) parses .osim files: small, maintained, and it keeps the line
+# of every element, which the reader's error messages need.
+find_package(tinyxml2 CONFIG REQUIRED)
 add_library(musclesim_io
     src/io/CsvWriter.cpp
+    src/io/OsimElement.cpp
+    src/io/OsimReader.cpp
+    src/io/OsimSettings.cpp
 )
 add_library(musclesim::io ALIAS musclesim_io)
 set_target_properties(musclesim_io PROPERTIES OUTPUT_NAME musclesim_io EXPORT_NAME io
                                               POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(musclesim_io PUBLIC musclesim_plugin)
+target_link_libraries(musclesim_io PUBLIC musclesim_plugin PRIVATE tinyxml2::tinyxml2)
+target_include_directories(musclesim_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 musclesim_set_warnings(musclesim_io)
 
 # ---- install and package export ----

@@ -5,6 +5,7 @@
 #include "support/CsvTable.h"
 
 #include "musclesim/Simulation.h"
+#include "musclesim/io/OsimReader.h"
 
 #include <gtest/gtest.h>
 
@@ -17,20 +18,21 @@ namespace {
 struct SimulationCase {
     std::string file;
     ArmParameters arm;
+    bool from_osim; // read data/osim/<file>.osim (as OpenSim wrote it) instead of building inline
 };
 
 std::ostream& operator<<(std::ostream& out, const SimulationCase& c) {
     return out << c.file;
 }
 
-std::vector<SimulationCase> cases() {
+std::vector<SimulationCase> cases(bool from_osim) {
     ArmParameters sim2 = studyArmParameters(), sim3 = studyArmParameters();
     sim2.excitation = studyExcitation(2);
     sim3.excitation = studyExcitation(3);
-    return {{"readme_arm", readmeArmParameters()},
-            {"paper_sim1", studyArmParameters()},
-            {"paper_sim2", sim2},
-            {"paper_sim3", sim3}};
+    return {{"readme_arm", readmeArmParameters(), from_osim},
+            {"paper_sim1", studyArmParameters(), from_osim},
+            {"paper_sim2", sim2, from_osim},
+            {"paper_sim3", sim3, from_osim}};
 }
 
 struct Tolerance {
@@ -55,7 +57,9 @@ class ArmSimulationReference : public ::testing::TestWithParam<SimulationCase> {
 TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
     const SimulationCase& c = GetParam();
     const auto reference = test::CsvTable::read(test::dataPath("simulations/" + c.file + ".csv"));
-    const BuiltModel model(makeArmModel(c.arm));
+    const BuiltModel model(c.from_osim
+                               ? io::readOsimFile(test::dataPath("osim/" + c.file + ".osim"))
+                               : makeArmModel(c.arm));
     SimulationOptions options;
     options.t_end_s = 10.0;
     options.output_interval_s = 0.01; // the rows kept in data/
@@ -92,10 +96,15 @@ TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
               << result.statistics.wall_time_s << " s\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(OpenSim452, ArmSimulationReference, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<SimulationCase>& param_info) {
-                             return param_info.param.file;
-                         });
+std::string caseName(const ::testing::TestParamInfo<SimulationCase>& param_info) {
+    return param_info.param.file;
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltInline, ArmSimulationReference, ::testing::ValuesIn(cases(false)),
+                         caseName);
+// The .osim files OpenSim itself wrote for the same runs, read by musclesim's reader.
+INSTANTIATE_TEST_SUITE_P(ReadFromOsim, ArmSimulationReference, ::testing::ValuesIn(cases(true)),
+                         caseName);
 
 } // namespace
 } // namespace musclesim

@@ -5,12 +5,12 @@ include(GoogleTest)
 add_library(musclesim_test_support STATIC support/CsvTable.cpp)
 target_include_directories(musclesim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(musclesim_test_support PUBLIC
-    MUSCLESIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    MUSCLESIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MUSCLESIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_features(musclesim_test_support PUBLIC cxx_std_17)
 
 function(musclesim_add_test name)
     add_executable(${name} ${name}.cpp)
-    target_link_libraries(${name} PRIVATE musclesim::plugin musclesim_test_support
+    target_link_libraries(${name} PRIVATE musclesim::plugin musclesim::io musclesim_test_support
                                           GTest::gtest GTest::gtest_main)
     musclesim_set_warnings(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -26,6 +26,7 @@ musclesim_add_test(MillardMuscleTest)
 musclesim_add_test(ArmSimulationReferenceTest)
 musclesim_add_test(MuscleForceTest)
 musclesim_add_test(ModelSpecTest)
+musclesim_add_test(OsimReaderTest)
 
 # The embedding example runs and reproduces OpenSim's initial fiber force of the study arm.
 add_test(NAME example.embed_muscle COMMAND musclesim_embed_example)

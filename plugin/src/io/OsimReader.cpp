@@ -1,0 +1,490 @@
+#include "musclesim/io/OsimReader.h"
+
+#include "OsimElement.h"
+#include "OsimSettings.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace musclesim::io {
+
+using tinyxml2::XMLElement;
+
+namespace {
+
+using detail::describe;
+using detail::ElementReader;
+using detail::listObjects;
+using detail::OsimContext;
+
+/// The last component of an OpenSim socket path: "/bodyset/humerus" -> "humerus".
+std::string lastPathComponent(const std::string& path) {
+    const auto slash = path.rfind('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+/// A frame a joint refers to: a body (or ground) and the offset of the frame on it.
+struct ResolvedFrame {
+    std::string body;
+    OffsetFrameSpec offset;
+};
+
+BodySpec readBody(ElementReader r) {
+    BodySpec body;
+    body.name = r.name();
+    const auto mass = r.number("mass");
+    if (!mass) {
+        r.fail(r.element(), describe(r.element()) + " has no <mass> (OpenSim always writes it)");
+    }
+    body.mass_kg = *mass;
+    body.mass_center_m = r.vec3("mass_center", {0, 0, 0});
+    const auto inertia = r.numbers("inertia", 6, {0, 0, 0, 0, 0, 0});
+    for (int k = 0; k < 6; ++k) {
+        body.inertia_kgm2[k] = inertia[k];
+    }
+    r.ignore("components");
+    r.finish();
+    return body;
+}
+
+PinJointSpec readPinJoint(ElementReader r, const std::map<std::string, const XMLElement*>& bodies) {
+    PinJointSpec joint;
+    joint.name = r.name();
+    // Its offset frames, by name.
+    std::map<std::string, ResolvedFrame> frames;
+    if (const XMLElement* list = r.child("frames")) {
+        for (const XMLElement* f = list->FirstChildElement(); f; f = f->NextSiblingElement()) {
+            if (detail::isIgnorableTag(f->Name())) {
+                continue;
+            }
+            ElementReader frame(f, r.context());
+            if (std::string(f->Name()) != "PhysicalOffsetFrame") {
+                r.fail(f, "unsupported frame " + describe(f) + " in " + describe(r.element()) +
+                              " (musclesim reads PhysicalOffsetFrame)");
+            }
+            const std::string parent = lastPathComponent(frame.text("socket_parent").value_or(""));
+            if (parent != "ground" && !bodies.count(parent)) {
+                frame.fail(f, describe(f) + ": socket_parent '" +
+                                  frame.text("socket_parent").value_or("") +
+                                  "' is not ground or a body of the model");
+            }
+            ResolvedFrame resolved{parent, {}};
+            resolved.offset.translation_m = frame.vec3("translation", {0, 0, 0});
+            resolved.offset.orientation_rad = frame.vec3("orientation", {0, 0, 0});
+            frame.finish();
+            frames[frame.name()] = resolved;
+        }
+    }
+    auto resolve = [&](const char* socket) {
+        const auto text = r.text(socket);
+        if (!text) {
+            r.fail(r.element(), describe(r.element()) + " has no <" + socket + ">");
+        }
+        const std::string name = lastPathComponent(*text);
+        if (frames.count(name)) {
+            return frames.at(name);
+        }
+        if (name == "ground" || bodies.count(name)) {
+            return ResolvedFrame{name, {}};
+        }
+        r.fail(r.element()->FirstChildElement(socket),
+               describe(r.element()) + ": <" + socket + "> '" + *text +
+                   "' is not one of its frames, ground or a body");
+    };
+    const ResolvedFrame parent = resolve("socket_parent_frame");
+    const ResolvedFrame child = resolve("socket_child_frame");
+    joint.parent_body = parent.body;
+    joint.parent_frame = parent.offset;
+    joint.child_body = child.body;
+    joint.child_frame = child.offset;
+
+    const XMLElement* coordinates = r.child("coordinates");
+    const XMLElement* coordinate = coordinates ? coordinates->FirstChildElement("Coordinate") : nullptr;
+    if (!coordinate || coordinate->NextSiblingElement("Coordinate")) {
+        r.fail(coordinates ? coordinates : r.element(),
+               describe(r.element()) + " must have exactly one <Coordinate> (a pin has one)");
+    }
+    ElementReader c(coordinate, r.context());
+    joint.coordinate_name = c.name();
+    joint.default_value_rad = c.number("default_value", 0.0);
+    joint.default_speed_radps = c.number("default_speed_value", 0.0);
+    joint.locked = c.flag("locked", false);
+    if (c.flag("prescribed", false)) {
+        c.fail(coordinate->FirstChildElement("prescribed"),
+               "a prescribed coordinate (" + describe(coordinate) + ") is not supported");
+    }
+    // Not part of forward dynamics in OpenSim: the range and clamped flag only limit values set
+    // by the user, and the constraint flag only matters with constraints (which are refused).
+    c.ignore("range");
+    c.ignore("clamped");
+    c.ignore("is_free_to_satisfy_constraints");
+    c.ignore("motion_type");
+    c.finish();
+    r.finish();
+    return joint;
+}
+
+void readCurve(ElementReader r, MillardMuscleParameters& p, std::vector<std::string>& explicit_set) {
+    const std::string type = r.element()->Name();
+    auto take = [&](const char* property, double& field) {
+        if (const auto v = r.number(property)) {
+            field = *v;
+            explicit_set.push_back(type + "." + property);
+        }
+    };
+    auto takeOptional = [&](const char* property, std::optional<double>& field) {
+        if (const auto v = r.number(property)) {
+            field = *v;
+            explicit_set.push_back(type + "." + property);
+        }
+    };
+    if (type == "ActiveForceLengthCurve") {
+        auto& c = p.active_force_length;
+        take("min_norm_active_fiber_length", c.min_norm_active_fiber_length);
+        take("transition_norm_fiber_length", c.transition_norm_fiber_length);
+        take("max_norm_active_fiber_length", c.max_norm_active_fiber_length);
+        take("shallow_ascending_slope", c.shallow_ascending_slope);
+        take("minimum_value", c.minimum_value);
+    } else if (type == "ForceVelocityCurve") {
+        auto& c = p.force_velocity;
+        take("concentric_slope_at_vmax", c.concentric_slope_at_vmax);
+        take("concentric_slope_near_vmax", c.concentric_slope_near_vmax);
+        take("isometric_slope", c.isometric_slope);
+        take("eccentric_slope_at_vmax", c.eccentric_slope_at_vmax);
+        take("eccentric_slope_near_vmax", c.eccentric_slope_near_vmax);
+        take("max_eccentric_velocity_force_multiplier", c.max_eccentric_velocity_force_multiplier);
+        take("concentric_curviness", c.concentric_curviness);
+        take("eccentric_curviness", c.eccentric_curviness);
+    } else if (type == "FiberForceLengthCurve") {
+        auto& c = p.fiber_force_length;
+        take("strain_at_zero_force", c.strain_at_zero_force);
+        take("strain_at_one_norm_force", c.strain_at_one_norm_force);
+        takeOptional("stiffness_at_low_force", c.stiffness_at_low_force);
+        takeOptional("stiffness_at_one_norm_force", c.stiffness_at_one_norm_force);
+        takeOptional("curviness", c.curviness);
+    } else if (type == "TendonForceLengthCurve") {
+        auto& c = p.tendon_force_length;
+        take("strain_at_one_norm_force", c.strain_at_one_norm_force);
+        takeOptional("stiffness_at_one_norm_force", c.stiffness_at_one_norm_force);
+        takeOptional("norm_force_at_toe_end", c.norm_force_at_toe_end);
+        takeOptional("curviness", c.curviness);
+    }
+    r.finish();
+}
+
+std::vector<PathPointSpec> readPath(ElementReader r, const std::map<std::string, const XMLElement*>& bodies) {
+    std::vector<PathPointSpec> points;
+    const XMLElement* set = r.child("PathPointSet");
+    if (!set) {
+        r.fail(r.element(), describe(r.element()) + " has no <PathPointSet>");
+    }
+    ElementReader set_reader(set, r.context());
+    for (const XMLElement* e : listObjects(set_reader)) {
+        if (std::string(e->Name()) != "PathPoint") {
+            r.fail(e, "unsupported path point " + describe(e) +
+                          " (musclesim reads fixed PathPoints; conditional and moving points "
+                          "change the path's geometry)");
+        }
+        ElementReader point(e, r.context());
+        PathPointSpec spec;
+        spec.name = point.name();
+        const auto frame = point.text("socket_parent_frame");
+        spec.body = lastPathComponent(frame.value_or(""));
+        if (spec.body != "ground" && !bodies.count(spec.body)) {
+            point.fail(e, describe(e) + ": socket_parent_frame '" + frame.value_or("") +
+                              "' is not ground or a body of the model");
+        }
+        spec.location_m = point.vec3("location", {0, 0, 0});
+        point.finish();
+        points.push_back(spec);
+    }
+    set_reader.finish();
+    if (const XMLElement* wraps = r.child("PathWrapSet")) {
+        ElementReader wrap_reader(wraps, r.context());
+        if (!listObjects(wrap_reader).empty()) {
+            r.fail(wraps, "path wrapping in " + describe(r.element()) + " is not supported");
+        }
+    }
+    r.finish();
+    return points;
+}
+
+MuscleSpec readMuscle(ElementReader r, const std::map<std::string, const XMLElement*>& bodies) {
+    MuscleSpec m;
+    m.name = r.name();
+    MillardMuscleParameters& p = m.parameters;
+    auto& explicit_set = p.explicitly_set;
+    auto take = [&](const char* property, double& field) {
+        if (const auto v = r.number(property)) {
+            field = *v;
+            explicit_set.push_back(property);
+        }
+    };
+    auto takeFlag = [&](const char* property, bool& field) {
+        if (const auto v = r.flag(property)) {
+            field = *v;
+            explicit_set.push_back(property);
+        }
+    };
+    if (!r.flag("appliesForce", true)) {
+        r.fail(r.element()->FirstChildElement("appliesForce"),
+               describe(r.element()) + " has appliesForce false; a disabled muscle is not "
+                                       "supported (remove it from the model instead)");
+    }
+    take("max_isometric_force", p.max_isometric_force);
+    take("optimal_fiber_length", p.optimal_fiber_length);
+    take("tendon_slack_length", p.tendon_slack_length);
+    take("pennation_angle_at_optimal", p.pennation_angle_at_optimal);
+    take("max_contraction_velocity", p.max_contraction_velocity);
+    take("fiber_damping", p.fiber_damping);
+    take("default_activation", p.default_activation);
+    take("default_fiber_length", p.default_fiber_length);
+    take("activation_time_constant", p.activation.activation_time_constant_s);
+    take("deactivation_time_constant", p.activation.deactivation_time_constant_s);
+    take("minimum_activation", p.activation.minimum_activation);
+    take("maximum_pennation_angle", p.maximum_pennation_angle);
+    take("min_control", p.min_control);
+    take("max_control", p.max_control);
+    takeFlag("ignore_tendon_compliance", p.ignore_tendon_compliance);
+    takeFlag("ignore_activation_dynamics", p.ignore_activation_dynamics);
+    r.ignore("optimal_force"); // a PathActuator property the muscle does not use
+    for (const char* curve :
+         {"ActiveForceLengthCurve", "ForceVelocityCurve", "FiberForceLengthCurve", "TendonForceLengthCurve"}) {
+        if (const XMLElement* e = r.child(curve)) {
+            readCurve(ElementReader(e, r.context()), p, explicit_set);
+        }
+    }
+    const XMLElement* path = r.child("GeometryPath");
+    if (!path) {
+        r.fail(r.element(), describe(r.element()) + " has no <GeometryPath>");
+    }
+    m.path = readPath(ElementReader(path, r.context()), bodies);
+    r.finish();
+    return m;
+}
+
+std::shared_ptr<const ExcitationSource> readFunction(ElementReader r) {
+    const std::string type = r.element()->Name();
+    std::shared_ptr<const ExcitationSource> result;
+    if (type == "StepFunction") {
+        StepExcitation::Parameters p;
+        p.transition_start_time_s = r.number("transition_start_time", p.transition_start_time_s);
+        p.transition_end_time_s = r.number("transition_end_time", p.transition_end_time_s);
+        p.start_value = r.number("start_value", p.start_value);
+        p.end_value = r.number("end_value", p.end_value);
+        try {
+            result = std::make_shared<StepExcitation>(p);
+        } catch (const std::exception& e) {
+            r.fail(r.element(), e.what());
+        }
+    } else if (type == "Constant") {
+        result = std::make_shared<ConstantExcitation>(r.number("value", 0.0));
+    } else {
+        r.fail(r.element(), "unsupported control function " + describe(r.element()) +
+                                " (musclesim reads StepFunction and Constant)");
+    }
+    r.finish();
+    return result;
+}
+
+/// Muscle name -> its excitation, from one PrescribedController.
+void readController(ElementReader r, std::map<std::string, std::shared_ptr<const ExcitationSource>>& excitations,
+                    std::map<std::string, const XMLElement*>& first_controller) {
+    if (!r.flag("enabled", true) || r.flag("isDisabled", false)) {
+        r.finish();
+        return; // a disabled controller adds nothing
+    }
+    std::vector<std::string> actuators;
+    const XMLElement* naming = r.element()->FirstChildElement("socket_actuators");
+    const auto names = r.text("socket_actuators");
+    const auto old_names = r.text("actuator_list");
+    naming = naming ? naming : r.element()->FirstChildElement("actuator_list");
+    std::istringstream stream(names ? *names : old_names.value_or(""));
+    for (std::string name; stream >> name;) {
+        actuators.push_back(lastPathComponent(name));
+    }
+    std::vector<std::shared_ptr<const ExcitationSource>> functions;
+    if (const XMLElement* set = r.child("FunctionSet")) {
+        ElementReader set_reader(set, r.context());
+        for (const XMLElement* f : listObjects(set_reader)) {
+            functions.push_back(readFunction(ElementReader(f, r.context())));
+        }
+        set_reader.finish();
+    }
+    if (functions.size() != actuators.size()) {
+        r.fail(naming ? naming : r.element(),
+               describe(r.element()) + " names " + std::to_string(actuators.size()) +
+                   " actuator(s) but has " + std::to_string(functions.size()) +
+                   " control function(s); it needs one per actuator");
+    }
+    r.ignore("controls_file");
+    r.ignore("interpolation_method");
+    r.finish();
+    for (std::size_t k = 0; k < actuators.size(); ++k) {
+        if (first_controller.count(actuators[k])) {
+            r.fail(r.element(), "actuator '" + actuators[k] +
+                                    "' is controlled twice (also at line " +
+                                    std::to_string(first_controller.at(actuators[k])->GetLineNum()) +
+                                    "); musclesim takes one control function per muscle");
+        }
+        first_controller[actuators[k]] = r.element();
+        excitations[actuators[k]] = functions[k];
+    }
+}
+
+void requireEmptySet(ElementReader r) {
+    for (const XMLElement* e : listObjects(r)) {
+        r.fail(e, "unsupported " + describe(e) + " in " + describe(r.element()) +
+                      " (it would change the dynamics, and musclesim does not model it)");
+    }
+    r.finish();
+}
+
+ModelSpec readModel(const XMLElement* model_element, const OsimContext& context) {
+    ElementReader r(model_element, context);
+    ModelSpec model;
+    model.name = r.name().empty() ? "model" : r.name();
+    model.gravity_mps2 = r.vec3("gravity", model.gravity_mps2);
+    r.ignore("Ground");
+    r.ignore("defaults");
+    r.ignore("assembly_accuracy");
+
+    std::map<std::string, const XMLElement*> bodies;
+    if (const XMLElement* set = r.child("BodySet")) {
+        ElementReader set_reader(set, context);
+        for (const XMLElement* e : listObjects(set_reader)) {
+            if (std::string(e->Name()) != "Body") {
+                r.fail(e, "unsupported body type " + describe(e));
+            }
+            model.bodies.push_back(readBody(ElementReader(e, context)));
+            bodies[model.bodies.back().name] = e;
+        }
+        set_reader.finish();
+    }
+    if (const XMLElement* set = r.child("JointSet")) {
+        ElementReader set_reader(set, context);
+        for (const XMLElement* e : listObjects(set_reader)) {
+            if (std::string(e->Name()) != "PinJoint") {
+                r.fail(e, "unsupported joint " + describe(e) + " (musclesim reads PinJoint)");
+            }
+            model.joints.push_back(readPinJoint(ElementReader(e, context), bodies));
+        }
+        set_reader.finish();
+    }
+    std::map<std::string, const XMLElement*> muscle_elements;
+    if (const XMLElement* set = r.child("ForceSet")) {
+        ElementReader set_reader(set, context);
+        for (const XMLElement* e : listObjects(set_reader)) {
+            if (std::string(e->Name()) != "Millard2012EquilibriumMuscle") {
+                r.fail(e, "unsupported force " + describe(e) +
+                              " (musclesim reads Millard2012EquilibriumMuscle)");
+            }
+            model.muscles.push_back(readMuscle(ElementReader(e, context), bodies));
+            muscle_elements[model.muscles.back().name] = e;
+        }
+        set_reader.finish();
+    }
+    std::map<std::string, std::shared_ptr<const ExcitationSource>> excitations;
+    std::map<std::string, const XMLElement*> first_controller;
+    if (const XMLElement* set = r.child("ControllerSet")) {
+        ElementReader set_reader(set, context);
+        for (const XMLElement* e : listObjects(set_reader)) {
+            if (std::string(e->Name()) != "PrescribedController") {
+                r.fail(e, "unsupported controller " + describe(e) +
+                              " (musclesim reads PrescribedController)");
+            }
+            readController(ElementReader(e, context), excitations, first_controller);
+        }
+        set_reader.finish();
+    }
+    for (const auto& [name, excitation] : excitations) {
+        if (!muscle_elements.count(name)) {
+            context.fail(first_controller.at(name),
+                         "the controller names actuator '" + name + "', which is not a muscle of the model");
+        }
+    }
+    for (MuscleSpec& muscle : model.muscles) {
+        const auto it = excitations.find(muscle.name);
+        muscle.excitation = it != excitations.end() ? it->second
+                                                    : std::make_shared<ConstantExcitation>(0.0);
+    }
+    for (const char* set : {"ConstraintSet", "ComponentSet"}) {
+        if (const XMLElement* e = r.child(set)) {
+            requireEmptySet(ElementReader(e, context));
+        }
+    }
+    r.finish();
+
+    try {
+        model.validate();
+    } catch (const InvalidModelError& e) {
+        // Point at the element the message names when we can.
+        const XMLElement* at = model_element;
+        const std::string what = e.what();
+        for (const auto& [name, element] : muscle_elements) {
+            if (what.rfind("muscle '" + name + "'", 0) == 0) {
+                at = element;
+            }
+        }
+        for (const auto& [name, element] : bodies) {
+            if (what.rfind("body '" + name + "'", 0) == 0) {
+                at = element;
+            }
+        }
+        context.fail(at, what);
+    }
+    return model;
+}
+
+} // namespace
+
+ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
+                        const std::vector<PropertySetting>& settings) {
+    tinyxml2::XMLDocument document;
+    if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+        // tinyxml2's text is "Error=... ErrorID=... Line number=N: <detail>"; keep the detail.
+        std::string detail = document.ErrorStr();
+        const auto colon = detail.find(": ");
+        detail = colon == std::string::npos ? detail : detail.substr(colon + 2);
+        throw OsimError(source_name + ":" + std::to_string(document.ErrorLineNum()) +
+                        ": malformed XML (" + document.ErrorName() + "): " + detail);
+    }
+    OsimContext context{source_name, {}};
+    XMLElement* root = document.RootElement();
+    if (!root || std::string(root->Name()) != "OpenSimDocument") {
+        throw OsimError(source_name + ":" + std::to_string(root ? root->GetLineNum() : 1) +
+                        ": not an OpenSim model: the root element is <" +
+                        (root ? root->Name() : "") + ">, not <OpenSimDocument>");
+    }
+    const int version = root->IntAttribute("Version", 0);
+    if (version < 40000) {
+        throw OsimError(source_name + ":" + std::to_string(root->GetLineNum()) +
+                        ": written by OpenSim 3.x or older (Version=\"" +
+                        (root->Attribute("Version") ? root->Attribute("Version") : "") +
+                        "\"); musclesim reads the OpenSim 4 format: open and save the model in "
+                        "OpenSim 4");
+    }
+    XMLElement* model = root->FirstChildElement("Model");
+    if (!model) {
+        throw OsimError(source_name + ":" + std::to_string(root->GetLineNum()) +
+                        ": <OpenSimDocument> holds no <Model>");
+    }
+    for (const PropertySetting& setting : settings) {
+        detail::applySetting(document, model, setting, context);
+    }
+    return readModel(model, context);
+}
+
+ModelSpec readOsimFile(const std::string& path, const std::vector<PropertySetting>& settings) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        throw OsimError(path + ": cannot open the model file");
+    }
+    std::ostringstream text;
+    text << file.rdbuf();
+    return parseOsimText(text.str(), path, settings);
+}
+
+} // namespace musclesim::io
