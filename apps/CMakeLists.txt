@@ -4,12 +4,18 @@ find_package(CLI11 CONFIG REQUIRED)
 add_executable(musclesim
     musclesim/main.cpp
     musclesim/DemoCommand.cpp
+    musclesim/Outputs.cpp
+    musclesim/RunCommand.cpp
     musclesim/StudyCommand.cpp)
+target_compile_definitions(musclesim PRIVATE
+    MUSCLESIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_link_libraries(musclesim PRIVATE musclesim::plugin musclesim::io CLI11::CLI11)
 musclesim_set_warnings(musclesim)
 
 include(GNUInstallDirs)
 install(TARGETS musclesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/models/readme_arm.osim ${PROJECT_SOURCE_DIR}/models/study_arm.osim
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/musclesim/models)
 
 # The embedding example (docs/EMBEDDING.md): the library used from a plain Simbody program.
 add_executable(musclesim_embed_example examples/EmbedMuscle.cpp)

@@ -7,6 +7,8 @@ add_library(musclesim_plugin
     src/MuscleForce.cpp
     src/MusclePath.cpp
     src/Simulation.cpp
+    src/Trajectory.cpp
+    src/TrajectoryColumns.cpp
     src/TrajectoryStatistics.cpp
     src/physics/Excitation.cpp
     src/physics/ActivationDynamics.cpp
@@ -52,6 +54,8 @@ musclesim_set_warnings(musclesim_plugin)
 find_package(tinyxml2 CONFIG REQUIRED)
 add_library(musclesim_io
     src/io/CsvWriter.cpp
+    src/io/Sto.cpp
+    src/io/Plot.cpp
     src/io/OsimElement.cpp
     src/io/OsimReader.cpp
     src/io/OsimSettings.cpp

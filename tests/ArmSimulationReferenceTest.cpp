@@ -67,6 +67,8 @@ TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
     const SimulationResult result = simulate(model, options);
     ASSERT_TRUE(result.completed) << result.failure_message;
     ASSERT_EQ(result.trajectory.getNumRows(), reference.getNumRows());
+    // The same columns, in the same order, as OpenSim's tables (the .csv format).
+    EXPECT_EQ(result.trajectory.getColumnNames(), reference.getColumnNames());
     EXPECT_TRUE(result.warnings.empty());
 
     const auto times = result.trajectory.getColumn("time");

@@ -27,6 +27,10 @@ musclesim_add_test(ArmSimulationReferenceTest)
 musclesim_add_test(MuscleForceTest)
 musclesim_add_test(ModelSpecTest)
 musclesim_add_test(OsimReaderTest)
+musclesim_add_test(StoTest)
+musclesim_add_test(AppCliTest)
+target_compile_definitions(AppCliTest PRIVATE MUSCLESIM_APP="$<TARGET_FILE:musclesim>")
+add_dependencies(AppCliTest musclesim)
 
 # The embedding example runs and reproduces OpenSim's initial fiber force of the study arm.
 add_test(NAME example.embed_muscle COMMAND musclesim_embed_example)
@@ -35,11 +39,8 @@ set_tests_properties(example.embed_muscle PROPERTIES
 
 add_subdirectory(package)
 
-# The app as a user meets it: the README's main job and the demo run and say what they made.
-add_test(NAME app.study
-    COMMAND musclesim study --out-dir ${CMAKE_CURRENT_BINARY_DIR}/app_study)
-set_tests_properties(app.study PROPERTIES PASS_REGULAR_EXPRESSION
-    "Simulation 3: excitation 0.5 -> 1 over \\[1, 10\\] s.*Wrote .*study_sim1.csv")
+# The demo runs and says what it made; no subcommand is an error. (`run` and `study` are covered
+# by AppCliTest.)
 add_test(NAME app.demo COMMAND musclesim demo --out-dir ${CMAKE_CURRENT_BINARY_DIR}/app_demo)
 set_tests_properties(app.demo PROPERTIES PASS_REGULAR_EXPRESSION "Wrote .*demo_curves.csv")
 add_test(NAME app.no_subcommand COMMAND musclesim)

@@ -42,6 +42,8 @@ MillardMuscleParameters studyBiceps() {
 TEST(MillardConfiguration, DampedDefaultResolvesTheActiveForceLengthFloorToZero) {
     LogCapture log;
     const MillardMuscle muscle("biceps", studyBiceps());
+    EXPECT_TRUE(log.infos.empty()); // notes are logged when asked (MuscleForce asks once)
+    muscle.logConfigurationNotes();
     EXPECT_EQ(muscle.getFormulation(), MillardFormulation::ElasticDamped);
     EXPECT_EQ(muscle.getParameters().active_force_length.minimum_value, 0.0);
     ASSERT_EQ(muscle.getConfigurationNotes().size(), 1u);
@@ -63,6 +65,7 @@ TEST(MillardConfiguration, OverridingAnExplicitValueIsAWarningThatNamesIt) {
     p.active_force_length.minimum_value = 0.3;
     p.explicitly_set = {"ActiveForceLengthCurve.minimum_value"};
     const MillardMuscle muscle("biceps", p);
+    muscle.logConfigurationNotes();
     ASSERT_EQ(log.warnings.size(), 1u);
     EXPECT_EQ(log.warnings[0], "biceps: ActiveForceLengthCurve.minimum_value 0.3 (set explicitly) "
                                "is used as 0: the damped elastic-tendon muscle uses an active "

@@ -1,11 +1,17 @@
 #include "StudyCommand.h"
 
+#include "Outputs.h"
 #include "musclesim/TrajectoryStatistics.h"
-#include "musclesim/io/CsvWriter.h"
+#include "musclesim/io/OsimReader.h"
+#include "musclesim/io/Plot.h"
+#include "musclesim/io/Sto.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 namespace musclesim::app {
 
@@ -14,62 +20,174 @@ namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kReportTimes_s[] = {0.0, 0.5, 1.0, 3.0, 5.0, 10.0};
 
-void printSummary(int simulation, const StepExcitation::Parameters& step,
-                  const SimulationResult& result) {
+/// What the study's text reports for each simulation (its Section III; angles in its own,
+/// unstated convention).
+struct ReportedBySeed {
+    const char* minimum_angle;
+    const char* other_angle;
+    const char* final_angle;
+    const char* maximum_force;
+};
+constexpr std::array<ReportedBySeed, 3> kReported = {{
+    {"65° at 3 s", "74° at 0.5 s (called its maximum)", "66°", "9.4 N at 0.1 s"},
+    {"67° at 0.3 s", "74° at 0.5 s", "66°", "9.4 N at 0.1 s"},
+    {"59° at ~0.2 s", "73°", "66°", "16.7 N at 0.4 s"},
+}};
+
+struct RunSummary {
+    int simulation;
+    StepExcitation::Parameters step;
+    ColumnExtremes angle_rad, force_N;
+    double final_angle_rad;
+};
+
+void printSummary(const RunSummary& s, const SimulationResult& result) {
     const Trajectory& t = result.trajectory;
-    std::printf("Simulation %d: excitation %.2g -> %.2g over [%g, %g] s\n", simulation,
-                step.start_value, step.end_value, step.transition_start_time_s,
-                step.transition_end_time_s);
+    std::printf("Simulation %d: excitation %.2g -> %.2g over [%g, %g] s\n", s.simulation,
+                s.step.start_value, s.step.end_value, s.step.transition_start_time_s,
+                s.step.transition_end_time_s);
     std::printf("  %8s %14s %14s %16s\n", "t [s]", "elbow [rad]", "elbow [deg]", "fiber force [N]");
     for (double time : kReportTimes_s) {
         const double angle = valueAtTime(t, "elbow_angle", time);
         std::printf("  %8.1f %14.6f %14.3f %16.4f\n", time, angle, angle * kRadToDeg,
                     valueAtTime(t, "fiber_force", time));
     }
-    const ColumnExtremes angle = findExtremes(t, "elbow_angle");
-    const ColumnExtremes force = findExtremes(t, "fiber_force");
     std::printf("  elbow angle: min %.3f deg at %.2f s, max %.3f deg at %.2f s\n",
-                angle.minimum * kRadToDeg, angle.minimum_time_s, angle.maximum * kRadToDeg,
-                angle.maximum_time_s);
-    std::printf("  fiber force: min %.4f N at %.2f s, max %.4f N at %.2f s\n", force.minimum,
-                force.minimum_time_s, force.maximum, force.maximum_time_s);
-    const IntegratorStatistics& s = result.statistics;
-    std::printf("  %d steps (%d attempted), %d evaluations, %.3f s wall, %.0fx real time\n\n",
-                s.steps_taken, s.steps_attempted, s.derivative_evaluations, s.wall_time_s,
-                s.real_time_factor);
+                s.angle_rad.minimum * kRadToDeg, s.angle_rad.minimum_time_s,
+                s.angle_rad.maximum * kRadToDeg, s.angle_rad.maximum_time_s);
+    std::printf("  fiber force: min %.4f N at %.2f s, max %.4f N at %.2f s\n", s.force_N.minimum,
+                s.force_N.minimum_time_s, s.force_N.maximum, s.force_N.maximum_time_s);
+    std::printf("  %s\n\n", describeStatistics(result).c_str());
+}
+
+void writeMarkdownSummary(const std::vector<RunSummary>& runs, const std::filesystem::path& path,
+                          double accuracy) {
+    std::ofstream out(path);
+    if (!out) {
+        throw std::runtime_error("cannot write " + path.string());
+    }
+    char line[512];
+    out << "# The study's three simulations, musclesim (OpenSim 4.5.2 physics)\n\n";
+    out << "Runge-Kutta-Merson at accuracy " << accuracy
+        << ", outputs every 10 ms. Elbow angle: 0 = forearm hanging along the humerus, positive "
+           "= flexion; every run starts at 90°.\n\n";
+    out << "| simulation (t0, t1, u0, u1) | min elbow angle | max elbow angle | final angle (10 s) "
+           "| max fiber force |\n|---|---|---|---|---|\n";
+    for (const RunSummary& r : runs) {
+        std::snprintf(
+            line, sizeof line,
+            "| %d (%g, %g, %g, %g) | %.2f° at %.2f s | %.2f° at %.2f s | %.2f° | %.2f N at "
+            "%.2f s |\n",
+            r.simulation, r.step.transition_start_time_s, r.step.transition_end_time_s,
+            r.step.start_value, r.step.end_value, r.angle_rad.minimum * kRadToDeg,
+            r.angle_rad.minimum_time_s, r.angle_rad.maximum * kRadToDeg, r.angle_rad.maximum_time_s,
+            r.final_angle_rad * kRadToDeg, r.force_N.maximum, r.force_N.maximum_time_s);
+        out << line;
+    }
+    out << "\n## What the study reports (its Section III, in its own angle convention)\n\n";
+    out << "| simulation | minimum angle | another angle it reports | final angle | maximum force "
+           "|\n"
+           "|---|---|---|---|---|\n";
+    for (std::size_t k = 0; k < kReported.size(); ++k) {
+        out << "| " << k + 1 << " | " << kReported[k].minimum_angle << " | "
+            << kReported[k].other_angle << " | " << kReported[k].final_angle << " | "
+            << kReported[k].maximum_force << " |\n";
+    }
+    out << "\nThe study states neither its angle convention nor its frames, and a 109 N muscle "
+           "that reaches only 9.4 N cannot be recovered from the parameters it gives, so these "
+           "runs reproduce the study as described, not as reported (see the README).\n";
+}
+
+io::Figure combinedFigure(const std::vector<Trajectory>& runs) {
+    io::Figure figure;
+    figure.title = "The study's three simulations (cf. its Fig. 2)";
+    figure.x_label = "time [s]";
+    figure.panels = {{"excitation", {}}, {"elbow angle [deg]", {}}, {"fiber force [N]", {}}};
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const std::string label = "simulation " + std::to_string(k + 1);
+        const auto t = runs[k].getColumn("time");
+        auto degrees = runs[k].getColumn("elbow_angle");
+        for (double& v : degrees) {
+            v *= kRadToDeg;
+        }
+        figure.panels[0].series.push_back({label, t, runs[k].getColumn("excitation")});
+        figure.panels[1].series.push_back({label, t, degrees});
+        figure.panels[2].series.push_back({label, t, runs[k].getColumn("fiber_force")});
+    }
+    return figure;
 }
 
 } // namespace
 
+std::string defaultStudyModelPath() {
+    char exe[4096] = {};
+    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n > 0) {
+        const auto installed = std::filesystem::path(std::string(exe, static_cast<std::size_t>(n)))
+                                   .parent_path()
+                                   .parent_path() /
+                               "share/musclesim/models/study_arm.osim";
+        if (std::filesystem::exists(installed)) {
+            return installed.string();
+        }
+    }
+    return std::string(MUSCLESIM_SOURCE_MODELS_DIR) + "/study_arm.osim";
+}
+
 int runStudy(const StudyOptions& options) {
     const std::filesystem::path directory(options.output_directory);
     std::filesystem::create_directories(directory);
-    std::printf(
-        "musclesim study: biceps flexing a humerus/radius arm (Millard 2012 muscle, OpenSim "
-        "4.5.2 physics), accuracy %g\n",
-        options.accuracy);
+    const ModelSpec arm = io::readOsimFile(options.model_path);
+    std::printf("musclesim study: biceps flexing a humerus/radius arm (%s), Millard 2012 muscle "
+                "with OpenSim 4.5.2 physics, accuracy %g\n",
+                options.model_path.c_str(), options.accuracy);
     std::printf("Elbow angle: 0 = forearm hanging along the humerus, positive = flexion; start "
                 "90 deg.\n\n");
     int exit_code = 0;
+    std::vector<RunSummary> summaries;
+    std::vector<Trajectory> trajectories;
     for (int simulation = 1; simulation <= 3; ++simulation) {
-        ArmParameters arm = studyArmParameters();
-        arm.excitation = studyExcitation(simulation);
-        const BuiltModel model(makeArmModel(arm));
+        ModelSpec spec = arm;
+        const StepExcitation::Parameters step = studyExcitation(simulation);
+        for (MuscleSpec& muscle : spec.muscles) {
+            muscle.excitation = std::make_shared<StepExcitation>(step);
+        }
+        const BuiltModel model(spec);
         SimulationOptions simulation_options;
         simulation_options.accuracy = options.accuracy;
         simulation_options.output_interval_s = options.output_interval_s;
         const SimulationResult result = simulate(model, simulation_options);
-        const auto csv = directory / ("study_sim" + std::to_string(simulation) + ".csv");
-        io::writeCsv(result.trajectory, csv.string());
+        const std::string stem = "study_sim" + std::to_string(simulation);
+        writeTable(result, (directory / (stem + ".sto")).string(), stem);
+        writeTable(result, (directory / (stem + ".csv")).string(), stem);
         if (!result.completed) {
             std::fprintf(stderr, "musclesim: simulation %d failed: %s (rows so far in %s)\n",
-                         simulation, result.failure_message.c_str(), csv.c_str());
+                         simulation, result.failure_message.c_str(),
+                         (directory / (stem + ".csv")).c_str());
             exit_code = 1;
             continue;
         }
-        printSummary(simulation, arm.excitation, result);
+        const Trajectory& t = result.trajectory;
+        RunSummary summary{simulation, step, findExtremes(t, "elbow_angle"),
+                           findExtremes(t, "fiber_force"), t.getColumn("elbow_angle").back()};
+        printSummary(summary, result);
+        summaries.push_back(summary);
+        trajectories.push_back(t);
+        char title[160];
+        std::snprintf(
+            title, sizeof title,
+            "Simulation %d: excitation %g -> %g over [%g, %g] s (cf. the study's Fig. %d)",
+            simulation, step.start_value, step.end_value, step.transition_start_time_s,
+            step.transition_end_time_s, simulation + 3);
+        io::renderPng(makeRunFigure(t, title), (directory / (stem + ".png")).string());
     }
-    std::printf("Wrote %s/study_sim1.csv, study_sim2.csv, study_sim3.csv\n", directory.c_str());
+    if (trajectories.size() == 3) {
+        io::renderPng(combinedFigure(trajectories), (directory / "study_combined.png").string());
+    }
+    writeMarkdownSummary(summaries, directory / "study_summary.md", options.accuracy);
+    std::printf("Wrote into %s/: study_sim{1,2,3}.{sto,csv,png}, study_combined.png, "
+                "study_summary.md\n",
+                directory.c_str());
     return exit_code;
 }
 

@@ -1,14 +1,21 @@
 #pragma once
 // `musclesim study`: the study's three simulations of the biceps flexing the humerus/radius arm
-// under its three step excitations (its Table 2), with a printed summary and one CSV per run.
+// under its three step excitations (its Table 2): per run a .sto, a .csv and a figure like the
+// study's Fig. 4-6, a combined figure like its Fig. 2, and a Markdown summary beside the values
+// the study reports.
 
 #include <string>
 
 namespace musclesim::app {
 
+/// The study arm shipped with musclesim: installed (<prefix>/share/musclesim/models) or in the
+/// source tree.
+std::string defaultStudyModelPath();
+
 struct StudyOptions {
-    std::string output_directory = "results"; // where study_sim<k>.csv go
-    double accuracy = 1e-5;                   // OpenSim's forward-tool setting
+    std::string output_directory = "results";
+    std::string model_path = defaultStudyModelPath();
+    double accuracy = 1e-5; // OpenSim's forward-tool setting
     double output_interval_s = 0.01;
 };
 

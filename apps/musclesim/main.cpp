@@ -2,6 +2,7 @@
 // commands and the library.
 
 #include "DemoCommand.h"
+#include "RunCommand.h"
 #include "StudyCommand.h"
 
 #include <CLI/CLI.hpp>
@@ -9,10 +10,67 @@
 #include <cstdio>
 #include <exception>
 
+namespace {
+
+void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, std::string& integrator,
+                   bool& no_equilibrate) {
+    CLI::App* cmd = app.add_subcommand(
+        "run", "Simulate an OpenSim model file (.osim) as OpenSim's Manager does: "
+               "Runge-Kutta-Merson, muscles equilibrated at t = 0");
+    cmd->add_option("MODEL", run.model_path, "The .osim model file")->required();
+    auto& sim = run.simulation;
+    sim.accuracy = 1e-5; // OpenSim's forward tool and tests; Manager's bare 1e-3 is too loose
+    cmd->add_option("--t-end", sim.t_end_s, "Simulated time [s]")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--output-interval", sim.output_interval_s, "Sampling interval of outputs [s]")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--accuracy", sim.accuracy, "Integrator relative accuracy, in (0, 1)")
+        ->check(CLI::Range(1e-15, 0.999999))
+        ->capture_default_str();
+    cmd->add_option("--integrator", integrator, "rk-merson, rk-feldberg, rk3 or cpodes")
+        ->capture_default_str();
+    cmd->add_option("--excitation", run.excitation,
+                    "Replace every muscle's control: step:T0,T1,U0,U1 (OpenSim StepFunction) or "
+                    "constant:U");
+    cmd->add_option(
+        "--set", run.settings,
+        "COMPONENT.PROPERTY=VALUE, repeatable: COMPONENT a name or path, PROPERTY an "
+        "OpenSim property (nested with dots), VALUE as in the .osim (vectors "
+        "space-separated), e.g. biceps.max_isometric_force=109, "
+        "biceps.ActiveForceLengthCurve.minimum_value=0.1, "
+        "/jointset/elbow/elbow_coord_0.default_value=1.2, radius.mass_center=\"0 0.08 0\"");
+    cmd->add_option("--out", run.output_path,
+                    "Write the outputs: .sto (OpenSim labels) or .csv (short names)");
+    cmd->add_option("--plot", run.plot_path,
+                    "Write a figure (excitation, joint angle, fiber force) as PNG");
+    cmd->add_flag("--no-equilibrate", no_equilibrate,
+                  "Start from the file's default_fiber_length instead of the static equilibrium");
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
     CLI::App app{"musclesim: Millard 2012 equilibrium muscles with first-order activation "
                  "dynamics on Simbody, matching OpenSim 4.5.2"};
     app.require_subcommand(1);
+
+    musclesim::app::RunOptions run_options;
+    std::string integrator = "rk-merson";
+    bool no_equilibrate = false;
+    addRunCommand(app, run_options, integrator, no_equilibrate);
+
+    musclesim::app::StudyOptions study_options;
+    CLI::App* study = app.add_subcommand(
+        "study", "Run the study's three simulations: tables, figures and a summary in results/");
+    study->add_option("--out-dir", study_options.output_directory, "Folder for the results")
+        ->capture_default_str();
+    study->add_option("--model", study_options.model_path, "The study's arm (.osim)")
+        ->capture_default_str();
+    study->add_option("--accuracy", study_options.accuracy, "Integrator accuracy")
+        ->check(CLI::Range(1e-15, 0.999999))
+        ->capture_default_str();
 
     musclesim::app::DemoOptions demo_options;
     CLI::App* demo = app.add_subcommand(
@@ -21,24 +79,18 @@ int main(int argc, char** argv) {
                      "Folder for demo_activation.csv and demo_curves.csv")
         ->capture_default_str();
 
-    musclesim::app::StudyOptions study_options;
-    CLI::App* study = app.add_subcommand(
-        "study", "Run the study's three simulations and summarize elbow angle and fiber force");
-    study
-        ->add_option("--out-dir", study_options.output_directory,
-                     "Folder for study_sim1.csv, study_sim2.csv, study_sim3.csv")
-        ->capture_default_str();
-    study->add_option("--accuracy", study_options.accuracy, "Integrator accuracy")
-        ->check(CLI::Range(1e-14, 0.1))
-        ->capture_default_str();
-
     CLI11_PARSE(app, argc, argv);
     try {
-        if (demo->parsed()) {
-            return musclesim::app::runDemo(demo_options);
+        if (app.got_subcommand("run")) {
+            run_options.simulation.integrator = musclesim::app::parseIntegrator(integrator);
+            run_options.simulation.equilibrate = !no_equilibrate;
+            return musclesim::app::runModel(run_options);
         }
         if (study->parsed()) {
             return musclesim::app::runStudy(study_options);
+        }
+        if (demo->parsed()) {
+            return musclesim::app::runDemo(demo_options);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "musclesim: error: %s\n", e.what());

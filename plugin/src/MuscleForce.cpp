@@ -139,7 +139,9 @@ private:
 
 MuscleForce::MuscleForce(SimTK::GeneralForceSubsystem& forces, const MillardMuscle& muscle,
                          const MusclePath& path, const ExcitationSource& excitation)
-    : SimTK::Force::Custom(forces, new MuscleForceImpl(forces, muscle, path, excitation)) {}
+    : SimTK::Force::Custom(forces, new MuscleForceImpl(forces, muscle, path, excitation)) {
+    muscle.logConfigurationNotes();
+}
 
 const MuscleForceImpl& MuscleForce::getMuscleImpl() const {
     return static_cast<const MuscleForceImpl&>(getImplementation());

@@ -1,5 +1,7 @@
 #include "musclesim/Simulation.h"
 
+#include "musclesim/TrajectoryColumns.h"
+
 #include "musclesim/Log.h"
 #include "musclesim/physics/ParameterError.h"
 
@@ -14,41 +16,6 @@ namespace musclesim {
 using namespace SimTK;
 
 namespace {
-
-constexpr const char* kMuscleColumns[] = {
-    "excitation",
-    "activation",
-    "mtu_length",
-    "mtu_lengthening_speed",
-    "fiber_length",
-    "normalized_fiber_length",
-    "fiber_velocity",
-    "normalized_fiber_velocity",
-    "pennation_angle",
-    "tendon_length",
-    "tendon_strain",
-    "active_force_length_multiplier",
-    "force_velocity_multiplier",
-    "passive_force_multiplier",
-    "active_fiber_force",
-    "passive_fiber_force",
-    "passive_fiber_elastic_force",
-    "passive_fiber_damping_force",
-    "fiber_force",
-    "fiber_force_along_tendon",
-    "tendon_force",
-    "activation_derivative",
-};
-
-std::vector<const BuiltCoordinate*> unlockedCoordinates(const BuiltModel& model) {
-    std::vector<const BuiltCoordinate*> result;
-    for (const BuiltCoordinate& c : model.getCoordinates()) {
-        if (!c.locked) {
-            result.push_back(&c);
-        }
-    }
-    return result;
-}
 
 std::unique_ptr<Integrator> makeIntegrator(IntegratorKind kind, const System& system) {
     switch (kind) {
@@ -83,6 +50,25 @@ std::string describeState(const BuiltModel& model, const State& state) {
     return text;
 }
 
+/// Simbody's messages span several lines; a report keeps them on one.
+std::string oneLine(const std::string& text) {
+    std::string out;
+    bool space = false;
+    for (char c : text) {
+        const bool blank = c == '\n' || c == '\r' || c == ' ' || c == '\t';
+        if (blank) {
+            space = !out.empty();
+            continue;
+        }
+        if (space) {
+            out += ' ';
+            space = false;
+        }
+        out += c;
+    }
+    return out;
+}
+
 void validateOptions(const SimulationOptions& o) {
     const char* kName = "simulation";
     requireParameter(o.t_end_s > 0.0 && std::isfinite(o.t_end_s), kName, "t_end", o.t_end_s,
@@ -109,99 +95,6 @@ const char* toString(IntegratorKind kind) {
     return "unknown";
 }
 
-Trajectory::Trajectory(std::vector<std::string> column_names) : m_names(std::move(column_names)) {}
-
-std::size_t Trajectory::findColumn(const std::string& name) const {
-    const auto it = std::find(m_names.begin(), m_names.end(), name);
-    if (it == m_names.end()) {
-        throw std::out_of_range("trajectory has no column '" + name + "'");
-    }
-    return static_cast<std::size_t>(it - m_names.begin());
-}
-
-std::vector<double> Trajectory::getColumn(const std::string& name) const {
-    const std::size_t c = findColumn(name);
-    std::vector<double> column(getNumRows());
-    for (std::size_t r = 0; r < column.size(); ++r) {
-        column[r] = get(r, c);
-    }
-    return column;
-}
-
-void Trajectory::appendRow(const std::vector<double>& row) {
-    if (row.size() != m_names.size()) {
-        throw std::invalid_argument("trajectory row has " + std::to_string(row.size()) +
-                                    " values for " + std::to_string(m_names.size()) + " columns");
-    }
-    m_values.insert(m_values.end(), row.begin(), row.end());
-}
-
-std::vector<std::string> trajectoryColumns(const BuiltModel& model) {
-    const auto coordinates = unlockedCoordinates(model);
-    std::vector<std::string> names{"time"};
-    for (const BuiltCoordinate* c : coordinates) {
-        names.push_back(c->joint_name + "_angle");
-        names.push_back(c->joint_name + "_speed");
-    }
-    const bool several_muscles = model.getMuscles().size() > 1;
-    for (const MuscleForce& m : model.getMuscles()) {
-        const std::string prefix = several_muscles ? m.getName() + "." : "";
-        for (const char* column : kMuscleColumns) {
-            names.push_back(prefix + column);
-        }
-        for (const BuiltCoordinate* c : coordinates) {
-            names.push_back(prefix + "moment_arm" +
-                            (coordinates.size() > 1 ? "_" + c->joint_name : std::string()));
-        }
-    }
-    return names;
-}
-
-namespace {
-
-std::vector<double> sampleRow(const BuiltModel& model, const State& state) {
-    const auto coordinates = unlockedCoordinates(model);
-    std::vector<double> row{state.getTime()};
-    for (const BuiltCoordinate* c : coordinates) {
-        row.push_back(c->body.getOneQ(state, 0));
-        row.push_back(c->body.getOneU(state, 0));
-    }
-    for (const MuscleForce& m : model.getMuscles()) {
-        const MuscleOutputs& o = m.getOutputs(state);
-        const PathKinematics& path = m.getPathKinematics(state);
-        const double values[] = {m.getExcitation(state),
-                                 o.activation,
-                                 path.length_m,
-                                 path.lengthening_speed_mps,
-                                 o.fiber_length_m,
-                                 o.normalized_fiber_length,
-                                 o.fiber_velocity_mps,
-                                 o.normalized_fiber_velocity,
-                                 o.pennation_angle_rad,
-                                 o.tendon_length_m,
-                                 o.tendon_strain,
-                                 o.active_force_length_multiplier,
-                                 o.force_velocity_multiplier,
-                                 o.passive_force_multiplier,
-                                 o.active_fiber_force_N,
-                                 o.passive_fiber_force_N,
-                                 o.passive_fiber_elastic_force_N,
-                                 o.passive_fiber_damping_force_N,
-                                 o.fiber_force_N,
-                                 o.fiber_force_along_tendon_N,
-                                 o.tendon_force_N,
-                                 m.getActivationDerivative(state)};
-        static_assert(std::size(values) == std::size(kMuscleColumns));
-        row.insert(row.end(), std::begin(values), std::end(values));
-        for (const BuiltCoordinate* c : coordinates) {
-            row.push_back(m.calcMomentArm(state, c->body));
-        }
-    }
-    return row;
-}
-
-} // namespace
-
 SimulationResult simulate(const BuiltModel& model, const SimulationOptions& options) {
     validateOptions(options);
     std::vector<EquilibriumResult> equilibria;
@@ -227,7 +120,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     validateOptions(options);
     const System& system = model.getSystem();
     SimulationResult result;
-    result.trajectory = Trajectory(trajectoryColumns(model));
+    result.trajectory = makeTrajectory(model);
 
     std::unique_ptr<Integrator> integrator = makeIntegrator(options.integrator, system);
     integrator->setAccuracy(options.accuracy);
@@ -291,8 +184,8 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
         result.stopped_at_s = integrator->getTime();
         result.failure_message =
             "integration stopped at t = " + formatNumber(integrator->getTime()) +
-            " s: " + e.what() + "; last state: " + describeState(model, integrator->getState());
-        logMessage(LogLevel::Warning, result.failure_message);
+            " s: " + oneLine(e.what()) +
+            "; last state: " + describeState(model, integrator->getState());
     }
     const auto stop = std::chrono::steady_clock::now();
 

@@ -13,6 +13,7 @@ so far and says where and why it stopped.
 */
 
 #include "musclesim/ModelBuilder.h"
+#include "musclesim/Trajectory.h"
 
 #include <functional>
 #include <string>
@@ -35,28 +36,6 @@ struct SimulationOptions {
     bool interpolate_outputs = false;
     /// Called after each sampled row with (t, t_end) [s]; may be empty.
     std::function<void(double, double)> progress;
-};
-
-/// Rows of samples under named columns (row-major, SI units, angles in rad).
-class Trajectory {
-public:
-    explicit Trajectory(std::vector<std::string> column_names = {});
-    const std::vector<std::string>& getColumnNames() const { return m_names; }
-    std::size_t getNumColumns() const { return m_names.size(); }
-    std::size_t getNumRows() const {
-        return m_names.empty() ? 0 : m_values.size() / m_names.size();
-    }
-    /// Index of a column; throws std::out_of_range naming it if absent.
-    std::size_t findColumn(const std::string& name) const;
-    double get(std::size_t row, std::size_t column) const {
-        return m_values[row * m_names.size() + column];
-    }
-    std::vector<double> getColumn(const std::string& name) const;
-    void appendRow(const std::vector<double>& row);
-
-private:
-    std::vector<std::string> m_names;
-    std::vector<double> m_values;
 };
 
 struct IntegratorStatistics {
@@ -83,12 +62,6 @@ struct SimulationResult {
     double stopped_at_s = 0.0;   ///< time of the last good state when !completed
     std::string failure_message; ///< why it stopped, with the time and state, when !completed
 };
-
-/// The columns simulate() writes for `model`: time; per unlocked coordinate `<joint>_angle` and
-/// `<joint>_speed`; per muscle (prefixed "<muscle>." when there are several) the outputs of
-/// shared/reference/README.md (excitation, activation, mtu_length, fiber_length, ...,
-/// moment_arm — suffixed "_<joint>" when several coordinates are unlocked).
-std::vector<std::string> trajectoryColumns(const BuiltModel& model);
 
 /// Runs the simulation. Throws InvalidParameterError for options out of range and
 /// MuscleCannotEquilibrateError if the initial equilibrium fails; failures during integration

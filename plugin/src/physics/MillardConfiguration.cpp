@@ -1,6 +1,5 @@
 #include "MillardConfiguration.h"
 
-#include "musclesim/Log.h"
 #include "musclesim/physics/NumericConstants.h"
 #include "musclesim/physics/ParameterError.h"
 
@@ -30,11 +29,10 @@ public:
         const auto& explicit_list = m_result.parameters.explicitly_set;
         const bool is_explicit =
             std::find(explicit_list.begin(), explicit_list.end(), property) != explicit_list.end();
-        m_result.notes.push_back({property, value, resolved, reason, is_explicit});
         const std::string message = m_name + ": " + property + " " + formatNumber(value) +
                                     (is_explicit ? " (set explicitly)" : "") + " is used as " +
                                     formatNumber(resolved) + ": " + reason;
-        logMessage(is_explicit ? LogLevel::Warning : LogLevel::Info, message);
+        m_result.notes.push_back({property, value, resolved, reason, is_explicit, message});
         value = resolved;
     }
 
@@ -109,11 +107,6 @@ ResolvedMillardConfiguration resolveMillardConfiguration(const std::string& musc
                   std::max(fv.eccentric_slope_at_vmax, 0.5 * fv.eccentric_slope_near_vmax),
                   "the undamped muscle needs an invertible force-velocity curve (at least half "
                   "eccentric_slope_near_vmax)");
-        if (fv.concentric_slope_near_vmax < 0.05 || fv.eccentric_slope_near_vmax < 0.05) {
-            logMessage(LogLevel::Info, muscle_name +
-                                           ": near-vmax force-velocity slopes below 0.05 make the "
-                                           "undamped muscle slow to simulate");
-        }
         return r.take(MillardFormulation::ElasticUndamped);
     }
 

@@ -12,9 +12,9 @@ struct ResolvedMillardConfiguration {
     std::vector<ConfigurationNote> notes; ///< each change, in the order applied
 };
 
-/// Applies §1.3 steps 1-4 to `given` and logs each change (info, or a warning when it overrides
-/// an explicitly set value). Throws InvalidParameterError for the rules OpenSim enforces there
-/// (near-vmax slopes, minimum activation, min_control) and for the base properties' ranges.
+/// Applies §1.3 steps 1-4 to `given`, recording each change as a note. Throws InvalidParameterError
+/// for the rules OpenSim enforces there (near-vmax slopes, minimum activation, min_control) and for
+/// the base properties' ranges.
 ResolvedMillardConfiguration resolveMillardConfiguration(const std::string& muscle_name,
                                                          const MillardMuscleParameters& given);
 

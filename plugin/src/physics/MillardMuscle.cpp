@@ -1,6 +1,7 @@
 #include "musclesim/physics/MillardMuscle.h"
 
 #include "MillardConfiguration.h"
+#include "musclesim/Log.h"
 #include "musclesim/physics/NumericConstants.h"
 #include "musclesim/physics/ParameterError.h"
 
@@ -89,6 +90,13 @@ MillardMuscle::MillardMuscle(detail::ResolvedMillardConfiguration&& resolved,
         std::max(kSignificantReal,
                  std::max(m_parameters.active_force_length.min_norm_active_fiber_length * l_o,
                           m_pennation.getMinimumFiberLength()));
+}
+
+void MillardMuscle::logConfigurationNotes() const {
+    for (const ConfigurationNote& note : m_notes) {
+        logMessage(note.overrides_explicit_value ? LogLevel::Warning : LogLevel::Info,
+                   note.message);
+    }
 }
 
 double MillardMuscle::getDefaultActivationState() const {

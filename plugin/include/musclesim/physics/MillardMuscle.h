@@ -25,8 +25,8 @@ forces by F_o.
 
 Construction resolves the configuration as OpenSim's finalize does (MODEL_SPEC §1.3): it may
 change the active force-length floor and the force-velocity end slopes, and sets damping below
-0.001 to 0. Each change is recorded (getConfigurationNotes()) and logged, as a warning when it
-overrides a value the caller marked as explicitly set.
+0.001 to 0. Each change is recorded (getConfigurationNotes()); logConfigurationNotes() logs them,
+as a warning when one overrides a value the caller marked as explicitly set.
 
 The evaluation path allocates nothing and does no string work except when it throws.
 */
@@ -86,6 +86,7 @@ struct ConfigurationNote {
     double resolved;               ///< the value in use
     std::string reason;            ///< why, in OpenSim's terms
     bool overrides_explicit_value; ///< the property was in `explicitly_set`
+    std::string message;           ///< one line for the log, naming the muscle and the property
 };
 
 /// The muscle's inputs at one instant.
@@ -180,6 +181,9 @@ public:
     const MillardMuscleParameters& getParameters() const { return m_parameters; }
     MillardFormulation getFormulation() const { return m_formulation; }
     const std::vector<ConfigurationNote>& getConfigurationNotes() const { return m_notes; }
+    /// Sends each note to the log: a warning when it overrides an explicitly set value, info
+    /// otherwise. MuscleForce does this once when the muscle joins a system.
+    void logConfigurationNotes() const;
 
     const ActivationDynamics& getActivationDynamics() const { return m_activation; }
     const FixedWidthPennation& getPennation() const { return m_pennation; }

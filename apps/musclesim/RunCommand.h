@@ -1,0 +1,31 @@
+#pragma once
+// `musclesim run MODEL.osim`: OpenSim's scripted forward-simulation workflow on one model file.
+
+#include "musclesim/Simulation.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace musclesim::app {
+
+struct RunOptions {
+    std::string model_path;
+    SimulationOptions simulation;           // t_end, output interval, accuracy, integrator, ...
+    std::optional<std::string> excitation;  // "step:T0,T1,U0,U1" or "constant:U"
+    std::vector<std::string> settings;      // "COMPONENT.PROPERTY=VALUE"
+    std::optional<std::string> output_path; // .sto or .csv
+    std::optional<std::string> plot_path;   // .png
+};
+
+/// Parses "step:T0,T1,U0,U1" or "constant:U"; throws std::invalid_argument explaining the form.
+std::shared_ptr<const ExcitationSource> parseExcitation(const std::string& text);
+
+/// Parses an integrator name ("rk-merson", "rk-feldberg", "rk3", "cpodes").
+IntegratorKind parseIntegrator(const std::string& name);
+
+/// Exit codes: 0 success; 1 bad input (message on stderr); 3 the run stopped early (the rows
+/// computed so far are written).
+int runModel(const RunOptions& options);
+
+} // namespace musclesim::app

@@ -1,0 +1,238 @@
+// The musclesim command line as a user meets it: each option of `run`, --help, the error paths
+// with their messages, a mid-run failure that keeps its rows, and `study`'s results folder.
+
+#include "support/CsvTable.h"
+
+#include "musclesim/io/Sto.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace musclesim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Invocation {
+    int exit_code;
+    std::string output; // stdout and stderr together
+};
+
+/// Runs `musclesim <arguments>` in a shell and captures its output and exit code.
+Invocation run(const std::string& arguments) {
+    const std::string command = std::string(MUSCLESIM_APP) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    Invocation result{-1, ""};
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) {
+        result.output.append(buffer, n);
+    }
+    const int status = pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+class AppCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        m_dir = fs::temp_directory_path() /
+                ("musclesim_cli_" +
+                 std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(m_dir);
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+    std::string path(const std::string& name) const { return (m_dir / name).string(); }
+    static std::string model(const std::string& file = "paper_sim1") {
+        return test::dataPath("osim/" + file + ".osim");
+    }
+    fs::path m_dir;
+};
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+TEST_F(AppCli, HelpDocumentsEveryRunOption) {
+    const Invocation help = run("run --help");
+    EXPECT_EQ(help.exit_code, 0);
+    for (const char* option : {"--t-end", "--output-interval", "--accuracy", "--integrator",
+                               "--excitation", "--set", "--out", "--plot", "--no-equilibrate"}) {
+        EXPECT_TRUE(contains(help.output, option)) << option << "\n" << help.output;
+    }
+    EXPECT_TRUE(contains(run("--help").output, "study"));
+}
+
+TEST_F(AppCli, RunWritesCsvWithTheReferenceColumnsAndASummary) {
+    const Invocation r = run("run " + model() + " --t-end 1 --out " + path("out.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "wrote " + path("out.csv") + " (101 rows)"));
+    EXPECT_TRUE(contains(r.output, "musclesim: 1 s simulated in ")) << r.output;
+    EXPECT_TRUE(contains(r.output, " steps (")) << r.output;
+    const auto table = test::CsvTable::read(path("out.csv"));
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
+    EXPECT_EQ(table.getColumnNames(), reference.getColumnNames());
+    EXPECT_EQ(table.getNumRows(), 101u);
+}
+
+TEST_F(AppCli, RunAtAccuracy1e9ReproducesOpenSim) {
+    const Invocation r =
+        run("run " + model() + " --t-end 2 --accuracy 1e-9 --out " + path("out.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto ours = test::CsvTable::read(path("out.csv"));
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
+    const auto angle = ours.getColumn("elbow_angle"),
+               ref_angle = reference.getColumn("elbow_angle");
+    const auto force = ours.getColumn("fiber_force"),
+               ref_force = reference.getColumn("fiber_force");
+    for (std::size_t i = 0; i < angle.size(); ++i) {
+        EXPECT_NEAR(angle[i], ref_angle[i], 1e-5) << i; // the bounds
+        EXPECT_NEAR(force[i], ref_force[i], 1e-4) << i;
+    }
+}
+
+TEST_F(AppCli, RunWritesStoWithOpenSimLabels) {
+    const Invocation r = run("run " + model() + " --t-end 0.5 --out " + path("out.sto"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const io::StoTable table = io::readSto(path("out.sto"));
+    EXPECT_EQ(table.labels[3], "/jointset/elbow/elbow_coord_0/value");
+    EXPECT_EQ(table.labels[18], "/forceset/biceps|fiber_force");
+    EXPECT_EQ(table.rows.size(), 51u);
+}
+
+TEST_F(AppCli, OptionsChangeTheRun) {
+    auto lastRow = [&](const std::string& options) {
+        const Invocation r = run("run " + model() + " " + options + " --out " + path("o.csv"));
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        const auto table = test::CsvTable::read(path("o.csv"));
+        return std::make_pair(table.getNumRows(), table.getRow(table.getNumRows() - 1));
+    };
+    const auto base = lastRow("--t-end 1");
+    const std::size_t excitation = 1, time = 0, angle = 3;
+    // --output-interval: rows every 0.25 s.
+    EXPECT_EQ(lastRow("--t-end 1 --output-interval 0.25").first, 5u);
+    // --excitation replaces the model's step.
+    EXPECT_EQ(lastRow("--t-end 1 --excitation constant:0.8").second[excitation], 0.8);
+    EXPECT_DOUBLE_EQ(lastRow("--t-end 1 --excitation step:0,0.5,0.2,0.6").second[excitation], 0.6);
+    // --set changes a property: a stronger biceps flexes the elbow further (1.87 vs 1.47 rad).
+    EXPECT_GT(lastRow("--t-end 1 --set biceps.max_isometric_force=300").second[angle],
+              base.second[angle] + 0.2);
+    // --set on a coordinate's default value by path moves the start.
+    EXPECT_NE(
+        lastRow("--t-end 1 --set /jointset/elbow/elbow_coord_0.default_value=1.2").second[angle],
+        base.second[angle]);
+    // --integrator: another error-controlled method ends within its tolerance of the default.
+    EXPECT_NEAR(lastRow("--t-end 1 --integrator rk-feldberg").second[angle], base.second[angle],
+                1e-4);
+    EXPECT_EQ(base.second[time], 1.0);
+}
+
+TEST_F(AppCli, NoEquilibrateStartsFromTheDefaultFiberLength) {
+    ASSERT_EQ(
+        run("run " + model() + " --t-end 0.1 --no-equilibrate --out " + path("o.csv")).exit_code,
+        0);
+    const auto table = test::CsvTable::read(path("o.csv"));
+    // default_fiber_length 0.1 m is below l_min = 0.4441 x 0.34 m: the state starts at l_min.
+    EXPECT_DOUBLE_EQ(table.getColumn("fiber_length")[0], 0.4441 * 0.34);
+    ASSERT_EQ(run("run " + model() + " --t-end 0.1 --out " + path("e.csv")).exit_code, 0);
+    EXPECT_NEAR(test::CsvTable::read(path("e.csv")).getColumn("fiber_length")[0],
+                0.2128720913656761, 1e-9);
+}
+
+TEST_F(AppCli, PlotWritesAPng) {
+    const Invocation r = run("run " + model() + " --t-end 1 --plot " + path("fig.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream png(path("fig.png"), std::ios::binary);
+    char signature[8] = {};
+    png.read(signature, 8);
+    EXPECT_EQ(std::string(signature + 1, 3), "PNG");
+}
+
+TEST_F(AppCli, ErrorsSayWhatIsWrong) {
+    Invocation r = run("run " + path("missing.osim"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "musclesim: error: " + path("missing.osim") +
+                                       ": cannot open the model file"))
+        << r.output;
+
+    std::ofstream(path("bad.osim")) << "<OpenSimDocument Version=\"40600\"><Model>\n</Modl>";
+    r = run("run " + path("bad.osim"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, path("bad.osim") + ":1: malformed XML")) << r.output;
+
+    std::ofstream(path("weld.osim"))
+        << "<OpenSimDocument Version=\"40600\"><Model name=\"m\">\n<JointSet><objects>\n"
+           "<WeldJoint name=\"w\"/></objects></JointSet></Model></OpenSimDocument>";
+    r = run("run " + path("weld.osim"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(
+        contains(r.output, path("weld.osim") +
+                               ":3: unsupported joint WeldJoint 'w' (musclesim reads PinJoint)"))
+        << r.output;
+
+    r = run("run " + model() + " --set biceps.max_isometric_forse=1");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output,
+                         "--set biceps.max_isometric_forse=1: unknown property "
+                         "<max_isometric_forse> in Millard2012EquilibriumMuscle 'biceps'"))
+        << r.output;
+
+    r = run("run " + model() + " --set biceps.max_isometric_force=strong");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "is 'strong', not a number")) << r.output;
+
+    r = run("run " + model() + " --t-end -1");
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_TRUE(contains(r.output, "--t-end")) << r.output;
+
+    r = run("run " + model() + " --out " + path("out.txt"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "the extension must be .sto or .csv")) << r.output;
+
+    r = run("run " + model() + " --integrator euler");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--integrator euler: allowed: rk-merson (default), rk-feldberg, "
+                                   "rk3, cpodes"))
+        << r.output;
+
+    r = run("run " + model() + " --excitation step:1,2");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--excitation step:1,2: expected step:T0,T1,U0,U1")) << r.output;
+}
+
+TEST_F(AppCli, AMidRunFailureKeepsTheRowsAndSaysWhere) {
+    // An absurd excitation from 0.5 s on drives the activation state to overflow: the integrator
+    // cannot advance past 0.5 s.
+    const Invocation r = run(
+        "run " + model() + " --t-end 2 --excitation step:0.5,0.6,0.3,1e300 --out " + path("o.csv"));
+    EXPECT_EQ(r.exit_code, 3);
+    EXPECT_TRUE(contains(r.output, "musclesim: error: integration stopped at t = 0.5 s"))
+        << r.output;
+    EXPECT_TRUE(contains(r.output, "elbow_coord_0 = ")) << r.output;
+    const auto table = test::CsvTable::read(path("o.csv"));
+    EXPECT_EQ(table.getNumRows(), 51u); // 0, 0.01, ..., 0.5 s
+}
+
+TEST_F(AppCli, StudyFillsTheResultsFolder) {
+    const Invocation r = run("study --out-dir " + path("results"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* file : {"study_sim1.sto", "study_sim2.csv", "study_sim3.png",
+                             "study_combined.png", "study_summary.md"}) {
+        EXPECT_TRUE(fs::exists(path("results/") + file)) << file;
+    }
+    std::ifstream summary(path("results/study_summary.md"));
+    const std::string text((std::istreambuf_iterator<char>(summary)),
+                           std::istreambuf_iterator<char>());
+    EXPECT_TRUE(contains(text, "| 1 (0.5, 3, 0.3, 1) | 79.44° at 0.47 s")) << text;
+    EXPECT_TRUE(contains(text, "What the study reports")) << text;
+    // Every run's last row is at 10 s.
+    EXPECT_EQ(test::CsvTable::read(path("results/study_sim3.csv")).getColumn("time").back(), 10.0);
+}
+
+} // namespace
+} // namespace musclesim
