@@ -209,6 +209,19 @@ TEST(OsimRefusals, UnsupportedElementsAreNamedWithTheirLine) {
                                  "(it would change the dynamics, and musclesim does not model it)");
 }
 
+TEST(OsimReader, IgnoresReportersButNotOtherComponents) {
+    std::string text = studyOsimWith("</ForceSet>", "</ForceSet><components><TableReporter "
+                                                    "name=\"reporter\"><report_time_interval>0.01"
+                                                    "</report_time_interval></TableReporter>"
+                                                    "</components>");
+    EXPECT_EQ(io::parseOsimText(text, "arm.osim").muscles.size(), 1u);
+    text = studyOsimWith("</ForceSet>", "</ForceSet><components><PointActuator name=\"push\"/>"
+                                        "</components>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<PointActuator")) +
+                                 ": unsupported PointActuator 'push' in <components> (it would "
+                                 "change the dynamics, and musclesim does not model it)");
+}
+
 TEST(OsimRefusals, BadValuesNameTheFieldAndLine) {
     std::string text = studyOsimWith("<mass>1.6799999999999999</mass>", "<mass>heavy</mass>");
     EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<mass>heavy")) +

@@ -43,6 +43,8 @@ public:
     const tinyxml2::XMLElement* child(const char* tag);
     /// Marks a child as read without looking at it (a property musclesim accepts and ignores).
     void ignore(const char* tag);
+    /// Marks one particular child element as read.
+    void accept(const tinyxml2::XMLElement* child) { m_read.insert(child); }
 
     std::optional<double> number(const char* tag);
     double number(const char* tag, double default_value);

@@ -334,13 +334,21 @@ void readController(ElementReader r, std::map<std::string, std::shared_ptr<const
     }
 }
 
-void requireEmptySet(ElementReader r) {
-    for (const XMLElement* e : listObjects(r)) {
-        r.fail(e, "unsupported " + describe(e) + " in " + describe(r.element()) +
-                      " (it would change the dynamics, and musclesim does not model it)");
+/// A set that may hold only what does not change the dynamics: reporters (which only record).
+void requireNoDynamicsIn(ElementReader r, const std::vector<const XMLElement*>& members) {
+    for (const XMLElement* e : members) {
+        const std::string type = e->Name();
+        const bool reporter = type.size() >= 8 && type.compare(type.size() - 8, 8, "Reporter") == 0;
+        if (!reporter) {
+            r.fail(e, "unsupported " + describe(e) + " in " + describe(r.element()) +
+                          " (it would change the dynamics, and musclesim does not model it)");
+        }
+        r.accept(e);
     }
     r.finish();
 }
+
+void requireEmptySet(ElementReader r) { requireNoDynamicsIn(r, listObjects(r)); }
 
 ModelSpec readModel(const XMLElement* model_element, const OsimContext& context) {
     ElementReader r(model_element, context);
@@ -410,10 +418,24 @@ ModelSpec readModel(const XMLElement* model_element, const OsimContext& context)
         muscle.excitation = it != excitations.end() ? it->second
                                                     : std::make_shared<ConstantExcitation>(0.0);
     }
-    for (const char* set : {"ConstraintSet", "ComponentSet"}) {
-        if (const XMLElement* e = r.child(set)) {
-            requireEmptySet(ElementReader(e, context));
+    if (const XMLElement* e = r.child("ConstraintSet")) {
+        ElementReader set_reader(e, context);
+        for (const XMLElement* constraint : listObjects(set_reader)) {
+            set_reader.fail(constraint, "unsupported " + describe(constraint) + " in " + describe(e) +
+                                            " (it would change the dynamics, and musclesim does "
+                                            "not model it)");
         }
+        set_reader.finish();
+    }
+    if (const XMLElement* e = r.child("ComponentSet")) {
+        requireEmptySet(ElementReader(e, context));
+    }
+    if (const XMLElement* e = r.child("components")) { // 4.x components list: reporters only
+        std::vector<const XMLElement*> members;
+        for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+            members.push_back(c);
+        }
+        requireNoDynamicsIn(ElementReader(e, context), members);
     }
     r.finish();
 
