@@ -4,3 +4,9 @@ find_package(benchmark CONFIG REQUIRED)
 add_executable(musclesim_physics_benchmark PhysicsBenchmark.cpp)
 target_link_libraries(musclesim_physics_benchmark PRIVATE musclesim::plugin benchmark::benchmark)
 musclesim_set_warnings(musclesim_physics_benchmark)
+
+add_executable(musclesim_simulation_benchmark SimulationBenchmark.cpp)
+target_link_libraries(musclesim_simulation_benchmark PRIVATE musclesim::plugin benchmark::benchmark)
+target_compile_definitions(musclesim_simulation_benchmark PRIVATE
+    MUSCLESIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+musclesim_set_warnings(musclesim_simulation_benchmark)

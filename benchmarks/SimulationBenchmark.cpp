@@ -1,0 +1,203 @@
+// What one derivative evaluation and one whole study simulation cost, next to two floors measured
+// in the same run: the framework floor (the same Simbody arm with a stand-in force of negligible
+// cost) and the equations floor (the same four-state ODE as plain code, same Runge-Kutta-Merson).
+//
+//   build/bin/musclesim_simulation_benchmark        (benchmarks/run_benchmarks.sh tabulates it)
+//
+// Whole simulations report, as counters: steps taken and attempted, derivative evaluations, the
+// real-time factor, and the error against OpenSim's accuracy-1e-9 reference at its 10 ms rows.
+
+#include "ArmEquations.h"
+
+#include "musclesim/Simulation.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace musclesim;
+using SimTK::Stage;
+
+/// Columns of OpenSim's reference run of study simulation 1 (data/simulations/paper_sim1.csv).
+struct Reference {
+    std::vector<double> angle, force, activation;
+};
+
+const Reference& reference() {
+    static const Reference ref = [] {
+        Reference r;
+        std::ifstream file(std::string(MUSCLESIM_DATA_DIR) + "/simulations/paper_sim1.csv");
+        std::string line;
+        std::getline(file,
+                     line); // header: time,excitation,activation,elbow_angle,...,fiber_force(18)
+        while (std::getline(file, line)) {
+            std::stringstream fields(line);
+            std::vector<double> row;
+            for (std::string field; std::getline(fields, field, ',');) {
+                row.push_back(std::stod(field));
+            }
+            r.activation.push_back(row[2]);
+            r.angle.push_back(row[3]);
+            r.force.push_back(row[18]);
+        }
+        return r;
+    }();
+    return ref;
+}
+
+void reportErrors(benchmark::State& state, const std::vector<double>& angle,
+                  const std::vector<double>& force, const std::vector<double>& activation) {
+    const Reference& ref = reference();
+    double e_angle = 0, e_force = 0, e_activation = 0;
+    for (std::size_t i = 0; i < angle.size() && i < ref.angle.size(); ++i) {
+        e_angle = std::max(e_angle, std::abs(angle[i] - ref.angle[i]));
+        e_force = std::max(e_force, std::abs(force[i] - ref.force[i]));
+        e_activation = std::max(e_activation, std::abs(activation[i] - ref.activation[i]));
+    }
+    state.counters["err_angle_rad"] = e_angle;
+    state.counters["err_force_N"] = e_force;
+    state.counters["err_activation"] = e_activation;
+}
+
+// ---- One derivative evaluation -----------------------------------------------------------------
+
+/// The muscle's cost is gone: two z states with trivial derivatives and a constant tension along
+/// the same two points.
+class StandInForce : public SimTK::Force::Custom::Implementation {
+public:
+    StandInForce(const SimTK::GeneralForceSubsystem& forces, MusclePath path)
+        : m_subsystem(forces.getMySubsystemIndex()), m_path(std::move(path)) {}
+    void realizeTopology(SimTK::State& s) const override {
+        m_z = s.allocateZ(m_subsystem, SimTK::Vector(2, 0.1));
+    }
+    void realizeDynamics(const SimTK::State& s) const override {
+        s.updZDot(m_subsystem)[m_z] = 0.0;
+        s.updZDot(m_subsystem)[m_z + 1] = 0.0;
+    }
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+        m_path.applyTension(s, 20.0, body_forces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+
+private:
+    SimTK::SubsystemIndex m_subsystem;
+    MusclePath m_path;
+    mutable SimTK::ZIndex m_z{0};
+};
+
+void evaluateRepeatedly(benchmark::State& state, const SimTK::MultibodySystem& system,
+                        SimTK::State s) {
+    double t = 0.0;
+    for (auto _ : state) {
+        s.updTime() = (t += 1e-6); // invalidates everything from Stage::Time on
+        system.realize(s, Stage::Acceleration);
+        benchmark::DoNotOptimize(s.getUDot()[0]);
+    }
+}
+
+void BM_DerivativeEvaluation_Musclesim(benchmark::State& state) {
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    evaluateRepeatedly(state, model.getSystem(), model.makeInitialState(true));
+}
+
+void BM_DerivativeEvaluation_FrameworkFloor(benchmark::State& state) {
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    const std::vector<PathPointSpec> path = spec.muscles[0].path;
+    spec.muscles.clear();
+    BuiltModel model(spec);
+    // Add the stand-in to the built system (the model's own forces subsystem is private; a second
+    // GeneralForceSubsystem is as cheap).
+    SimTK::MultibodySystem& system = model.updSystem();
+    SimTK::GeneralForceSubsystem forces(system);
+    std::vector<PathPoint> points;
+    for (const PathPointSpec& p : path) {
+        points.push_back(
+            {p.name, model.getBody(p.body), {p.location_m[0], p.location_m[1], p.location_m[2]}});
+    }
+    SimTK::Force::Custom(forces, new StandInForce(forces, MusclePath("stand-in", points)));
+    system.realizeTopology();
+    SimTK::State s = system.getDefaultState();
+    evaluateRepeatedly(state, system, s);
+}
+
+void BM_DerivativeEvaluation_EquationsFloor(benchmark::State& state) {
+    const bench::ArmEquations arm(studyArmParameters());
+    bench::ArmEquations::State y = arm.initialState(), dy{};
+    MuscleOutputs outputs{};
+    double t = 0.0;
+    for (auto _ : state) {
+        arm.derivatives(t += 1e-6, y, dy, outputs);
+        benchmark::DoNotOptimize(dy);
+    }
+}
+
+// ---- Whole 10 s simulations ---------------------------------------------------------------------
+
+void BM_StudySim1_Musclesim(benchmark::State& state) {
+    const double accuracy = std::pow(10.0, -static_cast<double>(state.range(0)));
+    const bool interpolate = state.range(1) != 0;
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    SimulationOptions options;
+    options.accuracy = accuracy;
+    options.interpolate_outputs = interpolate;
+    SimulationResult result;
+    for (auto _ : state) {
+        result = simulate(model, options);
+    }
+    state.counters["steps"] = result.statistics.steps_taken;
+    state.counters["attempted"] = result.statistics.steps_attempted;
+    state.counters["evaluations"] = result.statistics.derivative_evaluations;
+    state.counters["realtime_x"] = result.statistics.real_time_factor;
+    reportErrors(state, result.trajectory.getColumn("elbow_angle"),
+                 result.trajectory.getColumn("fiber_force"),
+                 result.trajectory.getColumn("activation"));
+}
+
+void BM_StudySim1_EquationsFloor(benchmark::State& state) {
+    const double accuracy = std::pow(10.0, -static_cast<double>(state.range(0)));
+    const bench::ArmEquations arm(studyArmParameters());
+    bench::ArmEquations::Statistics stats;
+    std::vector<double> angle, force, activation;
+    for (auto _ : state) {
+        angle.clear();
+        force.clear();
+        activation.clear();
+        stats =
+            arm.integrate(10.0, 0.01, accuracy, [&](double, const auto& y, const MuscleOutputs& o) {
+                angle.push_back(y[0]);
+                force.push_back(o.fiber_force_N);
+                activation.push_back(o.activation);
+            });
+    }
+    state.counters["steps"] = stats.steps;
+    state.counters["attempted"] = stats.attempts;
+    state.counters["evaluations"] = stats.evaluations;
+    state.counters["realtime_x"] =
+        benchmark::Counter(10.0, benchmark::Counter::kIsIterationInvariantRate);
+    reportErrors(state, angle, force, activation);
+}
+
+BENCHMARK(BM_DerivativeEvaluation_Musclesim);
+BENCHMARK(BM_DerivativeEvaluation_FrameworkFloor);
+BENCHMARK(BM_DerivativeEvaluation_EquationsFloor);
+// Arguments: -log10(accuracy), interpolate outputs (0: every 10 ms sample ends a step).
+BENCHMARK(BM_StudySim1_Musclesim)
+    ->Args({3, 0})
+    ->Args({5, 0})
+    ->Args({7, 0})
+    ->Args({3, 1})
+    ->Args({5, 1})
+    ->Args({7, 1})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StudySim1_EquationsFloor)->Arg(3)->Arg(5)->Arg(7)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
