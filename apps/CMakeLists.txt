@@ -6,10 +6,12 @@ add_executable(musclesim
     musclesim/DemoCommand.cpp
     musclesim/Outputs.cpp
     musclesim/RunCommand.cpp
-    musclesim/StudyCommand.cpp)
+    musclesim/StudyCommand.cpp
+    musclesim/SweepCommand.cpp)
 target_compile_definitions(musclesim PRIVATE
     MUSCLESIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-target_link_libraries(musclesim PRIVATE musclesim::plugin musclesim::io CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(musclesim PRIVATE musclesim::plugin musclesim::io CLI11::CLI11 Threads::Threads)
 musclesim_set_warnings(musclesim)
 
 include(GNUInstallDirs)

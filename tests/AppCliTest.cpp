@@ -234,5 +234,75 @@ TEST_F(AppCli, StudyFillsTheResultsFolder) {
     EXPECT_EQ(test::CsvTable::read(path("results/study_sim3.csv")).getColumn("time").back(), 10.0);
 }
 
+std::string fileText(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+}
+
+TEST_F(AppCli, SweepResultsDoNotDependOnThreadsOrShards) {
+    const std::string sweep = "sweep " + model() +
+                              " --t-end 0.5 --grid biceps.max_isometric_force=60:200:3 "
+                              "--grid biceps.tendon_slack_length=0.12:0.13:2 ";
+    ASSERT_EQ(run(sweep + "--threads 1 --out-dir " + path("one")).exit_code, 0);
+    ASSERT_EQ(run(sweep + "--threads 2 --out-dir " + path("two")).exit_code, 0);
+    ASSERT_EQ(run(sweep + "--shard 1/2 --out-dir " + path("shards")).exit_code, 0);
+    const Invocation second = run(sweep + "--shard 2/2 --out-dir " + path("shards"));
+    ASSERT_EQ(second.exit_code, 0);
+    EXPECT_TRUE(contains(second.output, "musclesim sweep: 3 run(s) of 6 (shard 2/2), 0 failed"))
+        << second.output;
+    for (int k = 0; k < 6; ++k) {
+        const std::string file = "/run_" + std::to_string(k) + ".csv";
+        const std::string reference = fileText(path("one") + file);
+        ASSERT_FALSE(reference.empty()) << file;
+        EXPECT_EQ(fileText(path("two") + file), reference) << file;
+        EXPECT_EQ(fileText(path("shards") + file), reference) << file;
+    }
+    EXPECT_EQ(fileText(path("two") + "/summary.csv"), fileText(path("one") + "/summary.csv"));
+    const auto summary = fileText(path("one") + "/summary.csv");
+    // Grid order: the last --grid varies fastest.
+    EXPECT_TRUE(contains(summary, "\n1,\"biceps.max_isometric_force=60 "
+                                  "biceps.tendon_slack_length=0.13\",\"\",0.5,completed,"))
+        << summary;
+}
+
+TEST_F(AppCli, SweepReadsARunsFile) {
+    std::ofstream(path("runs.csv")) << "biceps.max_isometric_force,excitation,t_end\n"
+                                       "109,\"step:0.1,0.2,0.3,1\",0.3\n"
+                                       "150,constant:0.5,0.2\n";
+    const Invocation r = run("sweep " + model() + " --runs " + path("runs.csv") +
+                             " --grid biceps.fiber_damping=0.1:0.2:2 --out-dir " + path("out"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "4 run(s) of 4")) << r.output;
+    const auto last = test::CsvTable::read(path("out/run_3.csv"));
+    EXPECT_EQ(last.getColumn("time").back(), 0.2);       // the row's t_end
+    EXPECT_EQ(last.getColumn("excitation").back(), 0.5); // the row's excitation
+}
+
+TEST_F(AppCli, SweepRefusesBadPlans) {
+    Invocation r = run("sweep " + model() + " --grid biceps.max_isometric_force=1:2");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--grid biceps.max_isometric_force=1:2: expected "
+                                   "NAME=START:STOP:COUNT"))
+        << r.output;
+    r = run("sweep " + model() + " --shard 3/2");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--shard 3/2: expected K/N with 1 <= K <= N")) << r.output;
+    std::ofstream(path("runs.csv")) << "strength\n109\n";
+    r = run("sweep " + model() + " --runs " + path("runs.csv"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, path("runs.csv") + ":1: column 'strength' is neither "
+                                                      "excitation, t_end nor a --set name"))
+        << r.output;
+    // A bad value in one run is that run's failure, reported in the summary; the others run.
+    std::ofstream(path("runs2.csv")) << "biceps.max_isometric_force\n109\n-5\n";
+    r = run("sweep " + model() + " --t-end 0.1 --runs " + path("runs2.csv") + " --out-dir " +
+            path("o"));
+    EXPECT_EQ(r.exit_code, 3);
+    const std::string summary = fileText(path("o") + "/summary.csv");
+    EXPECT_TRUE(contains(summary, "0,\"biceps.max_isometric_force=109\",\"\",0.1,completed"))
+        << summary;
+    EXPECT_TRUE(contains(summary, "max_isometric_force = -5 is out of range")) << summary;
+}
+
 } // namespace
 } // namespace musclesim

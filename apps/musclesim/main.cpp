@@ -4,6 +4,7 @@
 #include "DemoCommand.h"
 #include "RunCommand.h"
 #include "StudyCommand.h"
+#include "SweepCommand.h"
 
 #include <CLI/CLI.hpp>
 
@@ -49,6 +50,43 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, std::string& 
                   "Start from the file's default_fiber_length instead of the static equilibrium");
 }
 
+void addSweepCommand(CLI::App& app, musclesim::app::SweepOptions& sweep, std::string& integrator) {
+    CLI::App* cmd = app.add_subcommand(
+        "sweep", "Run a model many times over a list (--runs) and/or grid (--grid) of parameter "
+                 "sets, on several threads, optionally one shard of a larger sweep");
+    cmd->add_option("MODEL", sweep.model_path, "The .osim model file")->required();
+    auto& sim = sweep.simulation;
+    sim.accuracy = 1e-5;
+    cmd->add_option("--runs", sweep.runs_file,
+                    "CSV of runs: a header of --set names (e.g. biceps.max_isometric_force), "
+                    "excitation, t_end; one run per row (quote excitations: \"step:0.5,3,0.3,1\")");
+    cmd->add_option("--grid", sweep.grids,
+                    "NAME=START:STOP:COUNT, repeatable: COUNT values of a --set name; the runs are "
+                    "the cross product (with --runs, of its rows too)");
+    cmd->add_option("--threads", sweep.threads, "Worker threads, one Simbody system each")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--shard", sweep.shard,
+                    "K/N: run only the K-th of N contiguous slices (for job arrays)")
+        ->capture_default_str();
+    cmd->add_option("--out-dir", sweep.output_directory, "Folder for run_<n>.csv and summary.csv")
+        ->capture_default_str();
+    cmd->add_option("--t-end", sim.t_end_s, "Simulated time [s] (a t_end column overrides)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--output-interval", sim.output_interval_s, "Sampling interval [s]")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--accuracy", sim.accuracy, "Integrator relative accuracy")
+        ->check(CLI::Range(1e-15, 0.999999))
+        ->capture_default_str();
+    cmd->add_option("--integrator", integrator, "rk-merson, rk-feldberg, rk3 or cpodes")
+        ->capture_default_str();
+    cmd->add_option(
+        "--excitation", sweep.excitation,
+        "Every run's excitation unless its row gives one: step:T0,T1,U0,U1 or constant:U");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -60,6 +98,10 @@ int main(int argc, char** argv) {
     std::string integrator = "rk-merson";
     bool no_equilibrate = false;
     addRunCommand(app, run_options, integrator, no_equilibrate);
+
+    musclesim::app::SweepOptions sweep_options;
+    std::string sweep_integrator = "rk-merson";
+    addSweepCommand(app, sweep_options, sweep_integrator);
 
     musclesim::app::StudyOptions study_options;
     CLI::App* study = app.add_subcommand(
@@ -85,6 +127,10 @@ int main(int argc, char** argv) {
             run_options.simulation.integrator = musclesim::app::parseIntegrator(integrator);
             run_options.simulation.equilibrate = !no_equilibrate;
             return musclesim::app::runModel(run_options);
+        }
+        if (app.got_subcommand("sweep")) {
+            sweep_options.simulation.integrator = musclesim::app::parseIntegrator(sweep_integrator);
+            return musclesim::app::runSweep(sweep_options);
         }
         if (study->parsed()) {
             return musclesim::app::runStudy(study_options);
