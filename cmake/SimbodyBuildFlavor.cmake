@@ -9,7 +9,10 @@ include(CheckCXXSourceCompiles)
 include(CMakePushCheckState)
 
 function(musclesim_detect_simbody_flavor)
+    # Checked at every configure: the Simbody found may have changed since the last one.
+    unset(MUSCLESIM_SIMBODY_WITHOUT_NDEBUG CACHE)
     cmake_push_check_state(RESET)
+    set(CMAKE_REQUIRED_QUIET ON)
     set(CMAKE_REQUIRED_LIBRARIES SimTKcommon)
     set(CMAKE_REQUIRED_FLAGS "-UNDEBUG")
     check_cxx_source_compiles([[
@@ -21,5 +24,10 @@ function(musclesim_detect_simbody_flavor)
             return check == nullptr;
         }]] MUSCLESIM_SIMBODY_WITHOUT_NDEBUG)
     cmake_pop_check_state()
+    if(MUSCLESIM_SIMBODY_WITHOUT_NDEBUG)
+        message(STATUS "Simbody in ${Simbody_DIR} was built without NDEBUG: compiling with -UNDEBUG")
+    else()
+        message(STATUS "Simbody in ${Simbody_DIR} was built with NDEBUG")
+    endif()
     set(MUSCLESIM_SIMBODY_WITHOUT_NDEBUG ${MUSCLESIM_SIMBODY_WITHOUT_NDEBUG} PARENT_SCOPE)
 endfunction()

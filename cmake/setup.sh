@@ -6,6 +6,13 @@
 #
 #   bash cmake/setup.sh              # install what is missing, configure, build
 #   MUSCLESIM_BUILD_DIR=out bash cmake/setup.sh   # build somewhere else
+#   MUSCLESIM_SIMBODY=release bash cmake/setup.sh # against a Release build of Simbody 3.7
+#
+# MUSCLESIM_SIMBODY=release builds Debian's own Simbody 3.7 source package (apt-get source) in
+# CMake's Release mode, once per machine, into ${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}, and
+# builds musclesim against it. Debian's binary package keeps Simbody's internal checks on; the
+# Release build is about twice as fast per derivative evaluation (benchmarks/RESULTS.md). The first
+# time it takes roughly 15-20 minutes on 2 cores.
 #
 # On a fresh Debian bookworm machine as root it needs nothing else; as a normal user it uses sudo
 # for the package step, and says so first.
@@ -29,6 +36,11 @@ required_packages=(
     gnuplot-nox      # gnuplot: the study's figures (PNG through its cairo terminal)
 )
 
+sudo_cmd=()
+if [[ "$(id -u)" -ne 0 ]] && command -v sudo >/dev/null 2>&1; then
+    sudo_cmd=(sudo)
+fi
+
 missing_packages=()
 for package in "${required_packages[@]}"; do
     status="$(dpkg-query -W -f='${Status}' "${package}" 2>/dev/null || true)"
@@ -40,10 +52,9 @@ done
 if ((${#missing_packages[@]} > 0)); then
     echo "musclesim set-up: installing missing Debian packages: ${missing_packages[*]}"
     if [[ "$(id -u)" -eq 0 ]]; then
-        sudo_cmd=()
-    elif command -v sudo >/dev/null 2>&1; then
+        :
+    elif ((${#sudo_cmd[@]} > 0)); then
         echo "musclesim set-up: not root, using sudo for apt-get"
-        sudo_cmd=(sudo)
     else
         echo "musclesim set-up: error: packages are missing (${missing_packages[*]}) and this" \
             "user is neither root nor has sudo; install them with apt-get and run again" >&2
@@ -56,8 +67,46 @@ else
     echo "musclesim set-up: all required Debian packages are installed"
 fi
 
+# Name the Simbody to use explicitly, so switching between the two reconfigures cleanly.
+debian_simbody_dir="$(dirname "$(dpkg -L libsimbody-dev | grep '/SimbodyConfig.cmake$' | head -n 1)")"
+cmake_args=(-DCMAKE_BUILD_TYPE=Release -DSimbody_DIR="${debian_simbody_dir}")
+if [[ "${MUSCLESIM_SIMBODY:-debian}" == "release" ]]; then
+    cache_dir="${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}"
+    simbody_version="$(dpkg-query -W -f='${Version}' libsimbody-dev)"
+    simbody_prefix="${cache_dir}/simbody-${simbody_version}-release"
+    if [[ ! -f "${simbody_prefix}/.musclesim-complete" ]]; then
+        echo "musclesim set-up: building Simbody ${simbody_version} from Debian's source package in" \
+            "Release mode into ${simbody_prefix} (once per machine; ~15-20 min on 2 cores)"
+        for package in dpkg-dev liblapack-dev libblas-dev; do
+            if [[ "$(dpkg-query -W -f='${Status}' "${package}" 2>/dev/null || true)" != "install ok installed" ]]; then
+                "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${package}"
+            fi
+        done
+        if ! grep -rqs "^Types: deb-src" /etc/apt/sources.list.d/ && ! grep -qs "^deb-src" /etc/apt/sources.list; then
+            echo "musclesim set-up: adding a deb-src entry for bookworm (source packages)"
+            printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
+                | "${sudo_cmd[@]}" tee /etc/apt/sources.list.d/musclesim-deb-src.sources >/dev/null
+            "${sudo_cmd[@]}" apt-get update -qq
+        fi
+        work_dir="$(mktemp -d)"
+        (cd "${work_dir}" && apt-get source -qq "simbody=${simbody_version}" >/dev/null)
+        source_dir="$(find "${work_dir}" -maxdepth 1 -type d -name 'simbody-*' | head -n 1)"
+        cmake -S "${source_dir}" -B "${work_dir}/build" -DCMAKE_BUILD_TYPE=Release \
+            -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF -DBUILD_VISUALIZER=OFF \
+            -DSIMBODY_VISUALIZER_INSTALL_DIR="${simbody_prefix}/libexec" \
+            -DCMAKE_INSTALL_PREFIX="${simbody_prefix}" >/dev/null
+        cmake --build "${work_dir}/build" --parallel "${jobs}" >/dev/null
+        "${sudo_cmd[@]}" cmake --install "${work_dir}/build" >/dev/null
+        "${sudo_cmd[@]}" touch "${simbody_prefix}/.musclesim-complete"
+        rm -rf "${work_dir}"
+    fi
+    echo "musclesim set-up: using the Release build of Simbody in ${simbody_prefix}"
+    cmake_args=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="${simbody_prefix}"
+        -DSimbody_DIR="$(dirname "$(find "${simbody_prefix}" -name SimbodyConfig.cmake | head -n 1)")")
+fi
+
 echo "musclesim set-up: configuring (Release) in ${build_dir}"
-cmake -S "${repo_dir}" -B "${build_dir}" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S "${repo_dir}" -B "${build_dir}" "${cmake_args[@]}" >/dev/null
 echo "musclesim set-up: building with ${jobs} jobs"
 cmake --build "${build_dir}" --parallel "${jobs}"
 echo "musclesim set-up: done; the app is ${build_dir}/bin/musclesim"

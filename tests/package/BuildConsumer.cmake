@@ -26,7 +26,8 @@ endif()
 
 run_step("configuring the consumer (${MODE})"
     ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${consumer_build}
-        -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DEXAMPLE_SOURCE=${EXAMPLE_SOURCE} ${configure_args})
+        -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DEXAMPLE_SOURCE=${EXAMPLE_SOURCE}
+        -DSimbody_DIR=${SIMBODY_DIR} ${configure_args})
 run_step("building the consumer (${MODE})" ${CMAKE_COMMAND} --build ${consumer_build} --parallel 2)
 run_step("running the consumer (${MODE})" ${consumer_build}/musclesim_consumer)
 message(STATUS "${step_output}")

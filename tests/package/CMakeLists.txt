@@ -11,6 +11,7 @@ foreach(mode find_package add_subdirectory)
             -DEXAMPLE_SOURCE=${PROJECT_SOURCE_DIR}/apps/examples/EmbedMuscle.cpp
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${mode}
             -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+            -DSIMBODY_DIR=${Simbody_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/BuildConsumer.cmake)
     # Configuring and compiling a project takes a while; nothing else waits on it.
     set_tests_properties(package.${mode} PROPERTIES TIMEOUT 600 LABELS package)
