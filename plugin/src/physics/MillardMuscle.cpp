@@ -300,7 +300,12 @@ void MillardMuscle::calcOutputs(const MuscleInputs& in, MuscleOutputs& out) cons
 EquilibriumResult MillardMuscle::calcInitialEquilibrium(double activation,
                                                         double path_length_m) const {
     if (m_formulation == MillardFormulation::RigidTendon) {
-        return {EquilibriumResult::Status::RigidTendon, 0.0, 0.0, 0.0, 0};
+        return {EquilibriumResult::Status::RigidTendon, 0.0, 0.0, 0.0, 0, false};
+    }
+    if (!std::isfinite(activation) || !std::isfinite(path_length_m)) {
+        throw MuscleCannotEquilibrateError(m_name + ": initial equilibrium asked at activation " +
+                                           formatNumber(activation) + " and path length " +
+                                           formatNumber(path_length_m) + " m");
     }
     const MillardMuscleParameters& p = m_parameters;
     const double F_o = p.max_isometric_force;
@@ -375,20 +380,51 @@ EquilibriumResult MillardMuscle::calcInitialEquilibrium(double activation,
 
     if (std::abs(e.residual_N) < tolerance_N) {
         const double solution = std::max(l, l_min);
-        return {EquilibriumResult::Status::Converged, solution,
-                F_o * m_tendon_force_length.calcValue(e.g.tendon_length_m / l_s), e.residual_N, it};
+        return {EquilibriumResult::Status::Converged,
+                solution,
+                F_o * m_tendon_force_length.calcValue(e.g.tendon_length_m / l_s),
+                e.residual_N,
+                it,
+                false};
     }
     if (l <= l_min) {
         const Evaluation at_bound = evaluate(l_min);
-        return {EquilibriumResult::Status::FiberAtMinimumLength, l_min,
+        return {EquilibriumResult::Status::FiberAtMinimumLength,
+                l_min,
                 F_o * m_tendon_force_length.calcValue(at_bound.g.tendon_length_m / l_s),
-                at_bound.residual_N, it};
+                at_bound.residual_N,
+                it,
+                false};
     }
-    throw MuscleCannotEquilibrateError(
-        m_name + ": the initial fiber equilibrium did not converge in " + std::to_string(it) +
-        " iterations (residual " + formatNumber(e.residual_N) + " N, tolerance " +
-        formatNumber(tolerance_N) + " N, activation " + formatNumber(a) + ", path length " +
-        formatNumber(path_length_m) + " m, fiber length " + formatNumber(l) + " m)");
+    // OpenSim would give up here (MuscleCannotEquilibrate). musclesim brackets the root instead:
+    // at the fiber length that leaves the tendon just slack, E >= 0 (no tendon force); at l_min
+    // E <= 0 unless the fiber out-pulls the tendon even there, in which case the fiber rests at
+    // its minimum length. Bisection on that bracket always ends.
+    const double l_slack = m_pennation.calcFiberLengthFromPath(path_length_m, l_s);
+    const Evaluation at_min = evaluate(l_min);
+    if (!(l_slack > l_min) || at_min.residual_N >= 0.0) {
+        return {EquilibriumResult::Status::FiberAtMinimumLength,
+                l_min,
+                F_o * m_tendon_force_length.calcValue(at_min.g.tendon_length_m / l_s),
+                at_min.residual_N,
+                it,
+                true};
+    }
+    double lo = l_min, hi = l_slack;
+    Evaluation mid = at_min;
+    for (int k = 0; k < 200 && hi - lo > kEpsilon * hi; ++k, ++it) {
+        mid = evaluate(0.5 * (lo + hi));
+        if (std::abs(mid.residual_N) < tolerance_N) {
+            break;
+        }
+        (mid.residual_N < 0.0 ? lo : hi) = mid.g.fiber_length_m;
+    }
+    return {EquilibriumResult::Status::Converged,
+            mid.g.fiber_length_m,
+            F_o * m_tendon_force_length.calcValue(mid.g.tendon_length_m / l_s),
+            mid.residual_N,
+            it,
+            true};
 }
 
 double MillardMuscle::calcPotentialEnergy(double fiber_length_m, double path_length_m) const {

@@ -159,6 +159,9 @@ struct EquilibriumResult {
     double tendon_force_N;
     double residual_N; ///< F_M cos φ − T at the solution (static: f_V = 1, no damping)
     int iterations;
+    /// OpenSim's Newton failed and musclesim's bracketing fallback found the answer (where
+    /// OpenSim would have thrown MuscleCannotEquilibrate).
+    bool bracketed;
 };
 
 /// Raised when the initial equilibrium does not converge and the fiber is not at its bound
@@ -215,7 +218,12 @@ public:
 
     /// The fiber length at which fiber and tendon are in static equilibrium (f_V = 1, no
     /// damping) at `activation` and path length L, by OpenSim's damped Newton (MODEL_SPEC §9.2).
-    /// Throws MuscleCannotEquilibrateError if it fails with the fiber above its lower bound.
+    /// Where OpenSim's Newton fails with the fiber above its lower bound (OpenSim throws
+    /// MuscleCannotEquilibrate), musclesim bisects between the minimum fiber length and the
+    /// length that leaves the tendon slack, which always ends: in equilibrium, or with the fiber
+    /// at its minimum length when the fiber out-pulls the tendon even there (`bracketed` is set).
+    /// Results OpenSim's Newton reaches are unchanged. Throws MuscleCannotEquilibrateError only
+    /// for non-finite inputs.
     EquilibriumResult calcInitialEquilibrium(double activation, double path_length_m) const;
 
     /// Elastic potential energy [J] stored in the fiber and tendon at this fiber and path length.
