@@ -53,6 +53,7 @@ musclesim_set_warnings(musclesim_plugin)
 # of every element, which the reader's error messages need.
 find_package(tinyxml2 CONFIG REQUIRED)
 add_library(musclesim_io
+    src/io/AtomicFile.cpp
     src/io/CsvWriter.cpp
     src/io/Sto.cpp
     src/io/Plot.cpp

@@ -216,6 +216,38 @@ TEST_F(AppCli, AMidRunFailureKeepsTheRowsAndSaysWhere) {
     EXPECT_TRUE(contains(r.output, "elbow_coord_0 = ")) << r.output;
     const auto table = test::CsvTable::read(path("o.csv"));
     EXPECT_EQ(table.getNumRows(), 51u); // 0, 0.01, ..., 0.5 s
+    // Beside the .csv, a sidecar says where and why it stopped.
+    std::ifstream sidecar(path("o.csv.error"));
+    std::string marker;
+    std::getline(sidecar, marker);
+    EXPECT_EQ(marker.rfind("stopped at t = 0.5 s: integration stopped at t = 0.5 s", 0), 0u)
+        << marker;
+    // A .sto carries the same marker as a header line and stays readable.
+    EXPECT_EQ(run("run " + model() + " --t-end 2 --excitation step:0.5,0.6,0.3,1e300 --out " +
+                  path("o.sto"))
+                  .exit_code,
+              3);
+    const io::StoTable sto = io::readSto(path("o.sto"));
+    EXPECT_EQ(sto.rows.size(), 51u);
+    EXPECT_EQ(sto.getMetadata("musclesim_incomplete").rfind("stopped at t = 0.5 s: ", 0), 0u);
+    // A later complete run to the same file removes the stale sidecar.
+    ASSERT_EQ(run("run " + model() + " --t-end 0.1 --out " + path("o.csv")).exit_code, 0);
+    EXPECT_FALSE(fs::exists(path("o.csv.error")));
+}
+
+TEST_F(AppCli, AKilledRunLeavesNoTruncatedFile) {
+    // A long run killed while it integrates (or writes) must not leave a file under the final
+    // name: outputs are written to a temporary name and renamed when complete.
+    const std::string command = std::string(MUSCLESIM_APP) + " run " + model() +
+                                " --t-end 1000 --out " + path("long.csv") + " > /dev/null 2>&1 & " +
+                                "pid=$!; sleep 0.5; kill -9 $pid; wait $pid 2>/dev/null; true";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    EXPECT_FALSE(fs::exists(path("long.csv")));
+    // And a finished write leaves no temporary file behind.
+    ASSERT_EQ(run("run " + model() + " --t-end 0.1 --out " + path("short.csv")).exit_code, 0);
+    for (const auto& entry : fs::directory_iterator(m_dir)) {
+        EXPECT_EQ(entry.path().string().find(".partial-"), std::string::npos) << entry.path();
+    }
 }
 
 TEST_F(AppCli, StudyFillsTheResultsFolder) {

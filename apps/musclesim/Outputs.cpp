@@ -1,7 +1,9 @@
 #include "Outputs.h"
 
+#include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/CsvWriter.h"
 #include "musclesim/io/Sto.h"
+#include "musclesim/physics/ParameterError.h"
 
 #include <cmath>
 #include <cstdio>
@@ -24,10 +26,28 @@ void requireTableExtension(const std::string& path) {
 
 void writeTable(const SimulationResult& result, const std::string& path, const std::string& name) {
     requireTableExtension(path);
+    // A run that stopped early says so inside a .sto (a header line, so the file stays readable)
+    // and beside a .csv (a sidecar <file>.error); a complete run removes a stale sidecar.
+    const std::string marker = result.completed
+                                   ? ""
+                                   : "stopped at t = " + formatNumber(result.stopped_at_s) +
+                                         " s: " + result.failure_message;
+    const std::string sidecar = path + ".error";
     if (endsWith(path, ".sto")) {
-        io::writeSto(result.trajectory, path, name);
+        std::vector<std::pair<std::string, std::string>> metadata;
+        if (!result.completed) {
+            metadata.emplace_back("musclesim_incomplete", marker);
+        }
+        io::writeSto(result.trajectory, path, name, metadata);
     } else {
         io::writeCsv(result.trajectory, path);
+        if (!result.completed) {
+            io::writeFileAtomically(sidecar,
+                                    [&](std::FILE* f) { std::fprintf(f, "%s\n", marker.c_str()); });
+        }
+    }
+    if (result.completed) {
+        std::remove(sidecar.c_str());
     }
 }
 

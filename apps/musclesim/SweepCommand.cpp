@@ -218,8 +218,9 @@ int runSweep(const SweepOptions& options) {
                 SimulationOptions simulation = options.simulation;
                 simulation.t_end_s = run.t_end_s.value_or(simulation.t_end_s);
                 const SimulationResult result = simulate(model, simulation);
-                io::writeCsv(result.trajectory,
-                             (directory / ("run_" + std::to_string(run.number) + ".csv")).string());
+                writeTable(result,
+                           (directory / ("run_" + std::to_string(run.number) + ".csv")).string(),
+                           "run_" + std::to_string(run.number));
                 outcome.completed = result.completed;
                 outcome.message = result.failure_message;
                 const std::string joint = firstJointName(result.trajectory);

@@ -23,13 +23,28 @@ void OsimContext::fail(const XMLElement* element, const std::string& message) co
 bool isIgnorableTag(const std::string& tag) {
     static const std::set<std::string> kIgnorable = {
         // Geometry and appearance.
-        "FrameGeometry", "attached_geometry", "Appearance", "WrapObjectSet", "visible_object",
-        "VisibleObject", "geometry", "display_preference", "color", "scale_factors",
-        "socket_frame", "default_color",
+        "FrameGeometry",
+        "attached_geometry",
+        "Appearance",
+        "WrapObjectSet",
+        "visible_object",
+        "VisibleObject",
+        "geometry",
+        "display_preference",
+        "color",
+        "scale_factors",
+        "socket_frame",
+        "default_color",
         // Bookkeeping of lists and documents.
-        "groups", "credits", "publications", "length_units", "force_units",
+        "groups",
+        "credits",
+        "publications",
+        "length_units",
+        "force_units",
         // Sets that do not change the dynamics by themselves.
-        "MarkerSet", "ContactGeometrySet", "ProbeSet",
+        "MarkerSet",
+        "ContactGeometrySet",
+        "ProbeSet",
     };
     return kIgnorable.count(tag) > 0;
 }
@@ -54,15 +69,17 @@ const XMLElement* ElementReader::child(const char* tag) {
     const XMLElement* c = m_element->FirstChildElement(tag);
     if (c) {
         if (c->NextSiblingElement(tag)) {
-            fail(c->NextSiblingElement(tag), "<" + std::string(tag) + "> appears twice in " +
-                                                 describe(m_element));
+            fail(c->NextSiblingElement(tag),
+                 "<" + std::string(tag) + "> appears twice in " + describe(m_element));
         }
         m_read.insert(c);
     }
     return c;
 }
 
-void ElementReader::ignore(const char* tag) { child(tag); }
+void ElementReader::ignore(const char* tag) {
+    child(tag);
+}
 
 namespace {
 std::string trimmed(const char* text) {
@@ -168,8 +185,9 @@ void ElementReader::finish() const {
             const bool from_setting = m_context.set_origin.count(c) > 0;
             fail(c, std::string(from_setting ? "unknown property " : "unsupported element ") + "<" +
                         c->Name() + "> in " + describe(m_element) +
-                        (from_setting ? "" : " (it would change the dynamics, and musclesim does "
-                                             "not model it)"));
+                        (from_setting ? ""
+                                      : " (it would change the dynamics, and musclesim does "
+                                        "not model it)"));
         }
     }
 }

@@ -101,7 +101,8 @@ PinJointSpec readPinJoint(ElementReader r, const std::map<std::string, const XML
     joint.child_frame = child.offset;
 
     const XMLElement* coordinates = r.child("coordinates");
-    const XMLElement* coordinate = coordinates ? coordinates->FirstChildElement("Coordinate") : nullptr;
+    const XMLElement* coordinate =
+        coordinates ? coordinates->FirstChildElement("Coordinate") : nullptr;
     if (!coordinate || coordinate->NextSiblingElement("Coordinate")) {
         r.fail(coordinates ? coordinates : r.element(),
                describe(r.element()) + " must have exactly one <Coordinate> (a pin has one)");
@@ -126,7 +127,8 @@ PinJointSpec readPinJoint(ElementReader r, const std::map<std::string, const XML
     return joint;
 }
 
-void readCurve(ElementReader r, MillardMuscleParameters& p, std::vector<std::string>& explicit_set) {
+void readCurve(ElementReader r, MillardMuscleParameters& p,
+               std::vector<std::string>& explicit_set) {
     const std::string type = r.element()->Name();
     auto take = [&](const char* property, double& field) {
         if (const auto v = r.number(property)) {
@@ -174,7 +176,8 @@ void readCurve(ElementReader r, MillardMuscleParameters& p, std::vector<std::str
     r.finish();
 }
 
-std::vector<PathPointSpec> readPath(ElementReader r, const std::map<std::string, const XMLElement*>& bodies) {
+std::vector<PathPointSpec> readPath(ElementReader r,
+                                    const std::map<std::string, const XMLElement*>& bodies) {
     std::vector<PathPointSpec> points;
     const XMLElement* set = r.child("PathPointSet");
     if (!set) {
@@ -250,8 +253,8 @@ MuscleSpec readMuscle(ElementReader r, const std::map<std::string, const XMLElem
     takeFlag("ignore_tendon_compliance", p.ignore_tendon_compliance);
     takeFlag("ignore_activation_dynamics", p.ignore_activation_dynamics);
     r.ignore("optimal_force"); // a PathActuator property the muscle does not use
-    for (const char* curve :
-         {"ActiveForceLengthCurve", "ForceVelocityCurve", "FiberForceLengthCurve", "TendonForceLengthCurve"}) {
+    for (const char* curve : {"ActiveForceLengthCurve", "ForceVelocityCurve",
+                              "FiberForceLengthCurve", "TendonForceLengthCurve"}) {
         if (const XMLElement* e = r.child(curve)) {
             readCurve(ElementReader(e, r.context()), p, explicit_set);
         }
@@ -290,7 +293,8 @@ std::shared_ptr<const ExcitationSource> readFunction(ElementReader r) {
 }
 
 /// Muscle name -> its excitation, from one PrescribedController.
-void readController(ElementReader r, std::map<std::string, std::shared_ptr<const ExcitationSource>>& excitations,
+void readController(ElementReader r,
+                    std::map<std::string, std::shared_ptr<const ExcitationSource>>& excitations,
                     std::map<std::string, const XMLElement*>& first_controller) {
     if (!r.flag("enabled", true) || r.flag("isDisabled", false)) {
         r.finish();
@@ -324,10 +328,10 @@ void readController(ElementReader r, std::map<std::string, std::shared_ptr<const
     r.finish();
     for (std::size_t k = 0; k < actuators.size(); ++k) {
         if (first_controller.count(actuators[k])) {
-            r.fail(r.element(), "actuator '" + actuators[k] +
-                                    "' is controlled twice (also at line " +
-                                    std::to_string(first_controller.at(actuators[k])->GetLineNum()) +
-                                    "); musclesim takes one control function per muscle");
+            r.fail(r.element(),
+                   "actuator '" + actuators[k] + "' is controlled twice (also at line " +
+                       std::to_string(first_controller.at(actuators[k])->GetLineNum()) +
+                       "); musclesim takes one control function per muscle");
         }
         first_controller[actuators[k]] = r.element();
         excitations[actuators[k]] = functions[k];
@@ -348,7 +352,9 @@ void requireNoDynamicsIn(ElementReader r, const std::vector<const XMLElement*>& 
     r.finish();
 }
 
-void requireEmptySet(ElementReader r) { requireNoDynamicsIn(r, listObjects(r)); }
+void requireEmptySet(ElementReader r) {
+    requireNoDynamicsIn(r, listObjects(r));
+}
 
 ModelSpec readModel(const XMLElement* model_element, const OsimContext& context) {
     ElementReader r(model_element, context);
@@ -409,19 +415,20 @@ ModelSpec readModel(const XMLElement* model_element, const OsimContext& context)
     }
     for (const auto& [name, excitation] : excitations) {
         if (!muscle_elements.count(name)) {
-            context.fail(first_controller.at(name),
-                         "the controller names actuator '" + name + "', which is not a muscle of the model");
+            context.fail(first_controller.at(name), "the controller names actuator '" + name +
+                                                        "', which is not a muscle of the model");
         }
     }
     for (MuscleSpec& muscle : model.muscles) {
         const auto it = excitations.find(muscle.name);
-        muscle.excitation = it != excitations.end() ? it->second
-                                                    : std::make_shared<ConstantExcitation>(0.0);
+        muscle.excitation =
+            it != excitations.end() ? it->second : std::make_shared<ConstantExcitation>(0.0);
     }
     if (const XMLElement* e = r.child("ConstraintSet")) {
         ElementReader set_reader(e, context);
         for (const XMLElement* constraint : listObjects(set_reader)) {
-            set_reader.fail(constraint, "unsupported " + describe(constraint) + " in " + describe(e) +
+            set_reader.fail(constraint, "unsupported " + describe(constraint) + " in " +
+                                            describe(e) +
                                             " (it would change the dynamics, and musclesim does "
                                             "not model it)");
         }

@@ -17,9 +17,10 @@ PropertySetting parsePropertySetting(const std::string& text) {
     const auto dot = target.find('.', last_slash == std::string::npos ? 0 : last_slash);
     if (equals == std::string::npos || dot == std::string::npos || dot == 0 ||
         dot + 1 >= target.size()) {
-        throw OsimError("--set " + text +
-                        ": expected COMPONENT.PROPERTY=VALUE, e.g. biceps.max_isometric_force=109 or "
-                        "/jointset/elbow/elbow_coord_0.default_value=1.2");
+        throw OsimError(
+            "--set " + text +
+            ": expected COMPONENT.PROPERTY=VALUE, e.g. biceps.max_isometric_force=109 or "
+            "/jointset/elbow/elbow_coord_0.default_value=1.2");
     }
     PropertySetting setting;
     setting.text = text;
@@ -63,7 +64,8 @@ void findNamed(XMLElement* scope, const std::string& name, bool recurse_into_nam
 /// The component path of `e`: the names of its named ancestors below the Model.
 std::string pathOf(const XMLElement* e) {
     std::string path;
-    for (; e && std::string(e->Name()) != "Model"; e = e->Parent() ? e->Parent()->ToElement() : nullptr) {
+    for (; e && std::string(e->Name()) != "Model";
+         e = e->Parent() ? e->Parent()->ToElement() : nullptr) {
         if (const char* name = e->Attribute("name")) {
             path = "/" + std::string(name) + path;
         }

@@ -1,5 +1,7 @@
 #include "musclesim/io/Sto.h"
 
+#include "musclesim/io/AtomicFile.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -130,32 +132,25 @@ StoTable readSto(const std::string& path) {
 
 void writeSto(const Trajectory& trajectory, const std::string& path, const std::string& name,
               const std::vector<std::pair<std::string, std::string>>& extra_metadata) {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"),
-                                                         &std::fclose);
-    if (!file) {
-        throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-    }
-    std::FILE* f = file.get();
-    const auto& labels = trajectory.getOpenSimLabels();
-    std::fprintf(f, "%s\ninDegrees=no\nnColumns=%zu\nnRows=%zu\nDataType=double\nversion=3\n",
-                 name.c_str(), labels.size(), trajectory.getNumRows());
-    for (const auto& [key, value] : extra_metadata) {
-        std::fprintf(f, "%s=%s\n", key.c_str(), value.c_str());
-    }
-    std::fprintf(f, "endheader\n");
-    for (std::size_t c = 0; c < labels.size(); ++c) {
-        std::fprintf(f, c ? "\t%s" : "%s", labels[c].c_str());
-    }
-    std::fputc('\n', f);
-    for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
+    writeFileAtomically(path, [&](std::FILE* f) {
+        const auto& labels = trajectory.getOpenSimLabels();
+        std::fprintf(f, "%s\ninDegrees=no\nnColumns=%zu\nnRows=%zu\nDataType=double\nversion=3\n",
+                     name.c_str(), labels.size(), trajectory.getNumRows());
+        for (const auto& [key, value] : extra_metadata) {
+            std::fprintf(f, "%s=%s\n", key.c_str(), value.c_str());
+        }
+        std::fprintf(f, "endheader\n");
         for (std::size_t c = 0; c < labels.size(); ++c) {
-            std::fprintf(f, c ? "\t%.17g" : "%.17g", trajectory.get(r, c));
+            std::fprintf(f, c ? "\t%s" : "%s", labels[c].c_str());
         }
         std::fputc('\n', f);
-    }
-    if (std::ferror(f)) {
-        throw std::runtime_error("error while writing " + path);
-    }
+        for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
+            for (std::size_t c = 0; c < labels.size(); ++c) {
+                std::fprintf(f, c ? "\t%.17g" : "%.17g", trajectory.get(r, c));
+            }
+            std::fputc('\n', f);
+        }
+    });
 }
 
 } // namespace musclesim::io

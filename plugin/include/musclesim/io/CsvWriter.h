@@ -10,7 +10,8 @@ with the 17 significant digits that read back as the same double.
 
 namespace musclesim::io {
 
-/// Writes `trajectory` to `path`; throws std::runtime_error naming the file if it cannot.
+/// Writes `trajectory` to `path` atomically (AtomicFile.h); throws std::runtime_error naming the
+/// file if it cannot.
 void writeCsv(const Trajectory& trajectory, const std::string& path);
 
 } // namespace musclesim::io

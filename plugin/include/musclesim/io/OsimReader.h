@@ -4,11 +4,11 @@ Reads OpenSim 4.x model files (.osim, XML as OpenSim writes it) into a ModelSpec
 describes musclesim's class of model.
 
 Read: `Model` (gravity), `BodySet/Body` (mass, mass_center, inertia), `JointSet/PinJoint` (its
-offset frames and coordinate: default value and speed, locked), `ForceSet/Millard2012EquilibriumMuscle`
-(all its properties, its four curve objects, the `GeometryPath` path points), and
-`ControllerSet/PrescribedController` with a `StepFunction` or `Constant` per actuator, naming its
-actuators by `<socket_actuators>` (4.x) or `<actuator_list>` (older files). A property absent from
-the file takes OpenSim 4.5.2's default.
+offset frames and coordinate: default value and speed, locked),
+`ForceSet/Millard2012EquilibriumMuscle` (all its properties, its four curve objects, the
+`GeometryPath` path points), and `ControllerSet/PrescribedController` with a `StepFunction` or
+`Constant` per actuator, naming its actuators by `<socket_actuators>` (4.x) or `<actuator_list>`
+(older files). A property absent from the file takes OpenSim 4.5.2's default.
 
 Ignored (no effect on the dynamics): geometry, appearance, markers, contact geometry without forces,
 probes, credits, units, a coordinate's range and `clamped` flag. Anything else is refused with an
@@ -16,9 +16,9 @@ OsimError naming the element and the file line, never skipped.
 
 Property settings (`--set COMPONENT.PROPERTY=VALUE`) are applied to the document before it is read:
 COMPONENT by name (`biceps`) or by path (`/jointset/elbow/elbow_coord_0`), PROPERTY an OpenSim
-property name, nested with dots (`ActiveForceLengthCurve.minimum_value`), VALUE as the .osim writes it
-(vectors space-separated). A property absent from the file is created; a name musclesim does not know
-is refused like an unknown element.
+property name, nested with dots (`ActiveForceLengthCurve.minimum_value`), VALUE as the .osim writes
+it (vectors space-separated). A property absent from the file is created; a name musclesim does not
+know is refused like an unknown element.
 */
 
 #include "musclesim/ModelSpec.h"

@@ -1,0 +1,19 @@
+#pragma once
+/** @file
+Writing a file so that no reader ever sees it half-written: the content goes to a temporary file
+beside the target, which is renamed over the target only when complete. A process killed
+mid-write leaves at most the temporary file, never a truncated file under the final name.
+*/
+
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace musclesim::io {
+
+/// Calls `write` with a stream on a temporary file beside `path`, then renames it to `path`.
+/// Throws std::runtime_error naming `path` if the file cannot be written or renamed (the
+/// temporary file is removed).
+void writeFileAtomically(const std::string& path, const std::function<void(std::FILE*)>& write);
+
+} // namespace musclesim::io

@@ -1,0 +1,37 @@
+#include "musclesim/io/AtomicFile.h"
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace musclesim::io {
+
+void writeFileAtomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
+    // Same directory, so the rename is atomic; the pid keeps concurrent writers apart.
+    const std::string temporary = path + ".partial-" + std::to_string(getpid());
+    std::FILE* file = std::fopen(temporary.c_str(), "w");
+    if (!file) {
+        throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    }
+    try {
+        write(file);
+    } catch (...) {
+        std::fclose(file);
+        std::remove(temporary.c_str());
+        throw;
+    }
+    const bool failed = std::ferror(file) != 0;
+    if (std::fclose(file) != 0 || failed) {
+        std::remove(temporary.c_str());
+        throw std::runtime_error("error while writing " + path);
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+        const std::string reason = std::strerror(errno);
+        std::remove(temporary.c_str());
+        throw std::runtime_error("cannot move the finished file into place at " + path + ": " +
+                                 reason);
+    }
+}
+
+} // namespace musclesim::io
