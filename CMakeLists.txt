@@ -9,6 +9,7 @@ project(musclesim
 option(MUSCLESIM_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(MUSCLESIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(MUSCLESIM_BUILD_APPS "Build the musclesim command-line app" ${PROJECT_IS_TOP_LEVEL})
+option(MUSCLESIM_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 if(PROJECT_IS_TOP_LEVEL)
     if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -37,4 +38,8 @@ endif()
 
 if(MUSCLESIM_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
+endif()
+
+if(MUSCLESIM_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
 endif()
