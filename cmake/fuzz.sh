@@ -7,11 +7,26 @@
 #   FUZZ_SECONDS=600 bash cmake/fuzz.sh
 set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+# clang and its runtime (libFuzzer, sanitizers) from Debian, if missing.
+missing=()
+for package in clang-14 libclang-rt-14-dev; do
+    if [[ "$(dpkg-query -W -f='${Status}' "${package}" 2>/dev/null || true)" != "install ok installed" ]]; then
+        missing+=("${package}")
+    fi
+done
+if ((${#missing[@]} > 0)); then
+    echo "musclesim fuzz: installing ${missing[*]}"
+    sudo_cmd=()
+    [[ "$(id -u)" -ne 0 ]] && sudo_cmd=(sudo)
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
 build_dir="${repo_dir}/build-fuzz"
 seconds="${FUZZ_SECONDS:-60}"
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cmake -S "${repo_dir}" -B "${build_dir}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="${flags}" \
+    -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="${flags}" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
     -DMUSCLESIM_BUILD_FUZZERS=ON -DMUSCLESIM_BUILD_TESTS=OFF -DMUSCLESIM_BUILD_BENCHMARKS=OFF \
     -DMUSCLESIM_BUILD_APPS=OFF >/dev/null

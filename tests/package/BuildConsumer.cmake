@@ -1,4 +1,5 @@
-# cmake -P script: build and run tests/package/consumer against musclesim in mode MODE
+# cmake -P script: build and run tests/package/consumer against musclesim in mode MODE, with the
+# parent build's compiler and linker flags (so a sanitized build links a sanitized consumer)
 # (find_package: install the already-built tree under WORK_DIR/install first; add_subdirectory:
 # point the consumer at the source tree). Fails with the failing step's output.
 cmake_minimum_required(VERSION 3.21)
@@ -27,7 +28,8 @@ endif()
 run_step("configuring the consumer (${MODE})"
     ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${consumer_build}
         -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DEXAMPLE_SOURCE=${EXAMPLE_SOURCE}
-        -DSimbody_DIR=${SIMBODY_DIR} ${configure_args})
+        -DSimbody_DIR=${SIMBODY_DIR} "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"
+        "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}" ${configure_args})
 run_step("building the consumer (${MODE})" ${CMAKE_COMMAND} --build ${consumer_build} --parallel 2)
 run_step("running the consumer (${MODE})" ${consumer_build}/musclesim_consumer)
 message(STATUS "${step_output}")

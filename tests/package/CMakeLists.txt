@@ -12,6 +12,8 @@ foreach(mode find_package add_subdirectory)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${mode}
             -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
             -DSIMBODY_DIR=${Simbody_DIR}
+            "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+            "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/BuildConsumer.cmake)
     # Configuring and compiling a project takes a while; nothing else waits on it.
     set_tests_properties(package.${mode} PROPERTIES TIMEOUT 600 LABELS package)
