@@ -10,3 +10,8 @@ target_link_libraries(musclesim_simulation_benchmark PRIVATE musclesim::plugin b
 target_compile_definitions(musclesim_simulation_benchmark PRIVATE
     MUSCLESIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 musclesim_set_warnings(musclesim_simulation_benchmark)
+
+# The random robustness sweep (issue: reliability); its 200-case subset is a test.
+add_executable(musclesim_robustness_sweep RobustnessSweep.cpp)
+target_link_libraries(musclesim_robustness_sweep PRIVATE musclesim::plugin)
+musclesim_set_warnings(musclesim_robustness_sweep)
