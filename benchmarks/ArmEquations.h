@@ -25,7 +25,7 @@ public:
     using State = std::array<double, 4>;
 
     explicit ArmEquations(const ArmParameters& arm)
-        : m_muscle("biceps", muscleParameters(arm)), m_excitation(arm.excitation),
+        : m_muscle("biceps", makeArmModel(arm).muscles[0].parameters), m_excitation(arm.excitation),
           m_a_m(arm.humerus_length_m - arm.origin_from_shoulder_m),
           m_b_m(arm.insertion_from_elbow_m), m_d_m(arm.radius_mass_center_from_proximal_m),
           m_inertia_kgm2(arm.radius_inertia_kgm2 + arm.radius_mass_kg * m_d_m * m_d_m),
@@ -127,15 +127,6 @@ public:
     }
 
 private:
-    static MillardMuscleParameters muscleParameters(const ArmParameters& arm) {
-        MillardMuscleParameters p;
-        p.max_isometric_force = arm.max_isometric_force_N;
-        p.optimal_fiber_length = arm.optimal_fiber_length_m;
-        p.tendon_slack_length = arm.tendon_slack_length_m;
-        p.pennation_angle_at_optimal = arm.pennation_angle_at_optimal_rad;
-        return p;
-    }
-
     MillardMuscle m_muscle;
     StepExcitation m_excitation;
     double m_a_m, m_b_m, m_d_m, m_inertia_kgm2, m_gravity_torque_Nm, m_q0;

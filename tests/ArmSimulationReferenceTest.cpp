@@ -52,6 +52,16 @@ constexpr Tolerance kTolerances[] = {
     {"fiber_velocity", 1e-5, 1.5e-6},
 };
 
+constexpr bool reachedWithinAsked() {
+    for (const Tolerance& t : kTolerances) {
+        if (t.reached > t.asked) {
+            return false;
+        }
+    }
+    return true;
+}
+static_assert(reachedWithinAsked(), "a bound looser than the issue asks");
+
 class ArmSimulationReference : public ::testing::TestWithParam<SimulationCase> {};
 
 TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
@@ -88,7 +98,6 @@ TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
             }
         }
         EXPECT_LE(worst, t.reached) << t.column << " worst at t = " << times[worst_row];
-        EXPECT_LE(t.reached, t.asked);
         std::cout << "[ measured ] " << c.file << " " << t.column << ": max |error| " << worst
                   << " at t = " << times[worst_row] << " s\n";
     }

@@ -82,7 +82,7 @@ public:
     /// realized to Stage::Position. Throws MuscleCannotEquilibrateError if it fails.
     EquilibriumResult equilibrate(SimTK::State& state) const;
 
-    /// SimTK_INSERT_DERIVED_HANDLE_DECLARATIONS would need the Impl type; these give access.
+private:
     const MuscleForceImpl& getMuscleImpl() const;
 };
 

@@ -28,11 +28,6 @@ double sign(double x) {
     return (x > 0.0) - (x < 0.0);
 }
 
-detail::ResolvedMillardConfiguration resolveOrThrow(const std::string& name,
-                                                    const MillardMuscleParameters& given) {
-    return detail::resolveMillardConfiguration(name, given);
-}
-
 /// The muscle's geometry at one fiber length, shared by the evaluation and the equilibrium solve.
 struct FiberGeometry {
     double fiber_length_m;
@@ -70,7 +65,7 @@ const char* toString(MillardFormulation formulation) {
 MillardMuscle::MillardMuscle() : MillardMuscle("muscle", MillardMuscleParameters{}) {}
 
 MillardMuscle::MillardMuscle(std::string name, const MillardMuscleParameters& parameters)
-    : MillardMuscle(resolveOrThrow(name, parameters), name) {}
+    : MillardMuscle(detail::resolveMillardConfiguration(name, parameters), name) {}
 
 MillardMuscle::MillardMuscle(detail::ResolvedMillardConfiguration&& resolved,
                              const std::string& name)
@@ -134,8 +129,8 @@ void MillardMuscle::calcOutputs(const MuscleInputs& in, MuscleOutputs& out) cons
     const FiberGeometry g = geometryAt(m_pennation, fiber_length_m, in.path_length_m);
     const double l_norm = fiber_length_m / l_o;
     const double lt_norm = g.tendon_length_m / l_s;
-    const CurveValue f_pe = m_fiber_force_length.calcValueAndDerivatives(l_norm);
-    const CurveValue f_l = m_active_force_length.calcValueAndDerivatives(l_norm);
+    const CurveSlope f_pe = m_fiber_force_length.calcValueAndSlope(l_norm);
+    const CurveSlope f_l = m_active_force_length.calcValueAndSlope(l_norm);
     const double a = calcUsedActivation(in.activation);
 
     out.activation = a;
@@ -154,7 +149,7 @@ void MillardMuscle::calcOutputs(const MuscleInputs& in, MuscleOutputs& out) cons
     double f_se = std::numeric_limits<double>::quiet_NaN();
     double k_t = std::numeric_limits<double>::infinity();
     if (!rigid) {
-        const CurveValue tendon = m_tendon_force_length.calcValueAndDerivatives(lt_norm);
+        const CurveSlope tendon = m_tendon_force_length.calcValueAndSlope(lt_norm);
         f_se = tendon.value;
         k_t = tendon.first_derivative * F_o / l_s;
     }
@@ -190,7 +185,7 @@ void MillardMuscle::calcOutputs(const MuscleInputs& in, MuscleOutputs& out) cons
         v_norm = clamp(-1.0, m_force_velocity_inverse.calcValue(f_seed), 1.0);
         double residual_N = 1e10;
         for (int it = 0; it < kMaxVelocityIterations && std::abs(residual_N) > tolerance_N; ++it) {
-            const CurveValue fv = m_force_velocity.calcValueAndDerivatives(v_norm);
+            const CurveSlope fv = m_force_velocity.calcValueAndSlope(v_norm);
             f_v = fv.value;
             residual_N =
                 F_o * (a * f_l.value * fv.value + f_pe.value + beta * v_norm) * g.cos_pennation -

@@ -198,7 +198,7 @@ double SegmentedQuinticBezierCurve::calcValue(double x) const {
     return evalPolynomial(s.y_coefficients, solveParameter(s, x));
 }
 
-CurveValue SegmentedQuinticBezierCurve::calcValueAndDerivatives(double x) const {
+CurveValue SegmentedQuinticBezierCurve::evaluate(double x, bool with_second_derivative) const {
     if (std::isnan(x)) {
         return {x, x, x};
     }
@@ -216,14 +216,27 @@ CurveValue SegmentedQuinticBezierCurve::calcValueAndDerivatives(double x) const 
     const double u = solveParameter(s, x);
     const double dx = evalFirstDerivative(s.x_coefficients, u);
     const double dy = evalFirstDerivative(s.y_coefficients, u);
-    const double ddx = evalSecondDerivative(s.x_coefficients, u);
-    const double ddy = evalSecondDerivative(s.y_coefficients, u);
-    return {evalPolynomial(s.y_coefficients, u), dy / dx, (ddy * dx - dy * ddx) / (dx * dx * dx)};
+    double second = 0.0;
+    if (with_second_derivative) {
+        const double ddx = evalSecondDerivative(s.x_coefficients, u);
+        const double ddy = evalSecondDerivative(s.y_coefficients, u);
+        second = (ddy * dx - dy * ddx) / (dx * dx * dx);
+    }
+    return {evalPolynomial(s.y_coefficients, u), dy / dx, second};
+}
+
+CurveValue SegmentedQuinticBezierCurve::calcValueAndDerivatives(double x) const {
+    return evaluate(x, true);
+}
+
+CurveSlope SegmentedQuinticBezierCurve::calcValueAndSlope(double x) const {
+    const CurveValue v = evaluate(x, false);
+    return {v.value, v.first_derivative};
 }
 
 double SegmentedQuinticBezierCurve::calcDerivative(double x, int order) const {
     if (order == 1) {
-        return calcValueAndDerivatives(x).first_derivative;
+        return evaluate(x, false).first_derivative;
     }
     if (order == 2) {
         return calcValueAndDerivatives(x).second_derivative;

@@ -50,6 +50,12 @@ struct CurveValue {
     double second_derivative; ///< d²y/dx²
 };
 
+/// A curve's value and first derivative with respect to x, at one x.
+struct CurveSlope {
+    double value;            ///< y
+    double first_derivative; ///< dy/dx
+};
+
 /// A chain of quintic Bézier segments with linear extrapolation. Immutable once built.
 class SegmentedQuinticBezierCurve {
 public:
@@ -76,6 +82,8 @@ public:
     double calcDerivative(double x, int order) const;
     /// y, dy/dx and d²y/dx² from one u-solve.
     CurveValue calcValueAndDerivatives(double x) const;
+    /// y and dy/dx from one u-solve, without the second derivative (what the muscle needs).
+    CurveSlope calcValueAndSlope(double x) const;
     /// ∫_{x_a}^{x} y dx; throws std::logic_error if the curve was built without its integral.
     double calcIntegral(double x) const;
 
@@ -95,6 +103,8 @@ private:
         bool x_monotonic;       // x control points non-decreasing, so X(u) is too
     };
 
+    /// Value and derivatives at x; the second only if asked (0 otherwise).
+    CurveValue evaluate(double x, bool with_second_derivative) const;
     /// Where x falls: -1 below the domain, n above it, else the segment index (MODEL_SPEC §3.4).
     int findSegment(double x) const;
     /// Solves X_k(u) = x for u on segment k.
