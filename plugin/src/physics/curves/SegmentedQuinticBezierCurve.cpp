@@ -89,6 +89,13 @@ SegmentedQuinticBezierCurve::SegmentedQuinticBezierCurve(
         s.integral_coefficients = integralCoefficients(s.x_coefficients, s.y_coefficients);
         for (int j = 0; j <= Segment::kSeedIntervals; ++j) {
             s.seed_x[j] = evalPolynomial(s.x_coefficients, double(j) / Segment::kSeedIntervals);
+            const double slope =
+                evalFirstDerivative(s.x_coefficients, double(j) / Segment::kSeedIntervals);
+            s.seed_inverse_slope[j] = slope > 0.0 ? 1.0 / slope : 0.0;
+        }
+        for (int j = 0; j < Segment::kSeedIntervals; ++j) {
+            const double width = s.seed_x[j + 1] - s.seed_x[j];
+            s.seed_inverse_width[j] = width > 0.0 ? 1.0 / width : 0.0;
         }
         s.x_start = control.x[0];
         s.x_end = control.x[5];
@@ -129,17 +136,36 @@ int SegmentedQuinticBezierCurve::findSegment(double x) const {
 }
 
 double SegmentedQuinticBezierCurve::solveParameter(const Segment& s, double x) const {
-    // Seed: linear interpolation in the table of X at equally spaced u.
+    // Seed from x alone (never from an earlier call, so results cannot depend on history): find
+    // the seed interval by bisection, then interpolate the inverse u(x) there.
     constexpr int kIntervals = Segment::kSeedIntervals;
     int j = 0;
-    while (j < kIntervals - 1 && s.seed_x[j + 1] <= x) {
-        ++j;
+    for (int width = kIntervals / 2; width >= 1; width /= 2) {
+        if (s.seed_x[j + width] <= x) {
+            j += width;
+        }
     }
+    j = std::min(j, kIntervals - 1);
     const double x0 = s.seed_x[j];
-    const double x1 = s.seed_x[j + 1];
-    double fraction = x1 > x0 ? (x - x0) / (x1 - x0) : 0.5;
-    fraction = std::min(1.0, std::max(0.0, fraction));
-    double u = (j + fraction) / kIntervals;
+    const double width_x = s.seed_x[j + 1] - x0;
+    const double t = std::min(1.0, std::max(0.0, (x - x0) * s.seed_inverse_width[j]));
+    double u;
+    if (s.seed_inverse_slope[j] > 0.0 && s.seed_inverse_slope[j + 1] > 0.0) {
+        // Cubic Hermite in x through (x0, u0) and (x1, u1) with du/dx = 1 / X'(u) at both ends:
+        // the seed's error is O(h^4), so Newton below usually needs one or two iterations.
+        const double h00 = (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t);
+        const double h10 = t * (1.0 - t) * (1.0 - t);
+        const double h01 = t * t * (3.0 - 2.0 * t);
+        const double h11 = t * t * (t - 1.0);
+        const double u0 = double(j) / kIntervals;
+        const double u1 = double(j + 1) / kIntervals;
+        u = h00 * u0 + h01 * u1 +
+            width_x * (h10 * s.seed_inverse_slope[j] + h11 * s.seed_inverse_slope[j + 1]);
+        u = std::min(u1, std::max(u0, u));
+    } else {
+        // A flat end (X' = 0) makes the inverse's slope infinite: interpolate linearly.
+        u = (j + (width_x > 0.0 ? t : 0.5)) / kIntervals;
+    }
 
     double residual = evalPolynomial(s.x_coefficients, u) - x;
     if (s.x_monotonic) {

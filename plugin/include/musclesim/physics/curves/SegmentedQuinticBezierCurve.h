@@ -91,12 +91,16 @@ private:
     /// Precomputed per-segment data: power-basis coefficients (c[0] + c[1] u + ... + c[5] u^5) and
     /// the seed table.
     struct Segment {
-        static constexpr int kSeedIntervals = 16;
+        static constexpr int kSeedIntervals = 32;
         QuinticBezierSegment control; // as given, for getSegments()
         std::array<double, 6> x_coefficients;
         std::array<double, 6> y_coefficients;
         std::array<double, 11> integral_coefficients;  // ∫_0^u Y X' du, power basis in u
         std::array<double, kSeedIntervals + 1> seed_x; // X(j / kSeedIntervals)
+        // du/dX at the same u (0 where X' = 0), and 1 / (seed_x[j + 1] - seed_x[j]) (0 for an
+        // empty interval): with seed_x a division-free cubic Hermite interpolant of u(x).
+        std::array<double, kSeedIntervals + 1> seed_inverse_slope;
+        std::array<double, kSeedIntervals> seed_inverse_width;
         double x_start;
         double x_end;
         double integral_before; // ∫_{x_a}^{x_start} y dx
