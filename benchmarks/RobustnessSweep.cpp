@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
                 ++completed;
             } else if (outcome.failure.find("t = ") != std::string::npos) {
                 ++reported;
-                std::fprintf(stderr, "case %u (seed %u) stopped: %s\n", k, seed, outcome.failure.c_str());
+                std::fprintf(stderr, "case %u (seed %u) stopped: %s\n", k, seed,
+                             outcome.failure.c_str());
             } else {
                 problem = "failure without time and state: " + outcome.failure;
             }

@@ -147,6 +147,7 @@ void BM_StudySim1_Musclesim(benchmark::State& state) {
     SimulationOptions options;
     options.accuracy = accuracy;
     options.interpolate_outputs = interpolate;
+    options.integrator = static_cast<IntegratorKind>(state.range(2));
     SimulationResult result;
     for (auto _ : state) {
         result = simulate(model, options);
@@ -189,12 +190,8 @@ BENCHMARK(BM_DerivativeEvaluation_FrameworkFloor);
 BENCHMARK(BM_DerivativeEvaluation_EquationsFloor);
 // Arguments: -log10(accuracy), interpolate outputs (0: every 10 ms sample ends a step).
 BENCHMARK(BM_StudySim1_Musclesim)
-    ->Args({3, 0})
-    ->Args({5, 0})
-    ->Args({7, 0})
-    ->Args({3, 1})
-    ->Args({5, 1})
-    ->Args({7, 1})
+    ->ArgsProduct({{3, 4, 5, 6, 7, 8}, {0}, {0, 1, 2, 3, 4}})
+    ->ArgsProduct({{3, 4, 5, 6, 7, 8}, {1}, {0, 1, 2, 3}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StudySim1_EquationsFloor)->Arg(3)->Arg(5)->Arg(7)->Unit(benchmark::kMillisecond);
 

@@ -1,6 +1,7 @@
 # The musclesim library: physics (activation dynamics, Millard curves) and, later, the Simbody force
 # elements. Exported as musclesim::plugin for find_package(musclesim) and add_subdirectory alike.
 add_library(musclesim_plugin
+    src/BogackiShampineIntegrator.cpp
     src/Log.cpp
     src/ModelBuilder.cpp
     src/ModelSpec.cpp

@@ -197,7 +197,7 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
     r = run("run " + model() + " --integrator euler");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_TRUE(contains(r.output, "--integrator euler: allowed: rk-merson (default), rk-feldberg, "
-                                   "rk3, cpodes"))
+                                   "rk3, cpodes, bs23"))
         << r.output;
 
     r = run("run " + model() + " --excitation step:1,2");

@@ -42,13 +42,13 @@ std::shared_ptr<const ExcitationSource> parseExcitation(const std::string& text)
 IntegratorKind parseIntegrator(const std::string& name) {
     for (IntegratorKind kind :
          {IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKuttaFeldberg,
-          IntegratorKind::RungeKutta3, IntegratorKind::CPodes}) {
+          IntegratorKind::RungeKutta3, IntegratorKind::CPodes, IntegratorKind::BogackiShampine}) {
         if (name == toString(kind)) {
             return kind;
         }
     }
     throw std::invalid_argument("--integrator " + name +
-                                ": allowed: rk-merson (default), rk-feldberg, rk3, cpodes");
+                                ": allowed: rk-merson (default), rk-feldberg, rk3, cpodes, bs23");
 }
 
 int runModel(const RunOptions& options) {

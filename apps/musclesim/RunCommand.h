@@ -21,7 +21,7 @@ struct RunOptions {
 /// Parses "step:T0,T1,U0,U1" or "constant:U"; throws std::invalid_argument explaining the form.
 std::shared_ptr<const ExcitationSource> parseExcitation(const std::string& text);
 
-/// Parses an integrator name ("rk-merson", "rk-feldberg", "rk3", "cpodes").
+/// Parses an integrator name ("rk-merson", "rk-feldberg", "rk3", "cpodes", "bs23").
 IntegratorKind parseIntegrator(const std::string& name);
 
 /// Exit codes: 0 success; 1 bad input (message on stderr); 3 the run stopped early (the rows

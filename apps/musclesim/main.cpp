@@ -30,7 +30,9 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, std::string& 
     cmd->add_option("--accuracy", sim.accuracy, "Integrator relative accuracy, in (0, 1)")
         ->check(CLI::Range(1e-15, 0.999999))
         ->capture_default_str();
-    cmd->add_option("--integrator", integrator, "rk-merson, rk-feldberg, rk3 or cpodes")
+    cmd->add_option(
+           "--integrator", integrator,
+           "rk-merson, rk-feldberg, rk3, cpodes (Simbody's) or bs23 (musclesim's Bogacki-Shampine)")
         ->capture_default_str();
     cmd->add_option("--excitation", run.excitation,
                     "Replace every muscle's control: step:T0,T1,U0,U1 (OpenSim StepFunction) or "
@@ -80,7 +82,9 @@ void addSweepCommand(CLI::App& app, musclesim::app::SweepOptions& sweep, std::st
     cmd->add_option("--accuracy", sim.accuracy, "Integrator relative accuracy")
         ->check(CLI::Range(1e-15, 0.999999))
         ->capture_default_str();
-    cmd->add_option("--integrator", integrator, "rk-merson, rk-feldberg, rk3 or cpodes")
+    cmd->add_option(
+           "--integrator", integrator,
+           "rk-merson, rk-feldberg, rk3, cpodes (Simbody's) or bs23 (musclesim's Bogacki-Shampine)")
         ->capture_default_str();
     cmd->add_option(
         "--excitation", sweep.excitation,

@@ -1,5 +1,7 @@
 #include "musclesim/Simulation.h"
 
+#include "musclesim/BogackiShampineIntegrator.h"
+
 #include "musclesim/TrajectoryColumns.h"
 
 #include "musclesim/Log.h"
@@ -8,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -17,18 +20,105 @@ using namespace SimTK;
 
 namespace {
 
-std::unique_ptr<Integrator> makeIntegrator(IntegratorKind kind, const System& system) {
-    switch (kind) {
-    case IntegratorKind::RungeKuttaMerson:
-        return std::make_unique<RungeKuttaMersonIntegrator>(system);
-    case IntegratorKind::RungeKuttaFeldberg:
-        return std::make_unique<RungeKuttaFeldbergIntegrator>(system);
-    case IntegratorKind::RungeKutta3:
-        return std::make_unique<RungeKutta3Integrator>(system);
-    case IntegratorKind::CPodes:
-        return std::make_unique<CPodesIntegrator>(system);
+/// One integrator behind the sampling loop: Simbody's (through its Integrator interface) or
+/// musclesim's own Bogacki-Shampine pair.
+class Stepper {
+public:
+    virtual ~Stepper() = default;
+    virtual void initialize(const State& state) = 0;
+    /// Steps until `t_report_s` is reached, calling `after_step` with every accepted state.
+    virtual void advanceTo(double t_report_s,
+                           const std::function<void(const State&)>& after_step) = 0;
+    virtual const State& getState() const = 0;
+    virtual IntegratorStatistics getStatistics() const = 0;
+};
+
+class SimbodyStepper final : public Stepper {
+public:
+    SimbodyStepper(IntegratorKind kind, const System& system, const SimulationOptions& options)
+        : m_integrator(make(kind, system)) {
+        m_integrator->setAccuracy(options.accuracy);
+        m_integrator->setAllowInterpolation(options.interpolate_outputs);
+        m_integrator->setReturnEveryInternalStep(true);
+        m_integrator->setFinalTime(options.t_end_s);
     }
-    throw std::invalid_argument("unknown integrator");
+    void initialize(const State& state) override { m_integrator->initialize(state); }
+    void advanceTo(double t_report_s,
+                   const std::function<void(const State&)>& after_step) override {
+        for (;;) {
+            const Integrator::SuccessfulStepStatus status = m_integrator->stepTo(t_report_s);
+            after_step(m_integrator->getState());
+            if (status == Integrator::ReachedReportTime || status == Integrator::EndOfSimulation ||
+                m_integrator->getTime() >= t_report_s) {
+                break;
+            }
+        }
+        if (m_integrator->isSimulationOver() &&
+            m_integrator->getTerminationReason() != Integrator::ReachedFinalTime) {
+            throw std::runtime_error(
+                Integrator::getTerminationReasonString(m_integrator->getTerminationReason()));
+        }
+    }
+    const State& getState() const override { return m_integrator->getState(); }
+    IntegratorStatistics getStatistics() const override {
+        IntegratorStatistics s;
+        s.steps_taken = m_integrator->getNumStepsTaken();
+        s.steps_attempted = m_integrator->getNumStepsAttempted();
+        s.derivative_evaluations = m_integrator->getNumRealizations();
+        return s;
+    }
+
+private:
+    static std::unique_ptr<Integrator> make(IntegratorKind kind, const System& system) {
+        switch (kind) {
+        case IntegratorKind::RungeKuttaMerson:
+            return std::make_unique<RungeKuttaMersonIntegrator>(system);
+        case IntegratorKind::RungeKuttaFeldberg:
+            return std::make_unique<RungeKuttaFeldbergIntegrator>(system);
+        case IntegratorKind::RungeKutta3:
+            return std::make_unique<RungeKutta3Integrator>(system);
+        case IntegratorKind::CPodes:
+            return std::make_unique<CPodesIntegrator>(system);
+        case IntegratorKind::BogackiShampine:
+            break;
+        }
+        throw std::invalid_argument("not one of Simbody's integrators");
+    }
+    std::unique_ptr<Integrator> m_integrator;
+};
+
+class BogackiShampineStepper final : public Stepper {
+public:
+    BogackiShampineStepper(const System& system, const SimulationOptions& options)
+        : m_integrator(system) {
+        m_integrator.setAccuracy(options.accuracy);
+    }
+    void initialize(const State& state) override { m_integrator.initialize(state); }
+    void advanceTo(double t_report_s,
+                   const std::function<void(const State&)>& after_step) override {
+        while (m_integrator.getTime() < t_report_s) {
+            m_integrator.step(t_report_s);
+            after_step(m_integrator.getState());
+        }
+    }
+    const State& getState() const override { return m_integrator.getState(); }
+    IntegratorStatistics getStatistics() const override {
+        IntegratorStatistics s;
+        s.steps_taken = m_integrator.getNumStepsTaken();
+        s.steps_attempted = m_integrator.getNumStepsAttempted();
+        s.derivative_evaluations = m_integrator.getNumRealizations();
+        return s;
+    }
+
+private:
+    BogackiShampineIntegrator m_integrator;
+};
+
+std::unique_ptr<Stepper> makeStepper(const System& system, const SimulationOptions& options) {
+    if (options.integrator == IntegratorKind::BogackiShampine) {
+        return std::make_unique<BogackiShampineStepper>(system, options);
+    }
+    return std::make_unique<SimbodyStepper>(options.integrator, system, options);
 }
 
 /// "t = 1.25 s; elbow_coord_0 = 1.3 rad, ...; biceps.activation = 0.4, biceps.fiber_length = ..."
@@ -77,6 +167,11 @@ void validateOptions(const SimulationOptions& o) {
                      "output_interval", o.output_interval_s, "output_interval > 0 s");
     requireParameter(o.accuracy > 0.0 && o.accuracy < 1.0, kName, "accuracy", o.accuracy,
                      "0 < accuracy < 1");
+    if (o.interpolate_outputs && o.integrator == IntegratorKind::BogackiShampine) {
+        throw InvalidParameterError(std::string(kName) +
+                                    ": interpolate_outputs is not available with bs23 (its "
+                                    "steps end at every sample time)");
+    }
 }
 
 } // namespace
@@ -91,6 +186,8 @@ const char* toString(IntegratorKind kind) {
         return "rk3";
     case IntegratorKind::CPodes:
         return "cpodes";
+    case IntegratorKind::BogackiShampine:
+        return "bs23";
     }
     return "unknown";
 }
@@ -122,11 +219,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     SimulationResult result;
     result.trajectory = makeTrajectory(model);
 
-    std::unique_ptr<Integrator> integrator = makeIntegrator(options.integrator, system);
-    integrator->setAccuracy(options.accuracy);
-    integrator->setAllowInterpolation(options.interpolate_outputs);
-    integrator->setReturnEveryInternalStep(true);
-    integrator->setFinalTime(options.t_end_s);
+    std::unique_ptr<Stepper> stepper = makeStepper(system, options);
 
     std::vector<bool> clamp_reported(model.getMuscles().size(), false);
     auto checkClamps = [&](const State& state) {
@@ -143,56 +236,41 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
             }
         }
     };
+    const std::function<void(const State&)> after_step = checkClamps;
 
     const auto start = std::chrono::steady_clock::now();
     const double t_end = options.t_end_s;
     const auto num_intervals =
         static_cast<long>(std::ceil(t_end / options.output_interval_s - 1e-9));
     try {
-        integrator->initialize(initial_state);
-        system.realize(integrator->getState(), Stage::Acceleration);
-        result.trajectory.appendRow(sampleRow(model, integrator->getState()));
-        checkClamps(integrator->getState());
+        stepper->initialize(initial_state);
+        system.realize(stepper->getState(), Stage::Acceleration);
+        result.trajectory.appendRow(sampleRow(model, stepper->getState()));
+        checkClamps(stepper->getState());
         for (long k = 1; k <= num_intervals; ++k) {
             const double t_report =
                 std::min(t_end, static_cast<double>(k) * options.output_interval_s);
-            for (;;) {
-                const Integrator::SuccessfulStepStatus status = integrator->stepTo(t_report);
-                const State& state = integrator->getState();
-                checkClamps(state);
-                if (status == Integrator::ReachedReportTime ||
-                    status == Integrator::EndOfSimulation || state.getTime() >= t_report) {
-                    break;
-                }
-            }
-            const State& state = integrator->getState();
+            stepper->advanceTo(t_report, after_step);
+            const State& state = stepper->getState();
             system.realize(state, Stage::Acceleration);
             result.trajectory.appendRow(sampleRow(model, state));
             if (options.progress) {
                 options.progress(state.getTime(), t_end);
             }
-            if (integrator->isSimulationOver() &&
-                integrator->getTerminationReason() != Integrator::ReachedFinalTime) {
-                throw std::runtime_error(
-                    Integrator::getTerminationReasonString(integrator->getTerminationReason()));
-            }
         }
         result.completed = true;
-        result.stopped_at_s = integrator->getTime();
+        result.stopped_at_s = stepper->getState().getTime();
     } catch (const std::exception& e) {
         result.completed = false;
-        result.stopped_at_s = integrator->getTime();
-        result.failure_message =
-            "integration stopped at t = " + formatNumber(integrator->getTime()) +
-            " s: " + oneLine(e.what()) +
-            "; last state: " + describeState(model, integrator->getState());
+        result.stopped_at_s = stepper->getState().getTime();
+        result.failure_message = "integration stopped at t = " + formatNumber(result.stopped_at_s) +
+                                 " s: " + oneLine(e.what()) +
+                                 "; last state: " + describeState(model, stepper->getState());
     }
     const auto stop = std::chrono::steady_clock::now();
 
     IntegratorStatistics& s = result.statistics;
-    s.steps_taken = integrator->getNumStepsTaken();
-    s.steps_attempted = integrator->getNumStepsAttempted();
-    s.derivative_evaluations = integrator->getNumRealizations();
+    s = stepper->getStatistics();
     s.wall_time_s = std::chrono::duration<double>(stop - start).count();
     s.real_time_factor = s.wall_time_s > 0.0 ? result.stopped_at_s / s.wall_time_s : 0.0;
     return result;

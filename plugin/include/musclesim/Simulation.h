@@ -21,8 +21,17 @@ so far and says where and why it stopped.
 
 namespace musclesim {
 
-enum class IntegratorKind { RungeKuttaMerson, RungeKuttaFeldberg, RungeKutta3, CPodes };
-/// "rk-merson", "rk-feldberg", "rk3", "cpodes".
+/// Simbody's Runge-Kutta-Merson (OpenSim's Manager default), Runge-Kutta-Feldberg,
+/// Runge-Kutta 3 and CPodes, and musclesim's own Bogacki-Shampine 3(2) pair
+/// (BogackiShampineIntegrator.h).
+enum class IntegratorKind {
+    RungeKuttaMerson,
+    RungeKuttaFeldberg,
+    RungeKutta3,
+    CPodes,
+    BogackiShampine
+};
+/// "rk-merson", "rk-feldberg", "rk3", "cpodes", "bs23".
 const char* toString(IntegratorKind kind);
 
 struct SimulationOptions {

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <Simbody.h>
+
+namespace musclesim {
+
+/// musclesim's own error-controlled integrator for Simbody systems: the Bogacki–Shampine 3(2)
+/// Runge–Kutta pair (the method of MATLAB's ode23), first-same-as-last, with Simbody's step-size
+/// controller and an infinity error norm.
+///
+/// Why it exists: the study's damped Millard muscle makes the arm mildly stiff (a fiber relaxation
+/// rate of a few hundred 1/s), so every explicit method takes steps limited by stability, not
+/// accuracy, and cost is set by how many derivative evaluations a step needs and what each step
+/// costs besides them. This integrator evaluates three derivatives per step, keeps every vector it
+/// needs preallocated (no allocation per step), and has no interpolation, event or projection
+/// machinery: see benchmarks/RESULTS.md for what that buys against Simbody's integrators at equal
+/// error.
+///
+/// What it supports: systems without constraint equations and without quaternions (no projection
+/// is needed: nQErr = nUErr = nUDotErr = 0) and without event triggers; prescribed motion (a
+/// `Motion`) is applied at every stage. The constructor refuses anything else, naming the reason.
+///
+/// Semantics kept from Simbody (MODEL_SPEC §12): an exception while evaluating a trial stage
+/// rejects the step as if its error were infinite (step ×0.1); a step that can no longer advance
+/// time throws std::runtime_error.
+class BogackiShampineIntegrator {
+public:
+    /// `system` must outlive the integrator and have been realized through Topology.
+    explicit BogackiShampineIntegrator(const SimTK::System& system);
+
+    /// Relative accuracy in (0, 1): no component of the local error estimate, divided by
+    /// max(1, |y_i|), may exceed it. Default 1e-3 (Simbody's default). Simbody's integrators use
+    /// a weighted RMS over the state instead, which prescribed (error-free) components dilute;
+    /// compare the two at equal error, not at equal setting (benchmarks/RESULTS.md).
+    void setAccuracy(double accuracy);
+    double getAccuracy() const { return m_accuracy; }
+    /// The first trial step [s]; default 0.01 s (Simbody's: the system's time scale / 10).
+    void setInitialStepSize(double step_s);
+
+    /// Starts from `state` (copied; prescribed motion applied) at its time; realizes it to
+    /// Acceleration. Throws std::invalid_argument for a system this integrator cannot handle.
+    void initialize(const SimTK::State& state);
+
+    /// Takes one successful step, ending exactly at `t_stop_s` if that is reached first (a step
+    /// within 1e-3 of its size of `t_stop_s` is stretched onto it). Returns the new time [s].
+    /// Afterwards getState() is realized to Acceleration.
+    double step(double t_stop_s);
+
+    /// The current state, realized through Acceleration.
+    const SimTK::State& getState() const { return m_state; }
+    double getTime() const { return m_state.getTime(); }
+
+    int getNumStepsTaken() const { return m_steps_taken; }
+    int getNumStepsAttempted() const { return m_steps_attempted; }
+    int getNumRealizations() const { return m_realizations; }
+
+private:
+    /// Sets the working state to (t, y), applies prescribed motion, realizes to Acceleration and
+    /// copies the derivative into `ydot`; false if the evaluation threw.
+    bool evaluate(double t_s, const SimTK::Vector& y, SimTK::Vector& ydot);
+    /// The largest component of `error` scaled by max(1, |y_i|) (infinity norm).
+    double errorNorm(const SimTK::Vector& error, const SimTK::Vector& y) const;
+
+    const SimTK::System& m_system;
+    double m_accuracy = 1e-3;
+    double m_next_step_s = 0.01;
+    SimTK::State m_state;
+    // y_n, its derivative k1 (FSAL), the stages, the trial solution and the error estimate.
+    SimTK::Vector m_y, m_k1, m_k2, m_k3, m_k4, m_stage, m_trial, m_error;
+    int m_steps_taken = 0;
+    int m_steps_attempted = 0;
+    int m_realizations = 0;
+};
+
+} // namespace musclesim
