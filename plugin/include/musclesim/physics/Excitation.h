@@ -52,7 +52,8 @@ public:
         double end_value = 1.0;                ///< u after t1 [normalized]
     };
     StepExcitation() : StepExcitation(Parameters{}) {}
-    /// Throws InvalidParameterError if t0 == t1 or a value is not finite.
+    /// Throws InvalidParameterError if t0 == t1 or a value is not finite; logs a warning for
+    /// t1 < t0 (a reversed step: valid in OpenSim, but often a slip in a hand-edited file).
     explicit StepExcitation(const Parameters& parameters);
 
     double calcValue(double time_s) const override;
