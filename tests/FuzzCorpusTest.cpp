@@ -16,7 +16,7 @@ namespace {
 TEST(FuzzCorpus, EveryInputReadsOrIsRefusedCleanly) {
     int files = 0, read = 0;
     for (const std::string& folder : {std::string(MUSCLESIM_SOURCE_DIR) + "/fuzz/corpus",
-                                     std::string(MUSCLESIM_MODELS_DIR), test::dataPath("osim")}) {
+                                      std::string(MUSCLESIM_MODELS_DIR), test::dataPath("osim")}) {
         for (const auto& entry : std::filesystem::directory_iterator(folder)) {
             if (!entry.is_regular_file()) {
                 continue;

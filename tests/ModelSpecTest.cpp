@@ -75,8 +75,9 @@ TEST(ModelBuilder, JointOffsetFramesPlaceTheBodies) {
     const BuiltModel model(makeArmModel(studyArmParameters()));
     const SimTK::State state = model.makeInitialState(false);
     // Shoulder at Ground's origin, humerus origin (its distal end, the elbow) 0.32 m below it.
-    EXPECT_NEAR((model.getBody("humerus").getBodyOriginLocation(state) - SimTK::Vec3(0, -0.32, 0)).norm(),
-                0.0, 1e-15);
+    EXPECT_NEAR(
+        (model.getBody("humerus").getBodyOriginLocation(state) - SimTK::Vec3(0, -0.32, 0)).norm(),
+        0.0, 1e-15);
     // At 90 degrees of flexion the radius points horizontally from the elbow: its origin (distal
     // end) is 0.25 m from the elbow, at the elbow's height.
     const SimTK::Vec3 radius_origin = model.getBody("radius").getBodyOriginLocation(state);
@@ -90,8 +91,9 @@ TEST(ModelBuilder, ABodyOrientationOffsetRotatesAboutXThenYThenZ) {
     const BuiltModel model(spec);
     const SimTK::State state = model.makeInitialState(false);
     // The humerus hangs along the frame's -y, which a +90 degree z rotation turns to +x.
-    EXPECT_NEAR((model.getBody("humerus").getBodyOriginLocation(state) - SimTK::Vec3(0.32, 0, 0)).norm(),
-                0.0, 1e-15);
+    EXPECT_NEAR(
+        (model.getBody("humerus").getBodyOriginLocation(state) - SimTK::Vec3(0.32, 0, 0)).norm(),
+        0.0, 1e-15);
 }
 
 } // namespace

@@ -29,7 +29,8 @@ std::string studyOsimWith(const std::string& from, const std::string& to) {
     return at == std::string::npos ? text : text.replace(at, from.size(), to);
 }
 
-std::string errorOf(const std::string& text, const std::vector<io::PropertySetting>& settings = {}) {
+std::string errorOf(const std::string& text,
+                    const std::vector<io::PropertySetting>& settings = {}) {
     try {
         io::parseOsimText(text, "arm.osim", settings);
     } catch (const io::OsimError& e) {
@@ -40,7 +41,8 @@ std::string errorOf(const std::string& text, const std::vector<io::PropertySetti
 
 int lineOf(const std::string& text, const std::string& needle) {
     const auto at = text.find(needle);
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    return 1 +
+           static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
 }
 
 TEST(OsimReader, ReadsTheStudyFileAsTheInlineModel) {
@@ -66,7 +68,7 @@ TEST(OsimReader, ReadsTheStudyFileAsTheInlineModel) {
     const auto& m = read.muscles[0];
     EXPECT_EQ(m.parameters.max_isometric_force, 109.0);
     EXPECT_EQ(m.parameters.tendon_slack_length, 0.125);
-    EXPECT_EQ(m.parameters.fiber_damping, 0.1); // absent: OpenSim's default
+    EXPECT_EQ(m.parameters.fiber_damping, 0.1);                     // absent: OpenSim's default
     EXPECT_EQ(m.parameters.active_force_length.minimum_value, 0.0); // written resolved
     EXPECT_EQ(m.path[1].body, "radius");
     EXPECT_EQ(m.excitation->describe(), "step 0.3 -> 1 over [0.5, 3] s");
@@ -77,7 +79,8 @@ TEST(OsimReader, AbsentPropertiesTakeOpenSimDefaults) {
     // Remove the whole ForceVelocityCurve and the step's times: all defaults.
     std::string text = studyOsimWith("<transition_start_time>0.5</transition_start_time>", "");
     const auto start = text.find("<ForceVelocityCurve");
-    const auto end = text.find("</ForceVelocityCurve>") + std::string("</ForceVelocityCurve>").size();
+    const auto end =
+        text.find("</ForceVelocityCurve>") + std::string("</ForceVelocityCurve>").size();
     text.erase(start, end - start);
     const ModelSpec model = io::parseOsimText(text, "arm.osim");
     const auto& fv = model.muscles[0].parameters.force_velocity;
@@ -95,18 +98,22 @@ TEST(OsimReader, ReadsOlderActuatorListsAndConstantControls) {
     with_constant.replace(start, end - start, "<Constant><value>0.7</value></Constant>");
     EXPECT_EQ(io::parseOsimText(text, "arm.osim").muscles[0].excitation->describe(),
               "step 0.3 -> 1 over [0.5, 3] s");
-    EXPECT_EQ(io::parseOsimText(with_constant, "arm.osim").muscles[0].excitation->calcValue(4.0), 0.7);
+    EXPECT_EQ(io::parseOsimText(with_constant, "arm.osim").muscles[0].excitation->calcValue(4.0),
+              0.7);
 }
 
 TEST(OsimReader, RecordsWhichMusclePropertiesTheFileSets) {
     const ModelSpec model = io::readOsimFile(test::dataPath("osim/paper_sim1.osim"));
     const auto& explicit_set = model.muscles[0].parameters.explicitly_set;
-    EXPECT_NE(std::find(explicit_set.begin(), explicit_set.end(), "ActiveForceLengthCurve.minimum_value"),
+    EXPECT_NE(
+        std::find(explicit_set.begin(), explicit_set.end(), "ActiveForceLengthCurve.minimum_value"),
+        explicit_set.end());
+    EXPECT_EQ(std::find(explicit_set.begin(), explicit_set.end(), "fiber_damping"),
               explicit_set.end());
-    EXPECT_EQ(std::find(explicit_set.begin(), explicit_set.end(), "fiber_damping"), explicit_set.end());
 }
 
-// ---- --set ---------------------------------------------------------------------------------------
+// ---- --set
+// ---------------------------------------------------------------------------------------
 
 ModelSpec withSettings(const std::vector<std::string>& settings) {
     std::vector<io::PropertySetting> parsed;
@@ -117,11 +124,10 @@ ModelSpec withSettings(const std::vector<std::string>& settings) {
 }
 
 TEST(OsimSettings, SetPropertiesByNameAndByPath) {
-    const ModelSpec model = withSettings({"biceps.max_isometric_force=250",
-                                          "biceps.ActiveForceLengthCurve.minimum_value=0.1",
-                                          "biceps.fiber_damping=0.2",
-                                          "/jointset/elbow/elbow_coord_0.default_value=1.2",
-                                          "radius.mass_center=0 0.08 0.01"});
+    const ModelSpec model = withSettings(
+        {"biceps.max_isometric_force=250", "biceps.ActiveForceLengthCurve.minimum_value=0.1",
+         "biceps.fiber_damping=0.2", "/jointset/elbow/elbow_coord_0.default_value=1.2",
+         "radius.mass_center=0 0.08 0.01"});
     EXPECT_EQ(model.muscles[0].parameters.max_isometric_force, 250.0);
     EXPECT_EQ(model.muscles[0].parameters.active_force_length.minimum_value, 0.1);
     EXPECT_EQ(model.muscles[0].parameters.fiber_damping, 0.2); // created: absent from the file
@@ -135,26 +141,31 @@ TEST(OsimSettings, UnknownNamesAreErrorsNeverIgnored) {
     EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("biceps.max_isometrc_force=1")}),
               "--set biceps.max_isometrc_force=1: unknown property <max_isometrc_force> in "
               "Millard2012EquilibriumMuscle 'biceps'");
-    EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("biceps.max_isometric_force=abc")}),
-              "--set biceps.max_isometric_force=abc: <max_isometric_force> of "
-              "Millard2012EquilibriumMuscle 'biceps' is 'abc', not a number");
+    EXPECT_EQ(
+        errorOf(studyOsimText(), {io::parsePropertySetting("biceps.max_isometric_force=abc")}),
+        "--set biceps.max_isometric_force=abc: <max_isometric_force> of "
+        "Millard2012EquilibriumMuscle 'biceps' is 'abc', not a number");
     EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("radius.mass_center=0 1")}),
               "--set radius.mass_center=0 1: <mass_center> of Body 'radius' has 2 numbers ('0 "
               "1'); expected 3, space-separated");
-    EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("/jointset/knee/knee_coord.default_value=1")}),
-              "--set /jointset/knee/knee_coord.default_value=1: no component 'knee' in '/jointset'");
+    EXPECT_EQ(
+        errorOf(studyOsimText(),
+                {io::parsePropertySetting("/jointset/knee/knee_coord.default_value=1")}),
+        "--set /jointset/knee/knee_coord.default_value=1: no component 'knee' in '/jointset'");
     EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("biceps.GeometryPath=1")}),
               "--set biceps.GeometryPath=1: <GeometryPath> is an object, not a value; name one of "
               "its properties");
     // A name shared by two components (each joint has a frame called humerus_offset) needs a path.
-    EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("humerus_offset.translation=0 0 0")}),
-              "--set humerus_offset.translation=0 0 0: 'humerus_offset' names several components; "
-              "use a path: /jointset/shoulder/humerus_offset /jointset/elbow/humerus_offset");
+    EXPECT_EQ(
+        errorOf(studyOsimText(), {io::parsePropertySetting("humerus_offset.translation=0 0 0")}),
+        "--set humerus_offset.translation=0 0 0: 'humerus_offset' names several components; "
+        "use a path: /jointset/shoulder/humerus_offset /jointset/elbow/humerus_offset");
     // A value out of range is caught by the model's validation, naming the setting's target.
-    EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("biceps.tendon_slack_length=-1")}),
-              "arm.osim:" + std::to_string(lineOf(studyOsimText(), "<Millard2012EquilibriumMuscle")) +
-                  ": muscle 'biceps': biceps: tendon_slack_length = -1 is out of range; allowed: "
-                  "tendon_slack_length > 0 m");
+    EXPECT_EQ(
+        errorOf(studyOsimText(), {io::parsePropertySetting("biceps.tendon_slack_length=-1")}),
+        "arm.osim:" + std::to_string(lineOf(studyOsimText(), "<Millard2012EquilibriumMuscle")) +
+            ": muscle 'biceps': biceps: tendon_slack_length = -1 is out of range; allowed: "
+            "tendon_slack_length > 0 m");
 }
 
 TEST(OsimSettings, MalformedSettingsExplainTheForm) {
@@ -172,7 +183,8 @@ TEST(OsimSettings, MalformedSettingsExplainTheForm) {
     EXPECT_EQ(path.value, "1.2");
 }
 
-// ---- Refusals ------------------------------------------------------------------------------------
+// ---- Refusals
+// ------------------------------------------------------------------------------------
 
 TEST(OsimRefusals, MalformedXmlGivesTheLine) {
     // tinyxml2 reports a mismatched closing tag at the line of the element it closes badly.
@@ -185,18 +197,21 @@ TEST(OsimRefusals, MalformedXmlGivesTheLine) {
 TEST(OsimRefusals, UnsupportedElementsAreNamedWithTheirLine) {
     std::string text = studyOsimWith("<PinJoint name=\"elbow\">", "<WeldJoint name=\"elbow\">");
     text.replace(text.find("</PinJoint>", text.find("<WeldJoint")), 11, "</WeldJoint>");
-    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<WeldJoint")) +
-                                 ": unsupported joint WeldJoint 'elbow' (musclesim reads PinJoint)");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<WeldJoint")) +
+                  ": unsupported joint WeldJoint 'elbow' (musclesim reads PinJoint)");
 
     text = studyOsimWith("<ForceSet name=\"forceset\">\n\t\t\t<objects>",
                          "<ForceSet name=\"forceset\">\n\t\t\t<objects><CoordinateLimitForce "
                          "name=\"limit\"/>");
-    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<CoordinateLimitForce")) +
-                                 ": unsupported force CoordinateLimitForce 'limit' (musclesim reads "
-                                 "Millard2012EquilibriumMuscle)");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<CoordinateLimitForce")) +
+                  ": unsupported force CoordinateLimitForce 'limit' (musclesim reads "
+                  "Millard2012EquilibriumMuscle)");
 
-    text = studyOsimWith("<max_isometric_force>109</max_isometric_force>",
-                         "<max_isometric_force>109</max_isometric_force><spindle_gain>2</spindle_gain>");
+    text = studyOsimWith(
+        "<max_isometric_force>109</max_isometric_force>",
+        "<max_isometric_force>109</max_isometric_force><spindle_gain>2</spindle_gain>");
     EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<spindle_gain>")) +
                                  ": unsupported element <spindle_gain> in "
                                  "Millard2012EquilibriumMuscle 'biceps' (it would change the "
@@ -204,9 +219,10 @@ TEST(OsimRefusals, UnsupportedElementsAreNamedWithTheirLine) {
 
     text = studyOsimWith("</JointSet>", "</JointSet><ConstraintSet name=\"constraintset\"><objects>"
                                         "<WeldConstraint name=\"w\"/></objects></ConstraintSet>");
-    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<WeldConstraint")) +
-                                 ": unsupported WeldConstraint 'w' in ConstraintSet 'constraintset' "
-                                 "(it would change the dynamics, and musclesim does not model it)");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<WeldConstraint")) +
+                  ": unsupported WeldConstraint 'w' in ConstraintSet 'constraintset' "
+                  "(it would change the dynamics, and musclesim does not model it)");
 }
 
 TEST(OsimReader, IgnoresReportersButNotOtherComponents) {
@@ -227,22 +243,25 @@ TEST(OsimRefusals, BadValuesNameTheFieldAndLine) {
     EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<mass>heavy")) +
                                  ": <mass> of Body 'humerus' is 'heavy', not a number");
     text = studyOsimWith("<locked>true</locked>", "<locked>yes</locked>");
-    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<locked>yes")) +
-                                 ": <locked> of Coordinate 'shoulder_coord_0' is 'yes'; allowed: true "
-                                 "or false");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<locked>yes")) +
+                  ": <locked> of Coordinate 'shoulder_coord_0' is 'yes'; allowed: true "
+                  "or false");
     text = studyOsimWith("<mass>1.6799999999999999</mass>", "<mass>-1</mass>");
     EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<Body name=\"humerus\">")) +
                                  ": body 'humerus': mass = -1 kg; allowed: mass > 0 kg");
     text = studyOsimWith("<socket_parent_frame>/bodyset/radius</socket_parent_frame>",
                          "<socket_parent_frame>/bodyset/ulna</socket_parent_frame>");
-    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<PathPoint name=\"insertion\">")) +
-                                 ": PathPoint 'insertion': socket_parent_frame '/bodyset/ulna' is "
-                                 "not ground or a body of the model");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<PathPoint name=\"insertion\">")) +
+                  ": PathPoint 'insertion': socket_parent_frame '/bodyset/ulna' is "
+                  "not ground or a body of the model");
 }
 
 TEST(OsimRefusals, NotAModelAndOldVersions) {
-    EXPECT_EQ(errorOf("<?xml version=\"1.0\"?>\n<Scene/>"),
-              "arm.osim:2: not an OpenSim model: the root element is <Scene>, not <OpenSimDocument>");
+    EXPECT_EQ(
+        errorOf("<?xml version=\"1.0\"?>\n<Scene/>"),
+        "arm.osim:2: not an OpenSim model: the root element is <Scene>, not <OpenSimDocument>");
     EXPECT_EQ(errorOf("<OpenSimDocument Version=\"30000\"><Model/></OpenSimDocument>"),
               "arm.osim:1: written by OpenSim 3.x or older (Version=\"30000\"); musclesim reads "
               "the OpenSim 4 format: open and save the model in OpenSim 4");
@@ -262,9 +281,10 @@ TEST(OsimRefusals, ControllerMismatches) {
                                  "of the model");
     text = studyOsimWith("<socket_actuators>/forceset/biceps</socket_actuators>",
                          "<socket_actuators>/forceset/biceps /forceset/biceps2</socket_actuators>");
-    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<socket_actuators>")) +
-                                 ": PrescribedController 'prescribedcontroller' names 2 actuator(s) "
-                                 "but has 1 control function(s); it needs one per actuator");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<socket_actuators>")) +
+                  ": PrescribedController 'prescribedcontroller' names 2 actuator(s) "
+                  "but has 1 control function(s); it needs one per actuator");
 }
 
 TEST(OsimReader, TheModelsFolderFilesLoad) {

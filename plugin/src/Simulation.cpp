@@ -38,7 +38,10 @@ public:
     SimbodyStepper(IntegratorKind kind, const System& system, const SimulationOptions& options)
         : m_integrator(make(kind, system)) {
         m_integrator->setAccuracy(options.accuracy);
-        m_integrator->setAllowInterpolation(options.interpolate_outputs);
+        // Simbody 3.7's CPodes without interpolation stops one sample short of the final time
+        // and reports it reached (EndOfSimulation at t_end - interval): it always interpolates.
+        m_integrator->setAllowInterpolation(options.interpolate_outputs ||
+                                            kind == IntegratorKind::CPodes);
         m_integrator->setReturnEveryInternalStep(true);
         m_integrator->setFinalTime(options.t_end_s);
     }
@@ -57,6 +60,10 @@ public:
             m_integrator->getTerminationReason() != Integrator::ReachedFinalTime) {
             throw std::runtime_error(
                 Integrator::getTerminationReasonString(m_integrator->getTerminationReason()));
+        }
+        if (m_integrator->getTime() < t_report_s) {
+            throw std::runtime_error("the integrator ended before the report time " +
+                                     formatNumber(t_report_s) + " s");
         }
     }
     const State& getState() const override { return m_integrator->getState(); }
