@@ -22,11 +22,35 @@ run physics musclesim_physics_benchmark '.'
 run evaluation musclesim_simulation_benchmark 'DerivativeEvaluation'
 run whole musclesim_simulation_benchmark 'StudySim1'
 
+# Whole-process wall time of the app (what a user waits for), median of 21 runs, timed by bash's
+# own clock (no process is forked to read it).
+process_ms() { # args...
+    local times=() start end
+    for _ in $(seq 21); do
+        start=${EPOCHREALTIME/./}
+        "$@" > /dev/null 2>&1
+        end=${EPOCHREALTIME/./}
+        times+=($(( end - start )))
+    done
+    printf '%s\n' "${times[@]}" | sort -n | awk '{ t[NR] = $1 } END { printf "%.1f", t[11] / 1000 }'
+}
+app="${build_dir}/bin/musclesim"
+model="${repo_dir}/data/osim/paper_sim1.osim"
+echo "timing whole processes of ${app}" >&2
+process_help="$(process_ms "${app}" --help)"
+process_opensim="$(process_ms "${app}" run "${model}")"
+process_bs23="$(process_ms "${app}" run "${model}" --integrator bs23 --accuracy 1e-7)"
+
 {
     echo "# musclesim benchmarks"
     echo
     echo "Measured $(date -u +%Y-%m-%d) on $(nproc) cores ($(uname -m)), by \`bash benchmarks/run_benchmarks.sh\`."
-    echo "Simbody: Debian's libsimbody-dev $(dpkg-query -W -f='${Version}' libsimbody-dev 2>/dev/null || echo '?')."
+    simbody_dir="$(sed -n 's/^Simbody_DIR:[A-Z]*=//p' "${build_dir}/CMakeCache.txt")"
+    if [[ "${simbody_dir}" == /usr/* ]]; then
+        echo "Simbody: Debian's libsimbody-dev $(dpkg-query -W -f='${Version}' libsimbody-dev 2>/dev/null || echo '?') (${simbody_dir})."
+    else
+        echo "Simbody: a Release build of Debian's simbody source package (${simbody_dir})."
+    fi
     echo
     echo "## Per call"
     echo
@@ -40,18 +64,48 @@ run whole musclesim_simulation_benchmark 'StudySim1'
     echo
     echo "## Whole 10 s study simulation 1"
     echo
-    echo "Arguments: -log10(accuracy) and, for musclesim, whether outputs are interpolated (1) or every"
-    echo "10 ms sample ends an integrator step (0). Errors are the largest differences from OpenSim's"
-    echo "accuracy-1e-9 run at its 10 ms rows. OpenSim 4.5.2 at accuracy 1e-5: 0.27 s integration"
-    echo "(1276 steps, 1570 attempted), errors 1.1e-7 rad, 7.7e-3 N, 5.3e-6."
+    echo "Arguments of BM_StudySim1_Musclesim: -log10(accuracy); whether outputs are interpolated (1) or"
+    echo "every 10 ms sample ends an integrator step (0); the integrator (0 rk-merson, 1 rk-feldberg,"
+    echo "2 rk3, 3 cpodes: Simbody's; 4 bs23: musclesim's). Errors are the largest differences from"
+    echo "OpenSim's accuracy-1e-9 run at its 10 ms rows; \"OpenSim's\" marks the runs whose three errors"
+    echo "are all within OpenSim 4.5.2's own at accuracy 1e-5 (0.27 s integration, 1276 steps, 1570"
+    echo "attempted; errors 1.1e-7 rad, 7.7e-3 N, 5.3e-6)."
     echo
-    echo "| benchmark | wall time | steps | attempted | evaluations | err angle [rad] | err force [N] | err activation |"
-    echo "|---|---|---|---|---|---|---|---|"
+    echo "| benchmark | wall time | steps | attempted | evaluations | err angle [rad] | err force [N] | err activation | within OpenSim's |"
+    echo "|---|---|---|---|---|---|---|---|---|"
     awk -F, 'NR == 1 { gsub(/"/, ""); for (i = 1; i <= NF; ++i) column[$i] = i; next }
              $5 == "ms" { gsub(/"/, "", $1);
-                 printf "| %s | %.1f ms | %d | %d | %d | %.2g | %.2g | %.2g |\n", $1, $4,
+                 ok = $(column["err_angle_rad"]) <= 1.1e-7 && $(column["err_force_N"]) <= 7.7e-3 &&
+                      $(column["err_activation"]) <= 5.3e-6
+                 printf "| %s | %.1f ms | %d | %d | %d | %.2g | %.2g | %.2g | %s |\n", $1, $4,
                      $(column["steps"]), $(column["attempted"]), $(column["evaluations"]),
-                     $(column["err_angle_rad"]), $(column["err_force_N"]), $(column["err_activation"]) }' \
+                     $(column["err_angle_rad"]), $(column["err_force_N"]), $(column["err_activation"]),
+                     ok ? "yes" : "" }' \
         "${work}/whole.csv"
+    echo
+    echo "## Equal error: the cheapest run of each integrator within OpenSim's errors"
+    echo
+    echo "| integrator | cheapest run | wall time | evaluations |"
+    echo "|---|---|---|---|"
+    awk -F, 'NR == 1 { gsub(/"/, ""); for (i = 1; i <= NF; ++i) column[$i] = i; next }
+             $5 == "ms" { gsub(/"/, "", $1);
+                 if (!($(column["err_angle_rad"]) <= 1.1e-7 && $(column["err_force_N"]) <= 7.7e-3 &&
+                       $(column["err_activation"]) <= 5.3e-6)) next
+                 n = split($1, part, "/"); kind = ($1 ~ /EquationsFloor/) ? "equations floor" : part[4]
+                 if (!(kind in best) || $4 < best[kind]) { best[kind] = $4; name[kind] = $1; ev[kind] = $(column["evaluations"]) } }
+             END { split("rk-merson rk-feldberg rk3 cpodes bs23", label, " ")
+                   for (k = 0; k <= 4; ++k) if (k in best) printf "| %s | %s | %.1f ms | %d |\n", label[k + 1], name[k], best[k], ev[k]
+                   if ("equations floor" in best) printf "| (equations floor, RK-Merson) | %s | %.1f ms | %d |\n", name["equations floor"], best["equations floor"], ev["equations floor"] }' \
+        "${work}/whole.csv"
+    echo
+    echo "## Whole process (\`musclesim run data/osim/paper_sim1.osim ...\`, median of 21)"
+    echo
+    echo "| command | wall time |"
+    echo "|---|---|"
+    echo "| \`musclesim --help\` (loading the program and its libraries) | ${process_help} ms |"
+    echo "| \`musclesim run paper_sim1.osim\` (OpenSim's settings: rk-merson, 1e-5) | ${process_opensim} ms |"
+    echo "| \`musclesim run paper_sim1.osim --integrator bs23 --accuracy 1e-7\` (OpenSim's error) | ${process_bs23} ms |"
+    echo
+    echo "OpenSim 4.5.2 on the same kind of machine: 0.33 s for the whole process."
 } > "${output}"
 echo "wrote ${output}" >&2
