@@ -79,6 +79,33 @@ TEST(BogackiShampineIntegrator, ConservesTheEnergyOfTheUnactuatedArm) {
     EXPECT_EQ(model.getCoordinates().at(0).body.getOneU(integrator.getState(), 0), 0.0);
 }
 
+/// The state after 1 s of study simulation 1, prescribing at every stage or only at the start.
+SimTK::Vector stateAfterOneSecond(const BuiltModel& model, bool steady, int* steps) {
+    BogackiShampineIntegrator integrator(model.getSystem());
+    integrator.setAccuracy(1e-7);
+    integrator.setPrescribedMotionIsSteady(steady);
+    integrator.initialize(model.makeInitialState(true));
+    while (integrator.getTime() < 1.0) {
+        integrator.step(1.0);
+    }
+    *steps = integrator.getNumStepsTaken();
+    return integrator.getState().getY();
+}
+
+TEST(BogackiShampineIntegrator, ASteadyLockNeedsPrescribingOnlyOnce) {
+    // The arm's shoulder is locked by Motion::Steady: skipping System::prescribe() at each stage
+    // must change nothing at all, bit for bit.
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    int steps_every_stage = 0, steps_once = 0;
+    const SimTK::Vector every_stage = stateAfterOneSecond(model, false, &steps_every_stage);
+    const SimTK::Vector once = stateAfterOneSecond(model, true, &steps_once);
+    EXPECT_EQ(steps_every_stage, steps_once);
+    ASSERT_EQ(every_stage.size(), once.size());
+    for (int i = 0; i < once.size(); ++i) {
+        EXPECT_EQ(every_stage[i], once[i]) << "y[" << i << "]";
+    }
+}
+
 /// Elbow angle after 1 s of the unactuated arm, with every step forced to `step_s` (stop times
 /// one step apart, a loose accuracy that never rejects).
 double angleAfterOneSecond(const BuiltModel& model, double step_s) {

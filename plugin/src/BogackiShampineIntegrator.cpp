@@ -77,7 +77,9 @@ bool BogackiShampineIntegrator::evaluate(double t_s, const Vector& y, Vector& yd
         m_state.updTime() = t_s;
         Real* state_y = m_state.updY().updContiguousScalarData();
         std::copy_n(y.getContiguousScalarData(), y.size(), state_y);
-        m_system.prescribe(m_state);
+        if (!m_prescribed_motion_is_steady) {
+            m_system.prescribe(m_state);
+        }
         m_system.realize(m_state, Stage::Acceleration);
         std::copy_n(m_state.getYDot().getContiguousScalarData(), ydot.size(),
                     ydot.updContiguousScalarData());

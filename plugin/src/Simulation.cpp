@@ -99,6 +99,8 @@ public:
     BogackiShampineStepper(const System& system, const SimulationOptions& options)
         : m_integrator(system) {
         m_integrator.setAccuracy(options.accuracy);
+        // A BuiltModel's only prescribed motion is Motion::Steady on its locked coordinates.
+        m_integrator.setPrescribedMotionIsSteady(true);
     }
     void initialize(const State& state) override { m_integrator.initialize(state); }
     void advanceTo(double t_report_s,

@@ -18,7 +18,8 @@ namespace musclesim {
 ///
 /// What it supports: systems without constraint equations and without quaternions (no projection
 /// is needed: nQErr = nUErr = nUDotErr = 0) and without event triggers; prescribed motion (a
-/// `Motion`) is applied at every stage. The constructor refuses anything else, naming the reason.
+/// `Motion`) is applied at every stage unless it is declared steady. The constructor refuses
+/// anything else, naming the reason.
 ///
 /// Semantics kept from Simbody (MODEL_SPEC §12): an exception while evaluating a trial stage
 /// rejects the step as if its error were infinite (step ×0.1); a step that can no longer advance
@@ -36,6 +37,12 @@ public:
     double getAccuracy() const { return m_accuracy; }
     /// The first trial step [s]; default 0.01 s (Simbody's: the system's time scale / 10).
     void setInitialStepSize(double step_s);
+
+    /// A promise that every prescribed motion in the system is steady — does not depend on time
+    /// or on the state, as Motion::Steady (a locked coordinate) — so applying it once in
+    /// initialize() is exact and every stage can skip System::prescribe(). Default false (apply
+    /// it at every stage). It saves about a third of each evaluation with a Release Simbody.
+    void setPrescribedMotionIsSteady(bool steady) { m_prescribed_motion_is_steady = steady; }
 
     /// Starts from `state` (copied; prescribed motion applied) at its time; realizes it to
     /// Acceleration. Throws std::invalid_argument for a system this integrator cannot handle.
@@ -64,6 +71,7 @@ private:
     const SimTK::System& m_system;
     double m_accuracy = 1e-3;
     double m_next_step_s = 0.01;
+    bool m_prescribed_motion_is_steady = false;
     SimTK::State m_state;
     // y_n, its derivative k1 (FSAL), the stages, the trial solution and the error estimate.
     SimTK::Vector m_y, m_k1, m_k2, m_k3, m_k4, m_stage, m_trial, m_error;
