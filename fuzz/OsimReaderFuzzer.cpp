@@ -4,11 +4,19 @@
 //
 //   build-fuzz/bin/musclesim_osim_fuzzer -max_total_time=60 corpus/ models/ data/osim/
 
+#include "musclesim/Log.h"
 #include "musclesim/io/OsimReader.h"
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
+
+// Warnings about inputs (a reversed step, a resolved configuration) are part of reading them, but
+// printing one per execution would slow the fuzzer and flood its log: they go nowhere.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    musclesim::setLogSink([](musclesim::LogLevel, const std::string&) {});
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
