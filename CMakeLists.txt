@@ -20,6 +20,15 @@ if(PROJECT_IS_TOP_LEVEL)
 endif()
 
 find_package(Simbody CONFIG REQUIRED)
+# Simbody's shared libraries when it has them (Debian's package), else its static ones (the Release
+# build cmake/setup.sh makes: static linking saves ~9 ms of loading at every start of the app).
+if(TARGET SimTKsimbody)
+    set(MUSCLESIM_SIMBODY_TARGETS SimTKsimbody SimTKmath SimTKcommon)
+elseif(TARGET SimTKsimbody_static)
+    set(MUSCLESIM_SIMBODY_TARGETS SimTKsimbody_static SimTKmath_static SimTKcommon_static)
+else()
+    message(FATAL_ERROR "Simbody in ${Simbody_DIR} has neither shared nor static library targets")
+endif()
 include(${PROJECT_SOURCE_DIR}/cmake/SimbodyBuildFlavor.cmake)
 musclesim_detect_simbody_flavor()
 

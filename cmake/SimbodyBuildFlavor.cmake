@@ -4,7 +4,9 @@
 # without NDEBUG, while a CMake Release build of musclesim defines it.
 #
 # This finds out which flavor the Simbody found here is, by checking whether a symbol that exists
-# only in builds without NDEBUG links, and sets MUSCLESIM_SIMBODY_WITHOUT_NDEBUG accordingly.
+# only in builds without NDEBUG links, and sets MUSCLESIM_SIMBODY_WITHOUT_NDEBUG accordingly. The
+# plugin target then carries -UNDEBUG (a Simbody without NDEBUG) or -DNDEBUG (with it) to itself
+# and to every consumer, whatever their build type.
 include(CheckCXXSourceCompiles)
 include(CMakePushCheckState)
 
@@ -13,7 +15,7 @@ function(musclesim_detect_simbody_flavor)
     unset(MUSCLESIM_SIMBODY_WITHOUT_NDEBUG CACHE)
     cmake_push_check_state(RESET)
     set(CMAKE_REQUIRED_QUIET ON)
-    set(CMAKE_REQUIRED_LIBRARIES SimTKcommon)
+    set(CMAKE_REQUIRED_LIBRARIES ${MUSCLESIM_SIMBODY_TARGETS})
     set(CMAKE_REQUIRED_FLAGS "-UNDEBUG")
     check_cxx_source_compiles([[
         #include <SimTKcommon.h>

@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
-# musclesim set-up: installs the Debian packages the build needs (only those missing), then
-# configures and builds musclesim in Release mode under ./build.
+# musclesim set-up: installs the Debian packages the build needs (only those missing), builds
+# Simbody 3.7 in Release mode from Debian's own source package (once per machine), then configures
+# and builds musclesim in Release mode under ./build.
 #
-# Idempotent: a second run installs nothing and rebuilds only what changed.
+# Idempotent: a second run installs nothing, reuses the cached Simbody and rebuilds only what changed.
 #
-#   bash cmake/setup.sh              # install what is missing, configure, build
+#   bash cmake/setup.sh                           # install what is missing, configure, build
 #   MUSCLESIM_BUILD_DIR=out bash cmake/setup.sh   # build somewhere else
-#   MUSCLESIM_SIMBODY=release bash cmake/setup.sh # against a Release build of Simbody 3.7
+#   MUSCLESIM_SIMBODY=debian bash cmake/setup.sh  # against Debian's binary libsimbody-dev instead
 #
-# MUSCLESIM_SIMBODY=release builds Debian's own Simbody 3.7 source package (apt-get source) in
-# CMake's Release mode, once per machine, into ${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}, and
-# builds musclesim against it. Debian's binary package keeps Simbody's internal checks on; the
-# Release build is about twice as fast per derivative evaluation (benchmarks/RESULTS.md). The first
-# time it takes roughly 15-20 minutes on 2 cores.
+# Why build Simbody: Debian's binary package keeps Simbody's internal checks on, which makes each
+# derivative evaluation ~2.6x slower (benchmarks/RESULTS*.md). The Release build is made from
+# Debian's own simbody source package (apt-get source, same version and patches), as static
+# libraries (linking them saves ~9 ms of loading at every start of the app), into
+# ${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}. The first time it takes about 8-10 minutes on 2
+# cores and ~50 MB of disk; later runs reuse it.
 #
 # On a fresh Debian bookworm machine as root it needs nothing else; as a normal user it uses sudo
 # for the package step, and says so first.
@@ -67,39 +69,68 @@ else
     echo "musclesim set-up: all required Debian packages are installed"
 fi
 
+# Builds Debian's simbody source package (version $1) in Release mode, static, into $2. Prints
+# progress every 10%; on failure prints the end of the build log and returns non-zero.
+build_release_simbody() {
+    local version="$1" prefix="$2" package work_dir source_dir
+    for package in dpkg-dev liblapack-dev libblas-dev; do
+        if [[ "$(dpkg-query -W -f='${Status}' "${package}" 2>/dev/null || true)" != "install ok installed" ]]; then
+            "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${package}" || return 1
+        fi
+    done
+    if ! grep -rqs "^Types: deb-src" /etc/apt/sources.list.d/ && ! grep -qs "^deb-src" /etc/apt/sources.list; then
+        echo "musclesim set-up: adding a deb-src entry for bookworm (source packages)"
+        printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
+            | "${sudo_cmd[@]}" tee /etc/apt/sources.list.d/musclesim-deb-src.sources >/dev/null
+        "${sudo_cmd[@]}" apt-get update -qq || return 1
+    fi
+    work_dir="$(mktemp -d)"
+    if ! (cd "${work_dir}" && apt-get source -qq "simbody=${version}" > "${work_dir}/source.log" 2>&1); then
+        tail -n 20 "${work_dir}/source.log" >&2
+        return 1
+    fi
+    source_dir="$(find "${work_dir}" -maxdepth 1 -type d -name 'simbody-*' | head -n 1)"
+    if ! { cmake -S "${source_dir}" -B "${work_dir}/build" -DCMAKE_BUILD_TYPE=Release \
+            -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF -DBUILD_VISUALIZER=OFF \
+            -DBUILD_DYNAMIC_LIBRARIES=OFF -DBUILD_STATIC_LIBRARIES=ON \
+            -DCMAKE_POSITION_INDEPENDENT_CODE=ON \
+            -DSIMBODY_VISUALIZER_INSTALL_DIR="${prefix}/libexec" \
+            -DCMAKE_INSTALL_PREFIX="${prefix}" > "${work_dir}/build.log" 2>&1 &&
+        cmake --build "${work_dir}/build" --parallel "${jobs}" 2>&1 | tee -a "${work_dir}/build.log" |
+            awk '/^\[ *[0-9]+%\]/ { p = $1; gsub(/[^0-9]/, "", p); p += 0
+                     if (p >= next_p) { printf "musclesim set-up: Simbody build %d%%\n", p; fflush(); next_p = p + 10 } }' &&
+        "${sudo_cmd[@]}" cmake --install "${work_dir}/build" >> "${work_dir}/build.log" 2>&1; }; then
+        tail -n 30 "${work_dir}/build.log" >&2
+        return 1
+    fi
+    "${sudo_cmd[@]}" touch "${prefix}/.musclesim-complete"
+    rm -rf "${work_dir}"
+}
+
 # Name the Simbody to use explicitly, so switching between the two reconfigures cleanly.
 debian_simbody_dir="$(dirname "$(dpkg -L libsimbody-dev | grep '/SimbodyConfig.cmake$' | head -n 1)")"
 cmake_args=(-DCMAKE_BUILD_TYPE=Release -DSimbody_DIR="${debian_simbody_dir}")
-if [[ "${MUSCLESIM_SIMBODY:-debian}" == "release" ]]; then
+simbody_choice="${MUSCLESIM_SIMBODY:-release}"
+if [[ "${simbody_choice}" != "release" && "${simbody_choice}" != "debian" ]]; then
+    echo "musclesim set-up: error: MUSCLESIM_SIMBODY=${simbody_choice}: allowed: release (default)" \
+        "or debian" >&2
+    exit 1
+fi
+if [[ "${simbody_choice}" == "release" ]]; then
     cache_dir="${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}"
     simbody_version="$(dpkg-query -W -f='${Version}' libsimbody-dev)"
-    simbody_prefix="${cache_dir}/simbody-${simbody_version}-release"
+    simbody_prefix="${cache_dir}/simbody-${simbody_version}-release-static"
     if [[ ! -f "${simbody_prefix}/.musclesim-complete" ]]; then
         echo "musclesim set-up: building Simbody ${simbody_version} from Debian's source package in" \
-            "Release mode into ${simbody_prefix} (once per machine; ~15-20 min on 2 cores)"
-        for package in dpkg-dev liblapack-dev libblas-dev; do
-            if [[ "$(dpkg-query -W -f='${Status}' "${package}" 2>/dev/null || true)" != "install ok installed" ]]; then
-                "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${package}"
-            fi
-        done
-        if ! grep -rqs "^Types: deb-src" /etc/apt/sources.list.d/ && ! grep -qs "^deb-src" /etc/apt/sources.list; then
-            echo "musclesim set-up: adding a deb-src entry for bookworm (source packages)"
-            printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
-                | "${sudo_cmd[@]}" tee /etc/apt/sources.list.d/musclesim-deb-src.sources >/dev/null
-            "${sudo_cmd[@]}" apt-get update -qq
+            "Release mode into ${simbody_prefix} (once per machine; ~8-10 min on 2 cores)"
+        if ! build_release_simbody "${simbody_version}" "${simbody_prefix}"; then
+            echo "musclesim set-up: warning: the Release build of Simbody failed (above); falling" \
+                "back to Debian's libsimbody-dev, which is ~2.6x slower per evaluation" >&2
+            simbody_choice=debian
         fi
-        work_dir="$(mktemp -d)"
-        (cd "${work_dir}" && apt-get source -qq "simbody=${simbody_version}" >/dev/null)
-        source_dir="$(find "${work_dir}" -maxdepth 1 -type d -name 'simbody-*' | head -n 1)"
-        cmake -S "${source_dir}" -B "${work_dir}/build" -DCMAKE_BUILD_TYPE=Release \
-            -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF -DBUILD_VISUALIZER=OFF \
-            -DSIMBODY_VISUALIZER_INSTALL_DIR="${simbody_prefix}/libexec" \
-            -DCMAKE_INSTALL_PREFIX="${simbody_prefix}" >/dev/null
-        cmake --build "${work_dir}/build" --parallel "${jobs}" >/dev/null
-        "${sudo_cmd[@]}" cmake --install "${work_dir}/build" >/dev/null
-        "${sudo_cmd[@]}" touch "${simbody_prefix}/.musclesim-complete"
-        rm -rf "${work_dir}"
     fi
+fi
+if [[ "${simbody_choice}" == "release" ]]; then
     echo "musclesim set-up: using the Release build of Simbody in ${simbody_prefix}"
     cmake_args=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="${simbody_prefix}"
         -DSimbody_DIR="$(dirname "$(find "${simbody_prefix}" -name SimbodyConfig.cmake | head -n 1)")")

@@ -41,11 +41,13 @@ target_include_directories(musclesim_plugin
         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE
         ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(musclesim_plugin PUBLIC SimTKcommon SimTKmath SimTKsimbody)
+target_link_libraries(musclesim_plugin PUBLIC ${MUSCLESIM_SIMBODY_TARGETS})
+# Everything that includes Simbody's headers, here and in consumers, must agree with how Simbody
+# was built about NDEBUG, or State internals disagree (cmake/SimbodyBuildFlavor.cmake).
 if(MUSCLESIM_SIMBODY_WITHOUT_NDEBUG)
-    # Simbody was built without NDEBUG (Debian's package is): everything that includes its headers,
-    # here and in consumers, must be too, or State internals disagree (cmake/SimbodyBuildFlavor.cmake).
-    target_compile_options(musclesim_plugin PUBLIC -UNDEBUG)
+    target_compile_options(musclesim_plugin PUBLIC -UNDEBUG) # Debian's package
+else()
+    target_compile_definitions(musclesim_plugin PUBLIC NDEBUG) # a Release build, also in Debug
 endif()
 musclesim_set_warnings(musclesim_plugin)
 
