@@ -14,7 +14,7 @@
 # Debian's own simbody source package (apt-get source, same version and patches), as static
 # libraries (linking them saves ~9 ms of loading at every start of the app), into
 # ${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}. The first time it takes about 8-10 minutes on 2
-# cores and ~50 MB of disk; later runs reuse it.
+# cores and ~60 MB of disk; later runs reuse it.
 #
 # On a fresh Debian bookworm machine as root it needs nothing else; as a normal user it uses sudo
 # for the package step, and says so first.
@@ -97,7 +97,7 @@ build_release_simbody() {
             -DSIMBODY_VISUALIZER_INSTALL_DIR="${prefix}/libexec" \
             -DCMAKE_INSTALL_PREFIX="${prefix}" > "${work_dir}/build.log" 2>&1 &&
         cmake --build "${work_dir}/build" --parallel "${jobs}" 2>&1 | tee -a "${work_dir}/build.log" |
-            awk '/^\[ *[0-9]+%\]/ { p = $1; gsub(/[^0-9]/, "", p); p += 0
+            awk 'match($0, /^\[ *[0-9]+%\]/) { p = substr($0, 2, RLENGTH - 3) + 0
                      if (p >= next_p) { printf "musclesim set-up: Simbody build %d%%\n", p; fflush(); next_p = p + 10 } }' &&
         "${sudo_cmd[@]}" cmake --install "${work_dir}/build" >> "${work_dir}/build.log" 2>&1; }; then
         tail -n 30 "${work_dir}/build.log" >&2
