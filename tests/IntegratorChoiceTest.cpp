@@ -28,7 +28,8 @@ TEST_P(IntegratorChoice, RunsToTheEndAndAgreesWithOpenSim) {
     const auto times = result.trajectory.getColumn("time");
     ASSERT_EQ(times.size(), 201u);
     for (std::size_t i = 0; i < times.size(); ++i) {
-        ASSERT_NEAR(times[i], 0.01 * i, 1e-12) << "row " << i; // no row missing or repeated
+        ASSERT_NEAR(times[i], 0.01 * static_cast<double>(i), 1e-12)
+            << "row " << i; // no row missing or repeated
     }
     const auto angle = result.trajectory.getColumn("elbow_angle");
     const auto reference_angle = reference.getColumn("elbow_angle");
@@ -43,16 +44,18 @@ TEST_P(IntegratorChoice, RunsToTheEndAndAgreesWithOpenSim) {
     EXPECT_LT(worst, 1e-6);
 }
 
+std::string integratorName(const ::testing::TestParamInfo<IntegratorKind>& param_info) {
+    std::string name = toString(param_info.param);
+    name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
+    return name;
+}
+
 INSTANTIATE_TEST_SUITE_P(All, IntegratorChoice,
                          ::testing::Values(IntegratorKind::RungeKuttaMerson,
                                            IntegratorKind::RungeKuttaFeldberg,
                                            IntegratorKind::RungeKutta3, IntegratorKind::CPodes,
                                            IntegratorKind::BogackiShampine),
-                         [](const ::testing::TestParamInfo<IntegratorKind>& info) {
-                             std::string name = toString(info.param);
-                             name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
-                             return name;
-                         });
+                         integratorName);
 
 } // namespace
 } // namespace musclesim
