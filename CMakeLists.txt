@@ -21,7 +21,7 @@ endif()
 
 find_package(Simbody CONFIG REQUIRED)
 # Simbody's shared libraries when it has them (Debian's package), else its static ones (the Release
-# build cmake/setup.sh makes: static linking saves ~9 ms of loading at every start of the app).
+# build cmake/setup.sh makes: static linking halves the app's start-up time).
 if(TARGET SimTKsimbody)
     set(MUSCLESIM_SIMBODY_TARGETS SimTKsimbody SimTKmath SimTKcommon)
 elseif(TARGET SimTKsimbody_static)

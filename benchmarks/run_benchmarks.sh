@@ -41,17 +41,17 @@ process_help="$(process_ms "${app}" --help)"
 process_opensim="$(process_ms "${app}" run "${model}")"
 process_bs23="$(process_ms "${app}" run "${model}" --integrator bs23 --accuracy 1e-7)"
 
-# Sweep throughput: the same 16 runs of 10 s on 1 and on 2 threads (median of 5 each).
+# Sweep throughput: the same 64 runs of 10 s on 1 and on 2 threads (median of 3 each).
 sweep_ms() { # threads
     local times=() start end
-    for _ in $(seq 5); do
+    for _ in $(seq 3); do
         start=${EPOCHREALTIME/./}
-        "${app}" sweep "${model}" --grid biceps.max_isometric_force=50:200:16 --threads "$1" \
+        "${app}" sweep "${model}" --grid biceps.max_isometric_force=50:200:64 --threads "$1" \
             --integrator bs23 --accuracy 1e-7 --out-dir "${work}/sweep" > /dev/null 2>&1
         end=${EPOCHREALTIME/./}
         times+=($(( end - start )))
     done
-    printf '%s\n' "${times[@]}" | sort -n | awk '{ t[NR] = $1 } END { printf "%.0f", t[3] / 1000 }'
+    printf '%s\n' "${times[@]}" | sort -n | awk '{ t[NR] = $1 } END { printf "%.0f", t[2] / 1000 }'
 }
 echo "timing sweeps" >&2
 sweep_1="$(sweep_ms 1)"
@@ -124,7 +124,7 @@ sweep_2="$(sweep_ms 2)"
     echo
     echo "OpenSim 4.5.2 on the same kind of machine: 0.33 s for the whole process."
     echo
-    echo "## Sweep throughput (16 runs of 10 s, bs23 at 1e-7, median of 5)"
+    echo "## Sweep throughput (64 runs of 10 s, bs23 at 1e-7, median of 3)"
     echo
     echo "| threads | wall time | speed-up |"
     echo "|---|---|---|"

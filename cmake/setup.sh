@@ -10,9 +10,9 @@
 #   MUSCLESIM_SIMBODY=debian bash cmake/setup.sh  # against Debian's binary libsimbody-dev instead
 #
 # Why build Simbody: Debian's binary package keeps Simbody's internal checks on, which makes each
-# derivative evaluation ~2.6x slower (benchmarks/RESULTS*.md). The Release build is made from
+# derivative evaluation about 2x slower (benchmarks/RESULTS*.md). The Release build is made from
 # Debian's own simbody source package (apt-get source, same version and patches), as static
-# libraries (linking them saves ~9 ms of loading at every start of the app), into
+# libraries (linking them statically halves the app's start-up time), into
 # ${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}. The first time it takes about 8-10 minutes on 2
 # cores and ~60 MB of disk; later runs reuse it.
 #
@@ -125,7 +125,7 @@ if [[ "${simbody_choice}" == "release" ]]; then
             "Release mode into ${simbody_prefix} (once per machine; ~8-10 min on 2 cores)"
         if ! build_release_simbody "${simbody_version}" "${simbody_prefix}"; then
             echo "musclesim set-up: warning: the Release build of Simbody failed (above); falling" \
-                "back to Debian's libsimbody-dev, which is ~2.6x slower per evaluation" >&2
+                "back to Debian's libsimbody-dev, which is about 2x slower per evaluation" >&2
             simbody_choice=debian
         fi
     fi

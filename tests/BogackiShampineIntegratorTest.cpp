@@ -195,6 +195,14 @@ TEST(BogackiShampineIntegrator, RefusesConstraintsAndInterpolation) {
             << e.what();
     }
     EXPECT_THROW(integrator.setAccuracy(0.0), InvalidParameterError);
+    EXPECT_THROW(integrator.setAccuracy(1.0), InvalidParameterError);
+    try {
+        integrator.setInitialStepSize(-0.01);
+        FAIL() << "a negative step was accepted";
+    } catch (const InvalidParameterError& e) {
+        EXPECT_NE(std::string(e.what()).find("initial_step_size > 0 s"), std::string::npos)
+            << e.what();
+    }
 
     const BuiltModel model(makeArmModel(studyArmParameters()));
     SimulationOptions options;
