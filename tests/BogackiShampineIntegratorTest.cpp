@@ -4,6 +4,7 @@
 // cannot go on, and refuses systems it cannot integrate.
 
 #include "support/CsvTable.h"
+#include "support/FailingExcitation.h"
 
 #include "musclesim/BogackiShampineIntegrator.h"
 #include "musclesim/Simulation.h"
@@ -136,28 +137,9 @@ TEST(BogackiShampineIntegrator, ConvergesAtThirdOrder) {
     EXPECT_NEAR(order, 3.0, 0.1);
 }
 
-/// An excitation that throws in a window of time, as a muscle solve failing there would.
-class ThrowingExcitation final : public ExcitationSource {
-public:
-    ThrowingExcitation(double from_s, double to_s) : m_from_s(from_s), m_to_s(to_s) {}
-    double calcValue(double t) const override {
-        if (t >= m_from_s && t < m_to_s) {
-            throw std::runtime_error("excitation source failed");
-        }
-        return 0.5;
-    }
-    std::unique_ptr<ExcitationSource> clone() const override {
-        return std::make_unique<ThrowingExcitation>(*this);
-    }
-    std::string describe() const override { return "throwing"; }
-
-private:
-    double m_from_s, m_to_s;
-};
-
 TEST(BogackiShampineIntegrator, AThrowingTrialStageRejectsTheStepAndStopsWithTimeAndState) {
     ModelSpec spec = makeArmModel(studyArmParameters());
-    spec.muscles[0].excitation = std::make_shared<ThrowingExcitation>(0.5, 1e9);
+    spec.muscles[0].excitation = std::make_shared<test::FailingExcitation>(0.5);
     const BuiltModel model(spec);
     SimulationOptions options;
     options.integrator = IntegratorKind::BogackiShampine;

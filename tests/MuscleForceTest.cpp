@@ -2,6 +2,8 @@
 // differences, Newton's third law, power, the equilibrium at every sampled row, energy of the
 // unactuated arm, the formulations' limits, and what happens when things go wrong.
 
+#include "support/FailingExcitation.h"
+
 #include "musclesim/Simulation.h"
 #include "musclesim/physics/ParameterError.h"
 
@@ -314,28 +316,9 @@ TEST(SimulationTrouble, FiberAtMinimumLengthIsReportedOnceAndTheRunGoesOn) {
     EXPECT_LT(result.trajectory.getColumn("elbow_angle")[20], 2.8);
 }
 
-/// An excitation that fails from a given time on, to force an unrecoverable integration failure.
-class FailingExcitation final : public ExcitationSource {
-public:
-    explicit FailingExcitation(double fail_from_s) : m_fail_from_s(fail_from_s) {}
-    double calcValue(double t) const override {
-        if (t >= m_fail_from_s) {
-            throw std::runtime_error("excitation source failed");
-        }
-        return 0.5;
-    }
-    std::unique_ptr<ExcitationSource> clone() const override {
-        return std::make_unique<FailingExcitation>(*this);
-    }
-    std::string describe() const override { return "failing"; }
-
-private:
-    double m_fail_from_s;
-};
-
 TEST(SimulationTrouble, ARunThatCannotGoOnStopsWithTimeAndStateAndKeepsItsRows) {
     ModelSpec spec = makeArmModel(studyArmParameters());
-    spec.muscles[0].excitation = std::make_shared<FailingExcitation>(0.5);
+    spec.muscles[0].excitation = std::make_shared<test::FailingExcitation>(0.5);
     const BuiltModel model(spec);
     SimulationOptions options;
     options.t_end_s = 2.0;
