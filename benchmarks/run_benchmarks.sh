@@ -57,6 +57,11 @@ echo "timing sweeps" >&2
 sweep_1="$(sweep_ms 1)"
 sweep_2="$(sweep_ms 2)"
 
+# An awk function: is this row's every error within OpenSim 4.5.2's own at accuracy 1e-5?
+within_opensim='function within_opensim() {
+    return $(column["err_angle_rad"]) <= 1.1e-7 && $(column["err_force_N"]) <= 7.7e-3 &&
+           $(column["err_activation"]) <= 5.3e-6 }'
+
 {
     echo "# musclesim benchmarks"
     echo
@@ -89,10 +94,10 @@ sweep_2="$(sweep_ms 2)"
     echo
     echo "| benchmark | wall time | steps | attempted | evaluations | err angle [rad] | err force [N] | err activation | within OpenSim's |"
     echo "|---|---|---|---|---|---|---|---|---|"
-    awk -F, 'NR == 1 { gsub(/"/, ""); for (i = 1; i <= NF; ++i) column[$i] = i; next }
+    awk -F, "${within_opensim}"'
+             NR == 1 { gsub(/"/, ""); for (i = 1; i <= NF; ++i) column[$i] = i; next }
              $5 == "ms" { gsub(/"/, "", $1);
-                 ok = $(column["err_angle_rad"]) <= 1.1e-7 && $(column["err_force_N"]) <= 7.7e-3 &&
-                      $(column["err_activation"]) <= 5.3e-6
+                 ok = within_opensim()
                  printf "| %s | %.1f ms | %d | %d | %d | %.2g | %.2g | %.2g | %s |\n", $1, $4,
                      $(column["steps"]), $(column["attempted"]), $(column["evaluations"]),
                      $(column["err_angle_rad"]), $(column["err_force_N"]), $(column["err_activation"]),
@@ -103,10 +108,10 @@ sweep_2="$(sweep_ms 2)"
     echo
     echo "| integrator | cheapest run | wall time | evaluations |"
     echo "|---|---|---|---|"
-    awk -F, 'NR == 1 { gsub(/"/, ""); for (i = 1; i <= NF; ++i) column[$i] = i; next }
+    awk -F, "${within_opensim}"'
+             NR == 1 { gsub(/"/, ""); for (i = 1; i <= NF; ++i) column[$i] = i; next }
              $5 == "ms" { gsub(/"/, "", $1);
-                 if (!($(column["err_angle_rad"]) <= 1.1e-7 && $(column["err_force_N"]) <= 7.7e-3 &&
-                       $(column["err_activation"]) <= 5.3e-6)) next
+                 if (!within_opensim()) next
                  n = split($1, part, "/"); kind = ($1 ~ /EquationsFloor/) ? "equations floor" : part[4]
                  if (!(kind in best) || $4 < best[kind]) { best[kind] = $4; name[kind] = $1; ev[kind] = $(column["evaluations"]) } }
              END { split("rk-merson rk-feldberg rk3 cpodes bs23", label, " ")

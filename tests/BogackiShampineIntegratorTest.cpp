@@ -5,6 +5,7 @@
 
 #include "support/CsvTable.h"
 #include "support/FailingExcitation.h"
+#include "support/UnactuatedArm.h"
 
 #include "musclesim/BogackiShampineIntegrator.h"
 #include "musclesim/Simulation.h"
@@ -54,11 +55,7 @@ TEST(BogackiShampineIntegrator, ReproducesOpenSimsStudySimulation) {
 }
 
 TEST(BogackiShampineIntegrator, ConservesTheEnergyOfTheUnactuatedArm) {
-    ModelSpec spec = makeArmModel(studyArmParameters());
-    spec.muscles.clear();
-    spec.joints[1].default_value_rad = 2.0;
-    spec.joints[1].default_speed_radps = 1.5;
-    const BuiltModel model(spec);
+    const BuiltModel model(test::unactuatedArm(2.0, 1.5));
     const auto& system = model.getSystem();
     BogackiShampineIntegrator integrator(system);
     integrator.setAccuracy(1e-9);
@@ -123,10 +120,7 @@ double angleAfterOneSecond(const BuiltModel& model, double step_s) {
 }
 
 TEST(BogackiShampineIntegrator, ConvergesAtThirdOrder) {
-    ModelSpec spec = makeArmModel(studyArmParameters());
-    spec.muscles.clear();
-    spec.joints[1].default_value_rad = 2.0;
-    const BuiltModel model(spec);
+    const BuiltModel model(test::unactuatedArm(2.0, 0.0));
     // Richardson: with errors C h^p, (q(h) - q(h/2)) / (q(h/2) - q(h/4)) = 2^p.
     const double q1 = angleAfterOneSecond(model, 0.02);
     const double q2 = angleAfterOneSecond(model, 0.01);

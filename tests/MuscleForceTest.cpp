@@ -3,6 +3,7 @@
 // unactuated arm, the formulations' limits, and what happens when things go wrong.
 
 #include "support/FailingExcitation.h"
+#include "support/UnactuatedArm.h"
 
 #include "musclesim/Simulation.h"
 #include "musclesim/physics/ParameterError.h"
@@ -218,11 +219,7 @@ TEST(MuscleForcePhysics, EquilibriumHoldsAtEverySampledRow) {
 }
 
 TEST(MuscleForcePhysics, ArmWithoutMuscleConservesEnergy) {
-    ModelSpec spec = makeArmModel(studyArmParameters());
-    spec.muscles.clear();
-    spec.joints[1].default_value_rad = 2.0;
-    spec.joints[1].default_speed_radps = 1.5;
-    const BuiltModel model(spec);
+    const BuiltModel model(test::unactuatedArm(2.0, 1.5));
     const auto& system = model.getSystem();
     SimTK::RungeKuttaMersonIntegrator integrator(system);
     integrator.setAccuracy(1e-9);

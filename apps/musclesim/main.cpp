@@ -13,27 +13,32 @@
 
 namespace {
 
+/// The options run and sweep share: duration, sampling, accuracy and integrator.
+void addSimulationOptions(CLI::App& cmd, musclesim::SimulationOptions& sim, std::string& integrator,
+                          const std::string& t_end_help) {
+    sim.accuracy = 1e-5; // OpenSim's forward tool and tests; Manager's bare 1e-3 is too loose
+    cmd.add_option("--t-end", sim.t_end_s, t_end_help)
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd.add_option("--output-interval", sim.output_interval_s, "Sampling interval of outputs [s]")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd.add_option("--accuracy", sim.accuracy, "Integrator relative accuracy, in (0, 1)")
+        ->check(CLI::Range(1e-15, 0.999999))
+        ->capture_default_str();
+    cmd.add_option(
+           "--integrator", integrator,
+           "rk-merson, rk-feldberg, rk3, cpodes (Simbody's) or bs23 (musclesim's Bogacki-Shampine)")
+        ->capture_default_str();
+}
+
 void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, std::string& integrator,
                    bool& no_equilibrate) {
     CLI::App* cmd = app.add_subcommand(
         "run", "Simulate an OpenSim model file (.osim) as OpenSim's Manager does: "
                "Runge-Kutta-Merson, muscles equilibrated at t = 0");
     cmd->add_option("MODEL", run.model_path, "The .osim model file")->required();
-    auto& sim = run.simulation;
-    sim.accuracy = 1e-5; // OpenSim's forward tool and tests; Manager's bare 1e-3 is too loose
-    cmd->add_option("--t-end", sim.t_end_s, "Simulated time [s]")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    cmd->add_option("--output-interval", sim.output_interval_s, "Sampling interval of outputs [s]")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    cmd->add_option("--accuracy", sim.accuracy, "Integrator relative accuracy, in (0, 1)")
-        ->check(CLI::Range(1e-15, 0.999999))
-        ->capture_default_str();
-    cmd->add_option(
-           "--integrator", integrator,
-           "rk-merson, rk-feldberg, rk3, cpodes (Simbody's) or bs23 (musclesim's Bogacki-Shampine)")
-        ->capture_default_str();
+    addSimulationOptions(*cmd, run.simulation, integrator, "Simulated time [s]");
     cmd->add_option("--excitation", run.excitation,
                     "Replace every muscle's control: step:T0,T1,U0,U1 (OpenSim StepFunction) or "
                     "constant:U");
@@ -57,8 +62,6 @@ void addSweepCommand(CLI::App& app, musclesim::app::SweepOptions& sweep, std::st
         "sweep", "Run a model many times over a list (--runs) and/or grid (--grid) of parameter "
                  "sets, on several threads, optionally one shard of a larger sweep");
     cmd->add_option("MODEL", sweep.model_path, "The .osim model file")->required();
-    auto& sim = sweep.simulation;
-    sim.accuracy = 1e-5;
     cmd->add_option("--runs", sweep.runs_file,
                     "CSV of runs: a header of --set names (e.g. biceps.max_isometric_force), "
                     "excitation, t_end; one run per row (quote excitations: \"step:0.5,3,0.3,1\")");
@@ -73,19 +76,8 @@ void addSweepCommand(CLI::App& app, musclesim::app::SweepOptions& sweep, std::st
         ->capture_default_str();
     cmd->add_option("--out-dir", sweep.output_directory, "Folder for run_<n>.csv and summary.csv")
         ->capture_default_str();
-    cmd->add_option("--t-end", sim.t_end_s, "Simulated time [s] (a t_end column overrides)")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    cmd->add_option("--output-interval", sim.output_interval_s, "Sampling interval [s]")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    cmd->add_option("--accuracy", sim.accuracy, "Integrator relative accuracy")
-        ->check(CLI::Range(1e-15, 0.999999))
-        ->capture_default_str();
-    cmd->add_option(
-           "--integrator", integrator,
-           "rk-merson, rk-feldberg, rk3, cpodes (Simbody's) or bs23 (musclesim's Bogacki-Shampine)")
-        ->capture_default_str();
+    addSimulationOptions(*cmd, sweep.simulation, integrator,
+                         "Simulated time [s] (a t_end column overrides)");
     cmd->add_option(
         "--excitation", sweep.excitation,
         "Every run's excitation unless its row gives one: step:T0,T1,U0,U1 or constant:U");

@@ -133,11 +133,10 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
         ++m_steps_attempted;
         // Bogacki & Shampine (1989): c = (0, 1/2, 3/4, 1); the third-order solution is the
         // fourth stage's argument, so k4 is the next step's k1 (first same as last).
-        bool ok = true;
         for (int i = 0; i < n; ++i) {
             stage[i] = y[i] + 0.5 * h * k1[i];
         }
-        ok = ok && evaluate(t + 0.5 * h, m_stage, m_k2);
+        bool ok = evaluate(t + 0.5 * h, m_stage, m_k2);
         if (ok) {
             for (int i = 0; i < n; ++i) {
                 stage[i] = y[i] + 0.75 * h * k2[i];
