@@ -32,6 +32,18 @@ endif()
 include(${PROJECT_SOURCE_DIR}/cmake/SimbodyBuildFlavor.cmake)
 musclesim_detect_simbody_flavor()
 
+# tinyxml2 (Debian libtinyxml2-dev, or the static build cmake/setup.sh makes) parses .osim files.
+find_package(tinyxml2 CONFIG REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/StaticApp.cmake)
+if(MUSCLESIM_BUILD_APPS)
+    musclesim_prepare_static_app(MUSCLESIM_APP_IS_STATIC)
+    if(MUSCLESIM_APP_IS_STATIC)
+        message(STATUS "musclesim app: linked statically (-static-pie)")
+    else()
+        message(STATUS "musclesim app: linked dynamically: ${MUSCLESIM_APP_IS_STATIC_REASON}")
+    endif()
+endif()
+
 include(${PROJECT_SOURCE_DIR}/cmake/MusclesimWarnings.cmake)
 
 add_subdirectory(plugin)

@@ -13,6 +13,9 @@ target_compile_definitions(musclesim PRIVATE
 find_package(Threads REQUIRED)
 target_link_libraries(musclesim PRIVATE musclesim::plugin musclesim::io CLI11::CLI11 Threads::Threads)
 musclesim_set_warnings(musclesim)
+if(MUSCLESIM_APP_IS_STATIC) # cmake/StaticApp.cmake says why and when
+    target_link_options(musclesim PRIVATE ${MUSCLESIM_STATIC_APP_LINK_OPTIONS})
+endif()
 
 include(GNUInstallDirs)
 install(TARGETS musclesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,7 +14,9 @@
 # Debian's own simbody source package (apt-get source, same version and patches), as static
 # libraries (linking them statically halves the app's start-up time), into
 # ${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}. The first time it takes about 8-10 minutes on 2
-# cores and ~60 MB of disk; later runs reuse it.
+# cores and ~60 MB of disk; later runs reuse it. Beside it goes a static tinyxml2, built from
+# Debian's tinyxml2 source package in seconds, so the app can be one static executable with the
+# static LAPACK/BLAS of liblapack-dev/libblas-dev (start-up 7 ms instead of 13: cmake/StaticApp.cmake).
 #
 # On a fresh Debian bookworm machine as root it needs nothing else; as a normal user it uses sudo
 # for the package step, and says so first.
@@ -69,27 +71,44 @@ else
     echo "musclesim set-up: all required Debian packages are installed"
 fi
 
-# Builds Debian's simbody source package (version $1) in Release mode, static, into $2. Prints
-# progress every 10%; on failure prints the end of the build log and returns non-zero.
-build_release_simbody() {
-    local version="$1" prefix="$2" package work_dir source_dir
-    for package in dpkg-dev liblapack-dev libblas-dev; do
+# Installs the named Debian packages that are missing (the Release build's extra needs).
+install_if_missing() {
+    local package
+    for package in "$@"; do
         if [[ "$(dpkg-query -W -f='${Status}' "${package}" 2>/dev/null || true)" != "install ok installed" ]]; then
             "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${package}" || return 1
         fi
     done
+}
+
+# Makes sure apt can fetch source packages (apt-get source needs a deb-src entry).
+ensure_deb_src() {
     if ! grep -rqs "^Types: deb-src" /etc/apt/sources.list.d/ && ! grep -qs "^deb-src" /etc/apt/sources.list; then
         echo "musclesim set-up: adding a deb-src entry for bookworm (source packages)"
         printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
             | "${sudo_cmd[@]}" tee /etc/apt/sources.list.d/musclesim-deb-src.sources >/dev/null
         "${sudo_cmd[@]}" apt-get update -qq || return 1
     fi
-    work_dir="$(mktemp -d)"
-    if ! (cd "${work_dir}" && apt-get source -qq "simbody=${version}" > "${work_dir}/source.log" 2>&1); then
+}
+
+# Fetches Debian's source package $1 at version $2 into the directory $3 and prints the unpacked
+# source directory; on failure prints the end of apt's log and returns non-zero.
+fetch_debian_source() {
+    local package="$1" version="$2" work_dir="$3"
+    if ! (cd "${work_dir}" && apt-get source -qq "${package}=${version}" > "${work_dir}/source.log" 2>&1); then
         tail -n 20 "${work_dir}/source.log" >&2
         return 1
     fi
-    source_dir="$(find "${work_dir}" -maxdepth 1 -type d -name 'simbody-*' | head -n 1)"
+    find "${work_dir}" -maxdepth 1 -type d -name "${package}-*" | head -n 1
+}
+
+# Builds Debian's simbody source package (version $1) in Release mode, static, into $2. Prints
+# progress every 10%; on failure prints the end of the build log and returns non-zero.
+build_release_simbody() {
+    local version="$1" prefix="$2" work_dir source_dir
+    install_if_missing dpkg-dev liblapack-dev libblas-dev && ensure_deb_src || return 1
+    work_dir="$(mktemp -d)"
+    source_dir="$(fetch_debian_source simbody "${version}" "${work_dir}")" || return 1
     if ! { cmake -S "${source_dir}" -B "${work_dir}/build" -DCMAKE_BUILD_TYPE=Release \
             -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF -DBUILD_VISUALIZER=OFF \
             -DBUILD_DYNAMIC_LIBRARIES=OFF -DBUILD_STATIC_LIBRARIES=ON \
@@ -107,9 +126,32 @@ build_release_simbody() {
     rm -rf "${work_dir}"
 }
 
-# Name the Simbody to use explicitly, so switching between the two reconfigures cleanly.
+# Builds Debian's tinyxml2 source package (version $1) as a static library into $2, and installs
+# the static Fortran run-time LAPACK needs, so the app can be one static executable
+# (cmake/StaticApp.cmake says why). A few seconds.
+build_static_tinyxml2() {
+    local version="$1" prefix="$2" work_dir source_dir gcc_major
+    gcc_major="$(gcc -dumpversion | cut -d. -f1)"
+    install_if_missing dpkg-dev "libgfortran-${gcc_major}-dev" && ensure_deb_src || return 1
+    work_dir="$(mktemp -d)"
+    source_dir="$(fetch_debian_source tinyxml2 "${version}" "${work_dir}")" || return 1
+    if ! { cmake -S "${source_dir}" -B "${work_dir}/build" -DCMAKE_BUILD_TYPE=Release \
+            -DBUILD_SHARED_LIBS=OFF -DCMAKE_POSITION_INDEPENDENT_CODE=ON \
+            -Dtinyxml2_BUILD_TESTING=OFF -DCMAKE_INSTALL_PREFIX="${prefix}" &&
+        cmake --build "${work_dir}/build" --parallel "${jobs}" &&
+        "${sudo_cmd[@]}" cmake --install "${work_dir}/build"; } > "${work_dir}/build.log" 2>&1; then
+        tail -n 30 "${work_dir}/build.log" >&2
+        return 1
+    fi
+    "${sudo_cmd[@]}" touch "${prefix}/.musclesim-complete"
+    rm -rf "${work_dir}"
+}
+
+# Name the Simbody and tinyxml2 to use explicitly, so switching between them reconfigures cleanly.
 debian_simbody_dir="$(dirname "$(dpkg -L libsimbody-dev | grep '/SimbodyConfig.cmake$' | head -n 1)")"
-cmake_args=(-DCMAKE_BUILD_TYPE=Release -DSimbody_DIR="${debian_simbody_dir}")
+debian_tinyxml2_dir="$(dirname "$(dpkg -L libtinyxml2-dev | grep '/tinyxml2-config.cmake$' | head -n 1)")"
+cmake_args=(-DCMAKE_BUILD_TYPE=Release -DSimbody_DIR="${debian_simbody_dir}"
+    -Dtinyxml2_DIR="${debian_tinyxml2_dir}")
 simbody_choice="${MUSCLESIM_SIMBODY:-release}"
 if [[ "${simbody_choice}" != "release" && "${simbody_choice}" != "debian" ]]; then
     echo "musclesim set-up: error: MUSCLESIM_SIMBODY=${simbody_choice}: allowed: release (default)" \
@@ -132,8 +174,25 @@ if [[ "${simbody_choice}" == "release" ]]; then
 fi
 if [[ "${simbody_choice}" == "release" ]]; then
     echo "musclesim set-up: using the Release build of Simbody in ${simbody_prefix}"
-    cmake_args=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="${simbody_prefix}"
-        -DSimbody_DIR="$(dirname "$(find "${simbody_prefix}" -name SimbodyConfig.cmake | head -n 1)")")
+    prefix_path="${simbody_prefix}"
+    tinyxml2_dir="${debian_tinyxml2_dir}"
+    tinyxml2_version="$(dpkg-query -W -f='${Version}' libtinyxml2-dev)"
+    tinyxml2_prefix="${cache_dir}/tinyxml2-${tinyxml2_version}-static"
+    if [[ ! -f "${tinyxml2_prefix}/.musclesim-complete" ]]; then
+        echo "musclesim set-up: building tinyxml2 ${tinyxml2_version} from Debian's source package" \
+            "as a static library into ${tinyxml2_prefix} (once per machine; seconds)"
+        if ! build_static_tinyxml2 "${tinyxml2_version}" "${tinyxml2_prefix}"; then
+            echo "musclesim set-up: warning: the static tinyxml2 build failed (above); the app" \
+                "will be linked dynamically, which costs it ~4-6 ms of start-up" >&2
+        fi
+    fi
+    if [[ -f "${tinyxml2_prefix}/.musclesim-complete" ]]; then
+        prefix_path="${tinyxml2_prefix};${prefix_path}"
+        tinyxml2_dir="$(dirname "$(find "${tinyxml2_prefix}" -name tinyxml2-config.cmake | head -n 1)")"
+    fi
+    cmake_args=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="${prefix_path}"
+        -DSimbody_DIR="$(dirname "$(find "${simbody_prefix}" -name SimbodyConfig.cmake | head -n 1)")"
+        -Dtinyxml2_DIR="${tinyxml2_dir}")
 fi
 
 echo "musclesim set-up: configuring (Release) in ${build_dir}"

@@ -52,9 +52,8 @@ endif()
 musclesim_set_warnings(musclesim_plugin)
 
 # The file formats, a separate target so embedders need not link them.
-# tinyxml2 (Debian libtinyxml2-dev) parses .osim files: small, maintained, and it keeps the line
-# of every element, which the reader's error messages need.
-find_package(tinyxml2 CONFIG REQUIRED)
+# tinyxml2 (found by the top-level CMakeLists) parses .osim files: small, maintained, and it keeps
+# the line of every element, which the reader's error messages need.
 add_library(musclesim_io
     src/io/AtomicFile.cpp
     src/io/CsvWriter.cpp
