@@ -2,6 +2,8 @@
 # elements. Exported as musclesim::plugin for find_package(musclesim) and add_subdirectory alike.
 add_library(musclesim_plugin
     src/BogackiShampineIntegrator.cpp
+    src/StiffnessSwitchingIntegrator.cpp
+    src/SystemEvaluator.cpp
     src/Log.cpp
     src/ModelBuilder.cpp
     src/ModelSpec.cpp

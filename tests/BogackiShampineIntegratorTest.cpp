@@ -3,8 +3,11 @@
 // motion, rejects and retries steps whose evaluation throws, stops with time and state when it
 // cannot go on, and refuses systems it cannot integrate.
 
+#include "support/ConstrainedPendulum.h"
+#include "support/Convergence.h"
 #include "support/CsvTable.h"
 #include "support/FailingExcitation.h"
+#include "support/InterpolationRefusal.h"
 #include "support/UnactuatedArm.h"
 
 #include "musclesim/BogackiShampineIntegrator.h"
@@ -21,13 +24,7 @@ namespace {
 
 using SimTK::Stage;
 
-double worstDifference(const std::vector<double>& a, const std::vector<double>& b) {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-        worst = std::max(worst, std::abs(a[i] - b[i]));
-    }
-    return worst;
-}
+using test::worstDifference;
 
 TEST(BogackiShampineIntegrator, ReproducesOpenSimsStudySimulation) {
     const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
@@ -121,12 +118,8 @@ double angleAfterOneSecond(const BuiltModel& model, double step_s) {
 
 TEST(BogackiShampineIntegrator, ConvergesAtThirdOrder) {
     const BuiltModel model(test::unactuatedArm(2.0, 0.0));
-    // Richardson: with errors C h^p, (q(h) - q(h/2)) / (q(h/2) - q(h/4)) = 2^p.
-    const double q1 = angleAfterOneSecond(model, 0.02);
-    const double q2 = angleAfterOneSecond(model, 0.01);
-    const double q4 = angleAfterOneSecond(model, 0.005);
-    const double order = std::log2((q1 - q2) / (q2 - q4));
-    std::cout << "[ measured ] observed order " << order << "\n";
+    const double order =
+        test::observedOrder([&](double step_s) { return angleAfterOneSecond(model, step_s); });
     // Measured 3.01; a second-order slip (a wrong weight) gives 2, a fourth-order claim 4.
     EXPECT_NEAR(order, 3.0, 0.1);
 }
@@ -153,14 +146,8 @@ TEST(BogackiShampineIntegrator, AThrowingTrialStageRejectsTheStepAndStopsWithTim
 }
 
 TEST(BogackiShampineIntegrator, RefusesConstraintsAndInterpolation) {
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::MobilizedBody::Pin body(
-        matter.Ground(), SimTK::Transform(),
-        SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
-        SimTK::Transform());
-    SimTK::Constraint::ConstantSpeed lock(body, 0.0);
-    system.realizeTopology();
+    const test::ConstrainedPendulum pendulum;
+    const SimTK::MultibodySystem& system = pendulum.system;
     BogackiShampineIntegrator integrator(system);
     try {
         integrator.initialize(system.getDefaultState());
@@ -180,18 +167,9 @@ TEST(BogackiShampineIntegrator, RefusesConstraintsAndInterpolation) {
             << e.what();
     }
 
-    const BuiltModel model(makeArmModel(studyArmParameters()));
-    SimulationOptions options;
-    options.integrator = IntegratorKind::BogackiShampine;
-    options.interpolate_outputs = true;
-    try {
-        simulate(model, options);
-        FAIL() << "interpolated outputs were accepted";
-    } catch (const InvalidParameterError& e) {
-        EXPECT_NE(std::string(e.what()).find("interpolate_outputs is not available with bs23"),
-                  std::string::npos)
-            << e.what();
-    }
+    const std::string refusal = test::interpolationRefusal(IntegratorKind::BogackiShampine);
+    EXPECT_NE(refusal.find("interpolate_outputs is not available with bs23"), std::string::npos)
+        << refusal;
 }
 
 } // namespace

@@ -54,7 +54,8 @@ INSTANTIATE_TEST_SUITE_P(All, IntegratorChoice,
                          ::testing::Values(IntegratorKind::RungeKuttaMerson,
                                            IntegratorKind::RungeKuttaFeldberg,
                                            IntegratorKind::RungeKutta3, IntegratorKind::CPodes,
-                                           IntegratorKind::BogackiShampine),
+                                           IntegratorKind::BogackiShampine,
+                                           IntegratorKind::BogackiShampineRosenbrock),
                          integratorName);
 
 } // namespace

@@ -42,13 +42,15 @@ std::shared_ptr<const ExcitationSource> parseExcitation(const std::string& text)
 IntegratorKind parseIntegrator(const std::string& name) {
     for (IntegratorKind kind :
          {IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKuttaFeldberg,
-          IntegratorKind::RungeKutta3, IntegratorKind::CPodes, IntegratorKind::BogackiShampine}) {
+          IntegratorKind::RungeKutta3, IntegratorKind::CPodes, IntegratorKind::BogackiShampine,
+          IntegratorKind::BogackiShampineRosenbrock}) {
         if (name == toString(kind)) {
             return kind;
         }
     }
     throw std::invalid_argument("--integrator " + name +
-                                ": allowed: rk-merson (default), rk-feldberg, rk3, cpodes, bs23");
+                                ": allowed: rk-merson (default), rk-feldberg, rk3, cpodes, bs23, "
+                                "bs23-rosw");
 }
 
 int runModel(const RunOptions& options) {

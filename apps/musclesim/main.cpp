@@ -26,9 +26,10 @@ void addSimulationOptions(CLI::App& cmd, musclesim::SimulationOptions& sim, std:
     cmd.add_option("--accuracy", sim.accuracy, "Integrator relative accuracy, in (0, 1)")
         ->check(CLI::Range(1e-15, 0.999999))
         ->capture_default_str();
-    cmd.add_option(
-           "--integrator", integrator,
-           "rk-merson, rk-feldberg, rk3, cpodes (Simbody's) or bs23 (musclesim's Bogacki-Shampine)")
+    cmd.add_option("--integrator", integrator,
+                   "rk-merson, rk-feldberg, rk3, cpodes (Simbody's); bs23 (musclesim's "
+                   "Bogacki-Shampine) or "
+                   "bs23-rosw (bs23 switching to a Rosenbrock-W method where the model is stiff)")
         ->capture_default_str();
 }
 

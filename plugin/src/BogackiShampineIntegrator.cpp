@@ -14,12 +14,6 @@ using namespace SimTK;
 
 namespace {
 
-// Simbody's step-size controller (MODEL_SPEC §12).
-constexpr double kSafety = 0.9;
-constexpr double kMaxGrowth = 5.0;
-constexpr double kMinGrowth = 1.2; // below this the step is kept, avoiding needless changes
-constexpr double kMaxShrink = 0.1;
-constexpr double kMinShrink = 0.9;
 /// The embedded estimate is second order: the local error scales as h^3.
 constexpr double kErrorExponent = 1.0 / 3.0;
 /// A step this close (relative to its size) to the stop time is stretched onto it rather than
@@ -28,7 +22,7 @@ constexpr double kStretch = 1e-3;
 
 } // namespace
 
-BogackiShampineIntegrator::BogackiShampineIntegrator(const System& system) : m_system(system) {}
+BogackiShampineIntegrator::BogackiShampineIntegrator(const System& system) : m_evaluator(system) {}
 
 void BogackiShampineIntegrator::setAccuracy(double accuracy) {
     requireParameter(accuracy > 0.0 && accuracy < 1.0, "integrator", "accuracy", accuracy,
@@ -43,69 +37,34 @@ void BogackiShampineIntegrator::setInitialStepSize(double step_s) {
 }
 
 void BogackiShampineIntegrator::initialize(const State& state) {
-    m_state = state;
-    m_system.realize(m_state, Stage::Instance); // the counts below are known from Instance on
-    if (m_state.getNQErr() + m_state.getNUErr() + m_state.getNUDotErr() > 0) {
+    m_evaluator.reset(state);
+    const State& s = m_evaluator.getState();
+    if (s.getNQErr() + s.getNUErr() + s.getNUDotErr() > 0) {
         throw std::invalid_argument(
             "the Bogacki-Shampine integrator handles systems without constraints or quaternions "
             "only (this one has constraint errors nQErr = " +
-            std::to_string(m_state.getNQErr()) + ", nUErr = " + std::to_string(m_state.getNUErr()) +
-            ", nUDotErr = " + std::to_string(m_state.getNUDotErr()) +
+            std::to_string(s.getNQErr()) + ", nUErr = " + std::to_string(s.getNUErr()) +
+            ", nUDotErr = " + std::to_string(s.getNUDotErr()) +
             "); choose one of Simbody's integrators");
     }
-    if (m_state.getNEventTriggers() > 0) {
+    if (s.getNEventTriggers() > 0) {
         throw std::invalid_argument(
             "the Bogacki-Shampine integrator does not handle events (this system has " +
-            std::to_string(m_state.getNEventTriggers()) +
+            std::to_string(s.getNEventTriggers()) +
             " event triggers); choose one of Simbody's integrators");
     }
-    m_system.prescribe(m_state);
-    m_system.realize(m_state, Stage::Acceleration);
-    m_y = m_state.getY();
-    m_k1 = m_state.getYDot();
+    m_y = s.getY();
+    m_k1 = s.getYDot();
     const int n = m_y.size();
     for (Vector* v : {&m_k2, &m_k3, &m_k4, &m_stage, &m_trial, &m_error}) {
         v->resize(n);
     }
     m_steps_taken = m_steps_attempted = 0;
-    m_realizations = 1;
-}
-
-bool BogackiShampineIntegrator::evaluate(double t_s, const Vector& y, Vector& ydot) {
-    ++m_realizations;
-    try {
-        m_state.updTime() = t_s;
-        Real* state_y = m_state.updY().updContiguousScalarData();
-        std::copy_n(y.getContiguousScalarData(), y.size(), state_y);
-        if (!m_prescribed_motion_is_steady) {
-            m_system.prescribe(m_state);
-        }
-        m_system.realize(m_state, Stage::Acceleration);
-        std::copy_n(m_state.getYDot().getContiguousScalarData(), ydot.size(),
-                    ydot.updContiguousScalarData());
-        return true;
-    } catch (const std::exception&) {
-        return false; // Simbody's semantics: a failed trial evaluation rejects the step
-    }
-}
-
-double BogackiShampineIntegrator::errorNorm(const Vector& error, const Vector& y) const {
-    const int n = error.size();
-    if (n == 0) {
-        return 0.0;
-    }
-    const Real* e = error.getContiguousScalarData();
-    const Real* yy = y.getContiguousScalarData();
-    double sum = 0.0;
-    for (int i = 0; i < n; ++i) {
-        const double scaled = e[i] / std::max(1.0, std::abs(yy[i]));
-        sum = std::max(sum, std::abs(scaled));
-    }
-    return sum;
+    m_last_step_s = m_stiffness_per_s = 0.0;
 }
 
 double BogackiShampineIntegrator::step(double t_stop_s) {
-    const double t = m_state.getTime();
+    const double t = getTime();
     const int n = m_y.size();
     const Real* y = m_y.getContiguousScalarData();
     const Real* k1 = m_k1.getContiguousScalarData();
@@ -123,12 +82,8 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
             h = t_stop_s - t;
         }
         if (!(t + h > t)) {
-            // Leave the last accepted state behind for the caller's report.
-            m_state.updTime() = t;
-            std::copy_n(y, n, m_state.updY().updContiguousScalarData());
-            throw std::runtime_error(
-                "the Bogacki-Shampine integrator cannot advance time at t = " + formatNumber(t) +
-                " s: the step size shrank to " + formatNumber(h) + " s");
+            m_evaluator.restore(t, m_y); // the last accepted state, for the caller's report
+            detail::throwCannotAdvance("Bogacki-Shampine", t, h);
         }
         ++m_steps_attempted;
         // Bogacki & Shampine (1989): c = (0, 1/2, 3/4, 1); the third-order solution is the
@@ -136,18 +91,18 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
         for (int i = 0; i < n; ++i) {
             stage[i] = y[i] + 0.5 * h * k1[i];
         }
-        bool ok = evaluate(t + 0.5 * h, m_stage, m_k2);
+        bool ok = m_evaluator.evaluate(t + 0.5 * h, m_stage, m_k2);
         if (ok) {
             for (int i = 0; i < n; ++i) {
                 stage[i] = y[i] + 0.75 * h * k2[i];
             }
-            ok = evaluate(t + 0.75 * h, m_stage, m_k3);
+            ok = m_evaluator.evaluate(t + 0.75 * h, m_stage, m_k3);
         }
         if (ok) {
             for (int i = 0; i < n; ++i) {
                 trial[i] = y[i] + h * (2.0 / 9.0 * k1[i] + 1.0 / 3.0 * k2[i] + 4.0 / 9.0 * k3[i]);
             }
-            ok = evaluate(t + h, m_trial, m_k4);
+            ok = m_evaluator.evaluate(t + h, m_trial, m_k4);
         }
         double norm = std::numeric_limits<double>::infinity();
         if (ok) {
@@ -155,28 +110,31 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
                 error[i] = h * (-5.0 / 72.0 * k1[i] + 1.0 / 12.0 * k2[i] + 1.0 / 9.0 * k3[i] -
                                 1.0 / 8.0 * k4[i]);
             }
-            norm = errorNorm(m_error, m_trial);
+            norm = detail::scaledMaxNorm(m_error, m_trial);
         }
         if (std::isfinite(norm) && norm <= m_accuracy) {
             ++m_steps_taken;
+            m_last_step_s = h;
+            // Stiffness estimate from stages 3 and 4 (see getStiffnessEstimate), before k4
+            // becomes k1 and while m_stage still holds stage 3's argument.
+            double dk2 = 0.0, dy2 = 0.0;
+            for (int i = 0; i < n; ++i) {
+                dk2 += (k4[i] - k3[i]) * (k4[i] - k3[i]);
+                dy2 += (trial[i] - stage[i]) * (trial[i] - stage[i]);
+            }
+            m_stiffness_per_s = dy2 > 0.0 ? std::sqrt(dk2 / dy2) : 0.0;
             // The working state holds the trial solution realized to Acceleration; prescribed
             // motion may have adjusted its y, so take y from it.
-            std::copy_n(m_state.getY().getContiguousScalarData(), n, m_y.updContiguousScalarData());
+            std::copy_n(getState().getY().getContiguousScalarData(), n,
+                        m_y.updContiguousScalarData());
             std::copy_n(k4, n, m_k1.updContiguousScalarData());
-            const double growth =
-                norm > 0.0
-                    ? std::min(kMaxGrowth, kSafety * std::pow(m_accuracy / norm, kErrorExponent))
-                    : kMaxGrowth;
-            if (!clipped && growth >= kMinGrowth) {
+            const double growth = detail::acceptedStepGrowth(norm, m_accuracy, kErrorExponent);
+            if (!clipped && growth >= detail::kMinStepGrowth) {
                 m_next_step_s = h * growth;
             }
-            return m_state.getTime();
+            return getTime();
         }
-        const double shrink =
-            std::isfinite(norm) ? std::clamp(kSafety * std::pow(m_accuracy / norm, kErrorExponent),
-                                             kMaxShrink, kMinShrink)
-                                : kMaxShrink;
-        m_next_step_s = h * shrink;
+        m_next_step_s = h * detail::rejectedStepShrink(norm, m_accuracy, kErrorExponent);
     }
 }
 

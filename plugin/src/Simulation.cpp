@@ -1,6 +1,7 @@
 #include "musclesim/Simulation.h"
 
 #include "musclesim/BogackiShampineIntegrator.h"
+#include "musclesim/StiffnessSwitchingIntegrator.h"
 
 #include "musclesim/TrajectoryColumns.h"
 
@@ -87,12 +88,22 @@ private:
         case IntegratorKind::CPodes:
             return std::make_unique<CPodesIntegrator>(system);
         case IntegratorKind::BogackiShampine:
+        case IntegratorKind::BogackiShampineRosenbrock:
             break;
         }
         throw std::invalid_argument("not one of Simbody's integrators");
     }
     std::unique_ptr<Integrator> m_integrator;
 };
+
+/// The step and evaluation counts of one of musclesim's own integrators.
+template <class OwnIntegrator> IntegratorStatistics countsOf(const OwnIntegrator& integrator) {
+    IntegratorStatistics s;
+    s.steps_taken = integrator.getNumStepsTaken();
+    s.steps_attempted = integrator.getNumStepsAttempted();
+    s.derivative_evaluations = integrator.getNumRealizations();
+    return s;
+}
 
 class BogackiShampineStepper final : public Stepper {
 public:
@@ -111,21 +122,38 @@ public:
         }
     }
     const State& getState() const override { return m_integrator.getState(); }
-    IntegratorStatistics getStatistics() const override {
-        IntegratorStatistics s;
-        s.steps_taken = m_integrator.getNumStepsTaken();
-        s.steps_attempted = m_integrator.getNumStepsAttempted();
-        s.derivative_evaluations = m_integrator.getNumRealizations();
-        return s;
-    }
+    IntegratorStatistics getStatistics() const override { return countsOf(m_integrator); }
 
 private:
     BogackiShampineIntegrator m_integrator;
 };
 
+class StiffnessSwitchingStepper final : public Stepper {
+public:
+    StiffnessSwitchingStepper(const System& system, const SimulationOptions& options)
+        : m_integrator(system) {
+        m_integrator.setAccuracy(options.accuracy);
+        m_integrator.setPrescribedMotionIsSteady(true); // as BogackiShampineStepper
+        m_integrator.setFinalTime(options.t_end_s);
+    }
+    void initialize(const State& state) override { m_integrator.initialize(state); }
+    void advanceTo(double t_report_s,
+                   const std::function<void(const State&)>& after_step) override {
+        m_integrator.advanceTo(t_report_s, after_step);
+    }
+    const State& getState() const override { return m_integrator.getState(); }
+    IntegratorStatistics getStatistics() const override { return countsOf(m_integrator); }
+
+private:
+    StiffnessSwitchingIntegrator m_integrator;
+};
+
 std::unique_ptr<Stepper> makeStepper(const System& system, const SimulationOptions& options) {
     if (options.integrator == IntegratorKind::BogackiShampine) {
         return std::make_unique<BogackiShampineStepper>(system, options);
+    }
+    if (options.integrator == IntegratorKind::BogackiShampineRosenbrock) {
+        return std::make_unique<StiffnessSwitchingStepper>(system, options);
     }
     return std::make_unique<SimbodyStepper>(options.integrator, system, options);
 }
@@ -181,6 +209,12 @@ void validateOptions(const SimulationOptions& o) {
                                     ": interpolate_outputs is not available with bs23 (its "
                                     "steps end at every sample time)");
     }
+    if (o.interpolate_outputs && o.integrator == IntegratorKind::BogackiShampineRosenbrock) {
+        throw InvalidParameterError(std::string(kName) +
+                                    ": interpolate_outputs is not available with bs23-rosw (its "
+                                    "explicit steps end at every sample time, its stiff stretches "
+                                    "always interpolate)");
+    }
 }
 
 } // namespace
@@ -197,6 +231,8 @@ const char* toString(IntegratorKind kind) {
         return "cpodes";
     case IntegratorKind::BogackiShampine:
         return "bs23";
+    case IntegratorKind::BogackiShampineRosenbrock:
+        return "bs23-rosw";
     }
     return "unknown";
 }

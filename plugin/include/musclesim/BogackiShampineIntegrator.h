@@ -1,5 +1,7 @@
 #pragma once
 
+#include "musclesim/detail/SystemEvaluator.h"
+
 #include <Simbody.h>
 
 namespace musclesim {
@@ -42,7 +44,9 @@ public:
     /// or on the state, as Motion::Steady (a locked coordinate) — so applying it once in
     /// initialize() is exact and every stage can skip System::prescribe(). Default false (apply
     /// it at every stage). It saves about a third of each evaluation with a Release Simbody.
-    void setPrescribedMotionIsSteady(bool steady) { m_prescribed_motion_is_steady = steady; }
+    void setPrescribedMotionIsSteady(bool steady) {
+        m_evaluator.setPrescribedMotionIsSteady(steady);
+    }
 
     /// Starts from `state` (copied; prescribed motion applied) at its time; realizes it to
     /// Acceleration. Throws std::invalid_argument for a system this integrator cannot handle.
@@ -54,30 +58,36 @@ public:
     double step(double t_stop_s);
 
     /// The current state, realized through Acceleration.
-    const SimTK::State& getState() const { return m_state; }
-    double getTime() const { return m_state.getTime(); }
+    const SimTK::State& getState() const { return m_evaluator.getState(); }
+    double getTime() const { return getState().getTime(); }
+    /// y and ẏ = f(t, y) of the current state (ẏ is the next step's first stage).
+    const SimTK::Vector& getY() const { return m_y; }
+    const SimTK::Vector& getYDot() const { return m_k1; }
+
+    /// The size of the last accepted step [s] and of the next trial step [s].
+    double getLastStepSize() const { return m_last_step_s; }
+    double getNextStepSize() const { return m_next_step_s; }
+    /// An estimate of the system's largest eigenvalue magnitude [1/s] along the last accepted
+    /// step, ‖k4 − k3‖ / ‖y_{n+1} − Y3‖ from two stages already computed (Shampine's and
+    /// Hairer's stiffness estimate; no extra evaluation). The method is stable for
+    /// h × this ≲ 2.5 on the negative real axis, so a product near that means stability, not
+    /// accuracy, limits the step.
+    double getStiffnessEstimate() const { return m_stiffness_per_s; }
 
     int getNumStepsTaken() const { return m_steps_taken; }
     int getNumStepsAttempted() const { return m_steps_attempted; }
-    int getNumRealizations() const { return m_realizations; }
+    int getNumRealizations() const { return m_evaluator.getNumRealizations(); }
 
 private:
-    /// Sets the working state to (t, y), applies prescribed motion, realizes to Acceleration and
-    /// copies the derivative into `ydot`; false if the evaluation threw.
-    bool evaluate(double t_s, const SimTK::Vector& y, SimTK::Vector& ydot);
-    /// The largest component of `error` scaled by max(1, |y_i|) (infinity norm).
-    double errorNorm(const SimTK::Vector& error, const SimTK::Vector& y) const;
-
-    const SimTK::System& m_system;
+    detail::SystemEvaluator m_evaluator;
     double m_accuracy = 1e-3;
     double m_next_step_s = 0.01;
-    bool m_prescribed_motion_is_steady = false;
-    SimTK::State m_state;
+    double m_last_step_s = 0.0;
+    double m_stiffness_per_s = 0.0;
     // y_n, its derivative k1 (FSAL), the stages, the trial solution and the error estimate.
     SimTK::Vector m_y, m_k1, m_k2, m_k3, m_k4, m_stage, m_trial, m_error;
     int m_steps_taken = 0;
     int m_steps_attempted = 0;
-    int m_realizations = 0;
 };
 
 } // namespace musclesim

@@ -29,9 +29,12 @@ enum class IntegratorKind {
     RungeKuttaFeldberg,
     RungeKutta3,
     CPodes,
-    BogackiShampine
+    BogackiShampine,
+    /// Bogacki–Shampine 3(2), switching to the Rosenbrock-W ROS34PW2 where stiffness limits it
+    /// (StiffnessSwitchingIntegrator).
+    BogackiShampineRosenbrock
 };
-/// "rk-merson", "rk-feldberg", "rk3", "cpodes", "bs23".
+/// "rk-merson", "rk-feldberg", "rk3", "cpodes", "bs23", "bs23-rosw".
 const char* toString(IntegratorKind kind);
 
 struct SimulationOptions {
@@ -41,7 +44,9 @@ struct SimulationOptions {
     IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
     bool equilibrate = true; ///< solve each muscle's initial fiber equilibrium at t = 0
     /// false: every sample time ends an integrator step (samples are true integrator states);
-    /// true: steps run freely and samples are interpolated (fewer steps).
+    /// true: steps run freely and samples are interpolated (fewer steps). Not for bs23 and
+    /// bs23-rosw, which have their own rule: bs23 ends a step at every sample; bs23-rosw does in
+    /// its explicit stretches and interpolates in its stiff ones (StiffnessSwitchingIntegrator).
     bool interpolate_outputs = false;
     /// Called after each sampled row with (t, t_end) [s]; may be empty.
     std::function<void(double, double)> progress;

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <Simbody.h>
+
+namespace musclesim::detail {
+
+/// The derivative ẏ = f(t, y) of a Simbody system through one working State, and the pieces of
+/// Simbody's step-size control (MODEL_SPEC §12) that musclesim's integrators share. Not part of
+/// the public API; the integrators' headers need it by value.
+class SystemEvaluator {
+public:
+    /// `system` must outlive the evaluator and have been realized through Topology.
+    explicit SystemEvaluator(const SimTK::System& system) : m_system(system) {}
+
+    /// See BogackiShampineIntegrator::setPrescribedMotionIsSteady.
+    void setPrescribedMotionIsSteady(bool steady) { m_prescribed_motion_is_steady = steady; }
+
+    /// Copies `state` as the working state, applies prescribed motion and realizes it to
+    /// Acceleration; the realization count restarts at 1.
+    void reset(const SimTK::State& state);
+
+    /// Sets the working state to (t, y), applies prescribed motion unless steady, realizes it to
+    /// Acceleration and copies the derivative into `ydot`; false if the evaluation threw
+    /// (Simbody's semantics: the caller rejects the step). No allocation.
+    bool evaluate(double t_s, const SimTK::Vector& y, SimTK::Vector& ydot);
+
+    /// Sets the working state to (t, y) without realizing it: the last accepted state left
+    /// behind for a failure report.
+    void restore(double t_s, const SimTK::Vector& y);
+
+    const SimTK::System& getSystem() const { return m_system; }
+    const SimTK::State& getState() const { return m_state; }
+    int getNumRealizations() const { return m_realizations; }
+
+private:
+    const SimTK::System& m_system;
+    bool m_prescribed_motion_is_steady = false;
+    SimTK::State m_state;
+    int m_realizations = 0;
+};
+
+/// The largest component of `error` scaled by max(1, |y_i|) (infinity norm); 0 for n = 0.
+double scaledMaxNorm(const SimTK::Vector& error, const SimTK::Vector& y);
+
+/// Simbody's controller: the factor by which to grow the step after an accepted step with
+/// error norm `norm` (≤ accuracy), for a local error that scales as h^(1/exponent); below
+/// kMinStepGrowth the step is kept.
+double acceptedStepGrowth(double norm, double accuracy, double exponent);
+/// The factor by which to shrink a rejected step (non-finite norm: the largest shrink).
+double rejectedStepShrink(double norm, double accuracy, double exponent);
+constexpr double kMinStepGrowth = 1.2;
+
+/// Throws the "cannot advance time" error naming the integrator, the time and the step size.
+[[noreturn]] void throwCannotAdvance(const char* integrator, double t_s, double step_s);
+
+} // namespace musclesim::detail
