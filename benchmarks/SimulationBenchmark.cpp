@@ -141,7 +141,7 @@ void BM_DerivativeEvaluation_EquationsFloor(benchmark::State& state) {
 // ---- Whole 10 s simulations ---------------------------------------------------------------------
 
 void BM_StudySim1_Musclesim(benchmark::State& state) {
-    const double accuracy = std::pow(10.0, -static_cast<double>(state.range(0)));
+    const double accuracy = std::pow(10.0, -static_cast<double>(state.range(0)) / 10.0);
     const bool interpolate = state.range(1) != 0;
     const BuiltModel model(makeArmModel(studyArmParameters()));
     SimulationOptions options;
@@ -188,10 +188,12 @@ void BM_StudySim1_EquationsFloor(benchmark::State& state) {
 BENCHMARK(BM_DerivativeEvaluation_Musclesim);
 BENCHMARK(BM_DerivativeEvaluation_FrameworkFloor);
 BENCHMARK(BM_DerivativeEvaluation_EquationsFloor);
-// Arguments: -log10(accuracy), interpolate outputs (0: every 10 ms sample ends a step).
+// Arguments: -10 log10(accuracy) (70: 1e-7, 67: 2.0e-7), interpolate outputs (0: every 10 ms
+// sample ends a step), the integrator (IntegratorKind: 0 rk-merson ... 4 bs23, 5 bs23-rosw).
 BENCHMARK(BM_StudySim1_Musclesim)
-    ->ArgsProduct({{3, 4, 5, 6, 7, 8}, {0}, {0, 1, 2, 3, 4}})
-    ->ArgsProduct({{3, 4, 5, 6, 7, 8}, {1}, {0, 1, 2, 3}})
+    ->ArgsProduct({{30, 40, 50, 60, 70, 80}, {0}, {0, 1, 2, 3, 4, 5}})
+    ->ArgsProduct({{67}, {0}, {4, 5}})
+    ->ArgsProduct({{30, 40, 50, 60, 70, 80}, {1}, {0, 1, 2, 3}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StudySim1_EquationsFloor)->Arg(3)->Arg(5)->Arg(7)->Unit(benchmark::kMillisecond);
 

@@ -38,8 +38,10 @@ app="${build_dir}/bin/musclesim"
 model="${repo_dir}/data/osim/paper_sim1.osim"
 echo "timing whole processes of ${app}" >&2
 process_help="$(process_ms "${app}" --help)"
-process_opensim="$(process_ms "${app}" run "${model}")"
+process_default="$(process_ms "${app}" run "${model}")"
+process_fast="$(process_ms "${app}" run "${model}" --accuracy 2e-7)"
 process_bs23="$(process_ms "${app}" run "${model}" --integrator bs23 --accuracy 1e-7)"
+process_opensim="$(process_ms "${app}" run "${model}" --integrator rk-merson --accuracy 1e-5)"
 
 # Sweep throughput: the same 64 runs of 10 s on 1 and on 2 threads (median of 3 each).
 sweep_ms() { # threads
@@ -47,7 +49,7 @@ sweep_ms() { # threads
     for _ in $(seq 3); do
         start=${EPOCHREALTIME/./}
         "${app}" sweep "${model}" --grid biceps.max_isometric_force=50:200:64 --threads "$1" \
-            --integrator bs23 --accuracy 1e-7 --out-dir "${work}/sweep" > /dev/null 2>&1
+            --out-dir "${work}/sweep" > /dev/null 2>&1
         end=${EPOCHREALTIME/./}
         times+=($(( end - start )))
     done
@@ -72,6 +74,11 @@ within_opensim='function within_opensim() {
     else
         echo "Simbody: a Release build of Debian's simbody source package (${simbody_dir})."
     fi
+    if ldd "${app}" 2>&1 | grep -q "statically linked"; then
+        echo "The app: one static executable (cmake/StaticApp.cmake)."
+    else
+        echo "The app: dynamically linked."
+    fi
     echo
     echo "## Per call"
     echo
@@ -85,9 +92,9 @@ within_opensim='function within_opensim() {
     echo
     echo "## Whole 10 s study simulation 1"
     echo
-    echo "Arguments of BM_StudySim1_Musclesim: -log10(accuracy); whether outputs are interpolated (1) or"
-    echo "every 10 ms sample ends an integrator step (0); the integrator (0 rk-merson, 1 rk-feldberg,"
-    echo "2 rk3, 3 cpodes: Simbody's; 4 bs23: musclesim's). Errors are the largest differences from"
+    echo "Arguments of BM_StudySim1_Musclesim: -10 log10(accuracy) (70: 1e-7, 67: 2.0e-7); whether outputs"
+    echo "are interpolated (1) or every 10 ms sample ends an integrator step (0); the integrator (0 rk-merson,"
+    echo "1 rk-feldberg, 2 rk3, 3 cpodes: Simbody's; 4 bs23, 5 bs23-rosw: musclesim's). Errors are the largest differences from"
     echo "OpenSim's accuracy-1e-9 run at its 10 ms rows; \"OpenSim's\" marks the runs whose three errors"
     echo "are all within OpenSim 4.5.2's own at accuracy 1e-5 (0.27 s integration, 1276 steps, 1570"
     echo "attempted; errors 1.1e-7 rad, 7.7e-3 N, 5.3e-6)."
@@ -114,8 +121,8 @@ within_opensim='function within_opensim() {
                  if (!within_opensim()) next
                  n = split($1, part, "/"); kind = ($1 ~ /EquationsFloor/) ? "equations floor" : part[4]
                  if (!(kind in best) || $4 < best[kind]) { best[kind] = $4; name[kind] = $1; ev[kind] = $(column["evaluations"]) } }
-             END { split("rk-merson rk-feldberg rk3 cpodes bs23", label, " ")
-                   for (k = 0; k <= 4; ++k) if (k in best) printf "| %s | %s | %.1f ms | %d |\n", label[k + 1], name[k], best[k], ev[k]
+             END { split("rk-merson rk-feldberg rk3 cpodes bs23 bs23-rosw", label, " ")
+                   for (k = 0; k <= 5; ++k) if (k in best) printf "| %s | %s | %.1f ms | %d |\n", label[k + 1], name[k], best[k], ev[k]
                    if ("equations floor" in best) printf "| (equations floor, RK-Merson) | %s | %.1f ms | %d |\n", name["equations floor"], best["equations floor"], ev["equations floor"] }' \
         "${work}/whole.csv"
     echo
@@ -124,12 +131,14 @@ within_opensim='function within_opensim() {
     echo "| command | wall time |"
     echo "|---|---|"
     echo "| \`musclesim --help\` (loading the program and its libraries) | ${process_help} ms |"
-    echo "| \`musclesim run paper_sim1.osim\` (OpenSim's settings: rk-merson, 1e-5) | ${process_opensim} ms |"
-    echo "| \`musclesim run paper_sim1.osim --integrator bs23 --accuracy 1e-7\` (OpenSim's error) | ${process_bs23} ms |"
+    echo "| \`musclesim run paper_sim1.osim\` (the default: bs23-rosw at 1e-7) | ${process_default} ms |"
+    echo "| \`musclesim run paper_sim1.osim --accuracy 2e-7\` (bs23-rosw, still within OpenSim's errors) | ${process_fast} ms |"
+    echo "| \`musclesim run paper_sim1.osim --integrator bs23 --accuracy 1e-7\` | ${process_bs23} ms |"
+    echo "| \`musclesim run paper_sim1.osim --integrator rk-merson --accuracy 1e-5\` (OpenSim's settings) | ${process_opensim} ms |"
     echo
     echo "OpenSim 4.5.2 on the same kind of machine: 0.33 s for the whole process."
     echo
-    echo "## Sweep throughput (64 runs of 10 s, bs23 at 1e-7, median of 3)"
+    echo "## Sweep throughput (64 runs of 10 s, the default bs23-rosw at 1e-7, median of 3)"
     echo
     echo "| threads | wall time | speed-up |"
     echo "|---|---|---|"

@@ -1,6 +1,7 @@
 // The musclesim command line as a user meets it: each option of `run`, --help, the error paths
 // with their messages, a mid-run failure that keeps its rows, and `study`'s results folder.
 
+#include "support/Convergence.h"
 #include "support/CsvTable.h"
 
 #include "musclesim/io/Sto.h"
@@ -94,6 +95,28 @@ TEST_F(AppCli, RunAtAccuracy1e9ReproducesOpenSim) {
         EXPECT_NEAR(angle[i], ref_angle[i], 1e-5) << i; // the bounds
         EXPECT_NEAR(force[i], ref_force[i], 1e-4) << i;
     }
+}
+
+TEST_F(AppCli, TheDefaultRunStaysWithinOpenSimsOwnError) {
+    // No integrator or accuracy given: bs23-rosw at 1e-7. Against OpenSim's accuracy-1e-9 run
+    // it must do no worse than OpenSim at its own 1e-5 (the performance issue's figures:
+    // 1.1e-7 rad, 7.7e-3 N, 5.3e-6), which is what makes it a fair default.
+    const Invocation r = run("run " + model() + " --out " + path("out.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto ours = test::CsvTable::read(path("out.csv"));
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
+    ASSERT_EQ(ours.getNumRows(), reference.getNumRows());
+    auto worst = [&](const char* column) {
+        return test::worstDifference(ours.getColumn(column), reference.getColumn(column));
+    };
+    const double angle = worst("elbow_angle"), force = worst("fiber_force"),
+                 activation = worst("activation");
+    std::cout << "[ measured ] default run vs OpenSim at 1e-9: " << angle << " rad, " << force
+              << " N, " << activation << "\n";
+    // Measured 5.9e-8 rad, 7.5e-5 N, 4.0e-7.
+    EXPECT_LT(angle, 1.1e-7);
+    EXPECT_LT(force, 7.7e-3);
+    EXPECT_LT(activation, 5.3e-6);
 }
 
 TEST_F(AppCli, RunWritesStoWithOpenSimLabels) {
@@ -196,8 +219,8 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
 
     r = run("run " + model() + " --integrator euler");
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--integrator euler: allowed: rk-merson (default), rk-feldberg, "
-                                   "rk3, cpodes, bs23"))
+    EXPECT_TRUE(contains(r.output, "--integrator euler: allowed: bs23-rosw (default), bs23, "
+                                   "rk-merson, rk-feldberg, rk3, cpodes"))
         << r.output;
 
     r = run("run " + model() + " --excitation step:1,2");

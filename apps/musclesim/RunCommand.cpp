@@ -41,16 +41,16 @@ std::shared_ptr<const ExcitationSource> parseExcitation(const std::string& text)
 
 IntegratorKind parseIntegrator(const std::string& name) {
     for (IntegratorKind kind :
-         {IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKuttaFeldberg,
-          IntegratorKind::RungeKutta3, IntegratorKind::CPodes, IntegratorKind::BogackiShampine,
-          IntegratorKind::BogackiShampineRosenbrock}) {
+         {IntegratorKind::BogackiShampineRosenbrock, IntegratorKind::BogackiShampine,
+          IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKuttaFeldberg,
+          IntegratorKind::RungeKutta3, IntegratorKind::CPodes}) {
         if (name == toString(kind)) {
             return kind;
         }
     }
     throw std::invalid_argument("--integrator " + name +
-                                ": allowed: rk-merson (default), rk-feldberg, rk3, cpodes, bs23, "
-                                "bs23-rosw");
+                                ": allowed: bs23-rosw (default), bs23, rk-merson, "
+                                "rk-feldberg, rk3, cpodes");
 }
 
 int runModel(const RunOptions& options) {

@@ -61,14 +61,14 @@ void printSummary(const RunSummary& s, const SimulationResult& result) {
 }
 
 void writeMarkdownSummary(const std::vector<RunSummary>& runs, const std::filesystem::path& path,
-                          double accuracy) {
+                          const StudyOptions& options) {
     std::ofstream out(path);
     if (!out) {
         throw std::runtime_error("cannot write " + path.string());
     }
     char line[512];
     out << "# The study's three simulations, musclesim (OpenSim 4.5.2 physics)\n\n";
-    out << "Runge-Kutta-Merson at accuracy " << accuracy
+    out << "Integrator " << toString(options.integrator) << " at accuracy " << options.accuracy
         << ", outputs every 10 ms. Elbow angle: 0 = forearm hanging along the humerus, positive "
            "= flexion; every run starts at 90°.\n\n";
     out << "| simulation (t0, t1, u0, u1) | min elbow angle | max elbow angle | final angle (10 s) "
@@ -139,8 +139,8 @@ int runStudy(const StudyOptions& options) {
     std::filesystem::create_directories(directory);
     const ModelSpec arm = io::readOsimFile(options.model_path);
     std::printf("musclesim study: biceps flexing a humerus/radius arm (%s), Millard 2012 muscle "
-                "with OpenSim 4.5.2 physics, accuracy %g\n",
-                options.model_path.c_str(), options.accuracy);
+                "with OpenSim 4.5.2 physics, integrator %s at accuracy %g\n",
+                options.model_path.c_str(), toString(options.integrator), options.accuracy);
     std::printf("Elbow angle: 0 = forearm hanging along the humerus, positive = flexion; start "
                 "90 deg.\n\n");
     int exit_code = 0;
@@ -155,6 +155,7 @@ int runStudy(const StudyOptions& options) {
         const BuiltModel model(spec);
         SimulationOptions simulation_options;
         simulation_options.accuracy = options.accuracy;
+        simulation_options.integrator = options.integrator;
         simulation_options.output_interval_s = options.output_interval_s;
         const SimulationResult result = simulate(model, simulation_options);
         const std::string stem = "study_sim" + std::to_string(simulation);
@@ -184,7 +185,7 @@ int runStudy(const StudyOptions& options) {
     if (trajectories.size() == 3) {
         io::renderPng(combinedFigure(trajectories), (directory / "study_combined.png").string());
     }
-    writeMarkdownSummary(summaries, directory / "study_summary.md", options.accuracy);
+    writeMarkdownSummary(summaries, directory / "study_summary.md", options);
     std::printf("Wrote into %s/: study_sim{1,2,3}.{sto,csv,png}, study_combined.png, "
                 "study_summary.md\n",
                 directory.c_str());

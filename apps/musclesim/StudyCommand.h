@@ -4,6 +4,8 @@
 // study's Fig. 4-6, a combined figure like its Fig. 2, and a Markdown summary beside the values
 // the study reports.
 
+#include "musclesim/Simulation.h"
+
 #include <string>
 
 namespace musclesim::app {
@@ -15,7 +17,8 @@ std::string defaultStudyModelPath();
 struct StudyOptions {
     std::string output_directory = "results";
     std::string model_path = defaultStudyModelPath();
-    double accuracy = 1e-5; // OpenSim's forward-tool setting
+    double accuracy = 1e-7; // errors below OpenSim's own at 1e-5 (see main.cpp)
+    IntegratorKind integrator = IntegratorKind::BogackiShampineRosenbrock;
     double output_interval_s = 0.01;
 };
 

@@ -16,7 +16,9 @@ namespace {
 /// The options run and sweep share: duration, sampling, accuracy and integrator.
 void addSimulationOptions(CLI::App& cmd, musclesim::SimulationOptions& sim, std::string& integrator,
                           const std::string& t_end_help) {
-    sim.accuracy = 1e-5; // OpenSim's forward tool and tests; Manager's bare 1e-3 is too loose
+    // With bs23-rosw, 1e-7 is the cheapest setting whose errors stay below OpenSim's own at its
+    // forward-tool setting 1e-5 (benchmarks/RESULTS.md); rk-merson at 1e-5 repeats OpenSim.
+    sim.accuracy = 1e-7;
     cmd.add_option("--t-end", sim.t_end_s, t_end_help)
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
@@ -27,17 +29,19 @@ void addSimulationOptions(CLI::App& cmd, musclesim::SimulationOptions& sim, std:
         ->check(CLI::Range(1e-15, 0.999999))
         ->capture_default_str();
     cmd.add_option("--integrator", integrator,
-                   "rk-merson, rk-feldberg, rk3, cpodes (Simbody's); bs23 (musclesim's "
-                   "Bogacki-Shampine) or "
-                   "bs23-rosw (bs23 switching to a Rosenbrock-W method where the model is stiff)")
+                   "bs23-rosw (musclesim's Bogacki-Shampine switching to a Rosenbrock-W method "
+                   "where the model is stiff), bs23 (without switching), or Simbody's rk-merson "
+                   "(OpenSim's), rk-feldberg, rk3, cpodes")
         ->capture_default_str();
 }
 
 void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, std::string& integrator,
                    bool& no_equilibrate) {
     CLI::App* cmd = app.add_subcommand(
-        "run", "Simulate an OpenSim model file (.osim) as OpenSim's Manager does: "
-               "Runge-Kutta-Merson, muscles equilibrated at t = 0");
+        "run", "Simulate an OpenSim model file (.osim), muscles equilibrated at t = 0 as "
+               "OpenSim's Manager does. By default with bs23-rosw at accuracy 1e-7: closer to "
+               "the exact solution than OpenSim's own run at its 1e-5, at a tenth of its time; "
+               "--integrator rk-merson --accuracy 1e-5 repeats OpenSim step for step");
     cmd->add_option("MODEL", run.model_path, "The .osim model file")->required();
     addSimulationOptions(*cmd, run.simulation, integrator, "Simulated time [s]");
     cmd->add_option("--excitation", run.excitation,
@@ -92,12 +96,12 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
 
     musclesim::app::RunOptions run_options;
-    std::string integrator = "rk-merson";
+    std::string integrator = "bs23-rosw";
     bool no_equilibrate = false;
     addRunCommand(app, run_options, integrator, no_equilibrate);
 
     musclesim::app::SweepOptions sweep_options;
-    std::string sweep_integrator = "rk-merson";
+    std::string sweep_integrator = "bs23-rosw";
     addSweepCommand(app, sweep_options, sweep_integrator);
 
     musclesim::app::StudyOptions study_options;
@@ -110,6 +114,8 @@ int main(int argc, char** argv) {
     study->add_option("--accuracy", study_options.accuracy, "Integrator accuracy")
         ->check(CLI::Range(1e-15, 0.999999))
         ->capture_default_str();
+    std::string study_integrator = "bs23-rosw";
+    study->add_option("--integrator", study_integrator, "As for run")->capture_default_str();
 
     musclesim::app::DemoOptions demo_options;
     CLI::App* demo = app.add_subcommand(
@@ -130,6 +136,7 @@ int main(int argc, char** argv) {
             return musclesim::app::runSweep(sweep_options);
         }
         if (study->parsed()) {
+            study_options.integrator = musclesim::app::parseIntegrator(study_integrator);
             return musclesim::app::runStudy(study_options);
         }
         if (demo->parsed()) {

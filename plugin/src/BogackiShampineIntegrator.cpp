@@ -60,7 +60,7 @@ void BogackiShampineIntegrator::initialize(const State& state) {
         v->resize(n);
     }
     m_steps_taken = m_steps_attempted = 0;
-    m_last_step_s = m_stiffness_per_s = 0.0;
+    m_last_step_s = 0.0;
 }
 
 double BogackiShampineIntegrator::step(double t_stop_s) {
@@ -115,14 +115,6 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
         if (std::isfinite(norm) && norm <= m_accuracy) {
             ++m_steps_taken;
             m_last_step_s = h;
-            // Stiffness estimate from stages 3 and 4 (see getStiffnessEstimate), before k4
-            // becomes k1 and while m_stage still holds stage 3's argument.
-            double dk2 = 0.0, dy2 = 0.0;
-            for (int i = 0; i < n; ++i) {
-                dk2 += (k4[i] - k3[i]) * (k4[i] - k3[i]);
-                dy2 += (trial[i] - stage[i]) * (trial[i] - stage[i]);
-            }
-            m_stiffness_per_s = dy2 > 0.0 ? std::sqrt(dk2 / dy2) : 0.0;
             // The working state holds the trial solution realized to Acceleration; prescribed
             // motion may have adjusted its y, so take y from it.
             std::copy_n(getState().getY().getContiguousScalarData(), n,

@@ -67,13 +67,6 @@ public:
     /// The size of the last accepted step [s] and of the next trial step [s].
     double getLastStepSize() const { return m_last_step_s; }
     double getNextStepSize() const { return m_next_step_s; }
-    /// An estimate of the system's largest eigenvalue magnitude [1/s] along the last accepted
-    /// step, ‖k4 − k3‖ / ‖y_{n+1} − Y3‖ from two stages already computed (Shampine's and
-    /// Hairer's stiffness estimate; no extra evaluation). The method is stable for
-    /// h × this ≲ 2.5 on the negative real axis, so a product near that means stability, not
-    /// accuracy, limits the step.
-    double getStiffnessEstimate() const { return m_stiffness_per_s; }
-
     int getNumStepsTaken() const { return m_steps_taken; }
     int getNumStepsAttempted() const { return m_steps_attempted; }
     int getNumRealizations() const { return m_evaluator.getNumRealizations(); }
@@ -83,7 +76,6 @@ private:
     double m_accuracy = 1e-3;
     double m_next_step_s = 0.01;
     double m_last_step_s = 0.0;
-    double m_stiffness_per_s = 0.0;
     // y_n, its derivative k1 (FSAL), the stages, the trial solution and the error estimate.
     SimTK::Vector m_y, m_k1, m_k2, m_k3, m_k4, m_stage, m_trial, m_error;
     int m_steps_taken = 0;
