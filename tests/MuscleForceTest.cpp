@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 namespace musclesim {
@@ -92,6 +93,47 @@ TEST(MuscleForceStates, EquilibrateSolvesTheStaticEquilibrium) {
     const MuscleOutputs& out = biceps.getOutputs(state);
     EXPECT_LE(std::abs(out.equilibrium_residual_N), 1e-10 * 109.0);
     EXPECT_NEAR(out.fiber_velocity_mps, 0.0, 1e-9);
+}
+
+/// A constant excitation that counts how often it is evaluated: once per muscle solution.
+class CountingExcitation final : public ExcitationSource {
+public:
+    explicit CountingExcitation(std::shared_ptr<int> count) : m_count(std::move(count)) {}
+    double calcValue(double) const override {
+        ++*m_count;
+        return 0.4;
+    }
+    std::unique_ptr<ExcitationSource> clone() const override {
+        return std::make_unique<CountingExcitation>(*this);
+    }
+    std::string describe() const override { return "counting"; }
+
+private:
+    std::shared_ptr<int> m_count;
+};
+
+TEST(MuscleForceStates, OneMuscleSolutionPerRealizationAndANewOneWhenZChanges) {
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    const auto count = std::make_shared<int>(0);
+    spec.muscles[0].excitation = std::make_shared<CountingExcitation>(count);
+    const BuiltModel model(spec);
+    const MuscleForce& biceps = model.getMuscles().at(0);
+    State state = model.makeInitialState(true);
+    biceps.setFiberLength(state, 0.2);
+    *count = 0;
+    model.getSystem().realize(state, Stage::Acceleration);
+    // The force (calcForce) and the state derivatives (realizeDynamics) share one solution:
+    // the "no repeated curve evaluation within one realization".
+    EXPECT_EQ(*count, 1);
+    const double force_at_0_2_N = biceps.getOutputs(state).fiber_force_N;
+    EXPECT_EQ(*count, 1);
+    // Changing only a z (the fiber length) must invalidate it: a stale solution would keep the
+    // old force.
+    biceps.setFiberLength(state, 0.21);
+    const MuscleOutputs& changed = biceps.getOutputs(state);
+    EXPECT_EQ(*count, 2);
+    EXPECT_EQ(changed.fiber_length_m, 0.21);
+    EXPECT_NE(changed.fiber_force_N, force_at_0_2_N);
 }
 
 // ---- Path geometry ------------------------------------------------------------------------------

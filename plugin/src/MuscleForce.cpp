@@ -44,9 +44,14 @@ public:
             }
             m_first_z = state.allocateZ(m_subsystem, initial);
         }
-        // Valid from Stage::Dynamics: invalidated by any change of t, q, u or z.
-        m_solution_cache = state.allocateLazyCacheEntry(m_subsystem, Stage::Dynamics,
-                                                        new SimTK::Value<MuscleSolution>());
+        // Computable once velocities are known, so it stays valid while Dynamics is being
+        // realized: calcForce() and realizeDynamics() share one solution per realization (an
+        // entry whose earliest stage were Dynamics would be recomputed in each, the subsystem
+        // being at Velocity until Dynamics completes). Invalidated by t, q and u through the
+        // Velocity stage and by z as an explicit prerequisite.
+        m_solution_cache = state.allocateCacheEntryWithPrerequisites(
+            m_subsystem, Stage::Velocity, Stage::Infinity, false, false, true, {}, {},
+            new SimTK::Value<MuscleSolution>());
     }
 
     double activationState(const State& state) const {
