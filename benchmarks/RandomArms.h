@@ -70,13 +70,17 @@ struct CaseOutcome {
     std::string failure; // the reported failure (time and state) when !completed
 };
 
-inline CaseOutcome runCase(const RandomCase& c, double t_end_s) {
+/// Runs one case with `integrator` at `accuracy` (default: OpenSim's settings).
+inline CaseOutcome runCase(const RandomCase& c, double t_end_s,
+                           IntegratorKind integrator = IntegratorKind::RungeKuttaMerson,
+                           double accuracy = 1e-5) {
     CaseOutcome outcome;
     const BuiltModel model(modelOf(c));
     SimulationOptions options;
     options.t_end_s = t_end_s;
     options.output_interval_s = 0.01;
-    options.accuracy = 1e-5;
+    options.integrator = integrator;
+    options.accuracy = accuracy;
     const SimulationResult result = simulate(model, options);
     outcome.completed = result.completed;
     outcome.failure = result.failure_message;

@@ -3,7 +3,8 @@
 // that gives the time and state; nothing may crash or produce NaN. Prints a summary; exit code 1
 // if any case broke that rule.
 //
-//   build/bin/musclesim_robustness_sweep [CASES=10000] [SEED=1] [T_END_S=0.5]
+//   build/bin/musclesim_robustness_sweep [CASES=10000] [SEED=1] [T_END_S=0.5] [INTEGRATOR=rk-merson]
+//                                        [ACCURACY=1e-5]
 
 #include "RandomArms.h"
 
@@ -15,6 +16,26 @@ int main(int argc, char** argv) {
     const unsigned cases = argc > 1 ? static_cast<unsigned>(std::atoi(argv[1])) : 10000u;
     const unsigned seed = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 1u;
     const double t_end = argc > 3 ? std::atof(argv[3]) : 0.5;
+    // Optional: an integrator by its app name and an accuracy (default OpenSim's settings).
+    musclesim::IntegratorKind integrator = musclesim::IntegratorKind::RungeKuttaMerson;
+    if (argc > 4) {
+        bool known = false;
+        for (auto kind :
+             {musclesim::IntegratorKind::RungeKuttaMerson,
+              musclesim::IntegratorKind::RungeKuttaFeldberg, musclesim::IntegratorKind::RungeKutta3,
+              musclesim::IntegratorKind::CPodes, musclesim::IntegratorKind::BogackiShampine,
+              musclesim::IntegratorKind::BogackiShampineRosenbrock}) {
+            if (std::string(argv[4]) == musclesim::toString(kind)) {
+                integrator = kind;
+                known = true;
+            }
+        }
+        if (!known) {
+            std::fprintf(stderr, "unknown integrator %s (use the app's names)\n", argv[4]);
+            return 2;
+        }
+    }
+    const double accuracy = argc > 5 ? std::atof(argv[5]) : 1e-5;
     musclesim::setLogSink([](musclesim::LogLevel, const std::string&) {}); // counted, not printed
     unsigned completed = 0, reported = 0, broken = 0;
     const auto start = std::chrono::steady_clock::now();
@@ -22,7 +43,7 @@ int main(int argc, char** argv) {
         const auto c = musclesim::bench::randomCase(seed, k);
         std::string problem;
         try {
-            const auto outcome = musclesim::bench::runCase(c, t_end);
+            const auto outcome = musclesim::bench::runCase(c, t_end, integrator, accuracy);
             if (!outcome.finite) {
                 problem = "non-finite output";
             } else if (outcome.completed) {
@@ -47,8 +68,9 @@ int main(int argc, char** argv) {
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%u cases (seed %u, %.2f s each): %u completed, %u stopped with a reported error, "
-                "%u broke the rules; %.1f s\n",
-                cases, seed, t_end, completed, reported, broken, seconds);
+    std::printf("%u cases (seed %u, %.2f s each, %s at %g): %u completed, %u stopped with a "
+                "reported error, %u broke the rules; %.1f s\n",
+                cases, seed, t_end, musclesim::toString(integrator), accuracy, completed, reported,
+                broken, seconds);
     return broken == 0 ? 0 : 1;
 }
