@@ -3,8 +3,8 @@
 // that gives the time and state; nothing may crash or produce NaN. Prints a summary; exit code 1
 // if any case broke that rule.
 //
-//   build/bin/musclesim_robustness_sweep [CASES=10000] [SEED=1] [T_END_S=0.5] [INTEGRATOR=rk-merson]
-//                                        [ACCURACY=1e-5]
+//   build/bin/musclesim_robustness_sweep [CASES=10000] [SEED=1] [T_END_S=0.5]
+//       [INTEGRATOR=rk-merson] [ACCURACY=1e-5]
 
 #include "RandomArms.h"
 
