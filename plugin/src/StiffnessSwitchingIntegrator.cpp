@@ -318,6 +318,11 @@ void StiffnessSwitchingIntegrator::solveIterationMatrix(double* b) const {
 void StiffnessSwitchingIntegrator::rosenbrockStep() {
     const int n = m_y.size();
     double* combination = m_work.data(); // Σ_j γ_ij k_j
+    // Refreshed here rather than after the last accepted step, so the working state that
+    // after_step() sees is that step's end, not a Jacobian column's perturbed point.
+    if (m_steps_since_jacobian >= m_jacobian_refresh_steps) {
+        computeJacobian();
+    }
     for (;;) {
         double h = m_h_s;
         const bool clipped = m_t_s + h * (1.0 + kStretch) >= m_final_time_s;
@@ -389,9 +394,7 @@ void StiffnessSwitchingIntegrator::rosenbrockStep() {
             if (!clipped && growth >= detail::kMinStepGrowth) {
                 m_h_s = h * growth;
             }
-            if (++m_steps_since_jacobian >= m_jacobian_refresh_steps) {
-                computeJacobian();
-            }
+            ++m_steps_since_jacobian; // refreshed at the next step's start (see there)
             ++m_w_steps_this_phase;
             if (m_mode == Mode::Switching) {
                 // Evaluations per second: W at its step h against the explicit pair at its
