@@ -59,10 +59,15 @@ echo "timing sweeps" >&2
 sweep_1="$(sweep_ms 1)"
 sweep_2="$(sweep_ms 2)"
 
-# An awk function: is this row's every error within OpenSim 4.5.2's own at accuracy 1e-5?
-within_opensim='function within_opensim() {
+# The start of an awk program over whole-run rows: columns by header name, only the rows timed in
+# ms (the benchmarks), names unquoted, and within_opensim(): is this row's every error within
+# OpenSim 4.5.2's own at accuracy 1e-5?
+whole_rows='function within_opensim() {
     return $(column["err_angle_rad"]) <= 1.1e-7 && $(column["err_force_N"]) <= 7.7e-3 &&
-           $(column["err_activation"]) <= 5.3e-6 }'
+           $(column["err_activation"]) <= 5.3e-6 }
+    NR == 1 { gsub(/"/, ""); for (i = 1; i <= NF; ++i) column[$i] = i; next }
+    $5 != "ms" { next }
+    { gsub(/"/, "", $1) }'
 
 {
     echo "# musclesim benchmarks"
@@ -101,10 +106,8 @@ within_opensim='function within_opensim() {
     echo
     echo "| benchmark | wall time | steps | attempted | evaluations | err angle [rad] | err force [N] | err activation | within OpenSim's |"
     echo "|---|---|---|---|---|---|---|---|---|"
-    awk -F, "${within_opensim}"'
-             NR == 1 { gsub(/"/, ""); for (i = 1; i <= NF; ++i) column[$i] = i; next }
-             $5 == "ms" { gsub(/"/, "", $1);
-                 ok = within_opensim()
+    awk -F, "${whole_rows}"'
+             {   ok = within_opensim()
                  printf "| %s | %.1f ms | %d | %d | %d | %.2g | %.2g | %.2g | %s |\n", $1, $4,
                      $(column["steps"]), $(column["attempted"]), $(column["evaluations"]),
                      $(column["err_angle_rad"]), $(column["err_force_N"]), $(column["err_activation"]),
@@ -115,10 +118,8 @@ within_opensim='function within_opensim() {
     echo
     echo "| integrator | cheapest run | wall time | evaluations |"
     echo "|---|---|---|---|"
-    awk -F, "${within_opensim}"'
-             NR == 1 { gsub(/"/, ""); for (i = 1; i <= NF; ++i) column[$i] = i; next }
-             $5 == "ms" { gsub(/"/, "", $1);
-                 if (!within_opensim()) next
+    awk -F, "${whole_rows}"'
+             {   if (!within_opensim()) next
                  n = split($1, part, "/"); kind = ($1 ~ /EquationsFloor/) ? "equations floor" : part[4]
                  if (!(kind in best) || $4 < best[kind]) { best[kind] = $4; name[kind] = $1; ev[kind] = $(column["evaluations"]) } }
              END { split("rk-merson rk-feldberg rk3 cpodes bs23 bs23-rosw", label, " ")

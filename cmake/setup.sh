@@ -102,6 +102,19 @@ fetch_debian_source() {
     find "${work_dir}" -maxdepth 1 -type d -name "${package}-*" | head -n 1
 }
 
+# Runs the build "$3..." into the cache directory $1 unless a complete one is there (the
+# .musclesim-complete marker, written only after a build succeeded); $2 says what is built.
+# Returns non-zero if the build failed.
+build_once() {
+    local prefix="$1" description="$2"
+    shift 2
+    if [[ -f "${prefix}/.musclesim-complete" ]]; then
+        return 0
+    fi
+    echo "musclesim set-up: building ${description} into ${prefix} (once per machine)"
+    "$@" && "${sudo_cmd[@]}" touch "${prefix}/.musclesim-complete"
+}
+
 # Builds Debian's simbody source package (version $1) in Release mode, static, into $2. Prints
 # progress every 10%; on failure prints the end of the build log and returns non-zero.
 build_release_simbody() {
@@ -122,7 +135,6 @@ build_release_simbody() {
         tail -n 30 "${work_dir}/build.log" >&2
         return 1
     fi
-    "${sudo_cmd[@]}" touch "${prefix}/.musclesim-complete"
     rm -rf "${work_dir}"
 }
 
@@ -143,7 +155,6 @@ build_static_tinyxml2() {
         tail -n 30 "${work_dir}/build.log" >&2
         return 1
     fi
-    "${sudo_cmd[@]}" touch "${prefix}/.musclesim-complete"
     rm -rf "${work_dir}"
 }
 
@@ -162,14 +173,11 @@ if [[ "${simbody_choice}" == "release" ]]; then
     cache_dir="${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}"
     simbody_version="$(dpkg-query -W -f='${Version}' libsimbody-dev)"
     simbody_prefix="${cache_dir}/simbody-${simbody_version}-release-static"
-    if [[ ! -f "${simbody_prefix}/.musclesim-complete" ]]; then
-        echo "musclesim set-up: building Simbody ${simbody_version} from Debian's source package in" \
-            "Release mode into ${simbody_prefix} (once per machine; ~8-10 min on 2 cores)"
-        if ! build_release_simbody "${simbody_version}" "${simbody_prefix}"; then
-            echo "musclesim set-up: warning: the Release build of Simbody failed (above); falling" \
-                "back to Debian's libsimbody-dev, which is about 2x slower per evaluation" >&2
-            simbody_choice=debian
-        fi
+    if ! build_once "${simbody_prefix}" "Simbody ${simbody_version} from Debian's source package in \
+Release mode (~8-10 min on 2 cores)" build_release_simbody "${simbody_version}" "${simbody_prefix}"; then
+        echo "musclesim set-up: warning: the Release build of Simbody failed (above); falling" \
+            "back to Debian's libsimbody-dev, which is about 2x slower per evaluation" >&2
+        simbody_choice=debian
     fi
 fi
 if [[ "${simbody_choice}" == "release" ]]; then
@@ -178,17 +186,13 @@ if [[ "${simbody_choice}" == "release" ]]; then
     tinyxml2_dir="${debian_tinyxml2_dir}"
     tinyxml2_version="$(dpkg-query -W -f='${Version}' libtinyxml2-dev)"
     tinyxml2_prefix="${cache_dir}/tinyxml2-${tinyxml2_version}-static"
-    if [[ ! -f "${tinyxml2_prefix}/.musclesim-complete" ]]; then
-        echo "musclesim set-up: building tinyxml2 ${tinyxml2_version} from Debian's source package" \
-            "as a static library into ${tinyxml2_prefix} (once per machine; seconds)"
-        if ! build_static_tinyxml2 "${tinyxml2_version}" "${tinyxml2_prefix}"; then
-            echo "musclesim set-up: warning: the static tinyxml2 build failed (above); the app" \
-                "will be linked dynamically, which costs it ~4-6 ms of start-up" >&2
-        fi
-    fi
-    if [[ -f "${tinyxml2_prefix}/.musclesim-complete" ]]; then
+    if build_once "${tinyxml2_prefix}" "tinyxml2 ${tinyxml2_version} from Debian's source package \
+as a static library (seconds)" build_static_tinyxml2 "${tinyxml2_version}" "${tinyxml2_prefix}"; then
         prefix_path="${tinyxml2_prefix};${prefix_path}"
         tinyxml2_dir="$(dirname "$(find "${tinyxml2_prefix}" -name tinyxml2-config.cmake | head -n 1)")"
+    else
+        echo "musclesim set-up: warning: the static tinyxml2 build failed (above); the app" \
+            "will be linked dynamically, which costs it ~4-6 ms of start-up" >&2
     fi
     cmake_args=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="${prefix_path}"
         -DSimbody_DIR="$(dirname "$(find "${simbody_prefix}" -name SimbodyConfig.cmake | head -n 1)")"

@@ -60,8 +60,7 @@ StiffnessSwitchingIntegrator::StiffnessSwitchingIntegrator(const System& system)
     : m_explicit(system), m_evaluator(system), m_report_evaluator(system) {}
 
 void StiffnessSwitchingIntegrator::setAccuracy(double accuracy) {
-    m_explicit.setAccuracy(accuracy); // validates
-    m_accuracy = accuracy;
+    m_explicit.setAccuracy(accuracy); // validates; both methods read it from there
 }
 
 void StiffnessSwitchingIntegrator::setInitialStepSize(double step_s) {
@@ -381,7 +380,7 @@ void StiffnessSwitchingIntegrator::rosenbrockStep() {
         const double t_new = clipped ? m_final_time_s : m_t_s + h;
         // The derivative at the new point (the next step's first stage and the interpolant's
         // end slope): a throw here rejects the step like any other stage.
-        if (std::isfinite(norm) && norm <= m_accuracy &&
+        if (std::isfinite(norm) && norm <= m_explicit.getAccuracy() &&
             m_evaluator.evaluate(t_new, m_trial, m_stage_f)) {
             m_t_previous_s = m_t_s;
             m_y_previous = m_y;
@@ -390,7 +389,8 @@ void StiffnessSwitchingIntegrator::rosenbrockStep() {
             m_y = m_evaluator.getState().getY(); // prescribed motion may have adjusted y
             m_f = m_stage_f;
             ++m_w_steps;
-            const double growth = detail::acceptedStepGrowth(norm, m_accuracy, kErrorExponent);
+            const double growth =
+                detail::acceptedStepGrowth(norm, m_explicit.getAccuracy(), kErrorExponent);
             if (!clipped && growth >= detail::kMinStepGrowth) {
                 m_h_s = h * growth;
             }
@@ -413,7 +413,7 @@ void StiffnessSwitchingIntegrator::rosenbrockStep() {
             }
             return;
         }
-        m_h_s = h * detail::rejectedStepShrink(norm, m_accuracy, kErrorExponent);
+        m_h_s = h * detail::rejectedStepShrink(norm, m_explicit.getAccuracy(), kErrorExponent);
         if (m_steps_since_jacobian > 0) {
             computeJacobian(); // a lagged Jacobian may be why the step failed
         }

@@ -117,7 +117,6 @@ private:
     detail::SystemEvaluator m_evaluator;        // the W-method's working state
     detail::SystemEvaluator m_report_evaluator; // interpolated samples
     Mode m_mode = Mode::Switching;
-    double m_accuracy = 1e-3;
     double m_initial_step_s = 0.01;
     double m_final_time_s = SimTK::Infinity;
 
