@@ -11,7 +11,7 @@ add_executable(musclesim
 target_compile_definitions(musclesim PRIVATE
     MUSCLESIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 find_package(Threads REQUIRED)
-target_link_libraries(musclesim PRIVATE musclesim::plugin musclesim::io CLI11::CLI11 Threads::Threads)
+target_link_libraries(musclesim PRIVATE musclesim::sweep CLI11::CLI11 Threads::Threads)
 musclesim_set_warnings(musclesim)
 if(MUSCLESIM_APP_IS_STATIC) # cmake/StaticApp.cmake says why and when
     target_link_options(musclesim PRIVATE ${MUSCLESIM_STATIC_APP_LINK_OPTIONS})

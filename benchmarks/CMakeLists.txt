@@ -7,6 +7,7 @@ musclesim_set_warnings(musclesim_physics_benchmark)
 
 add_executable(musclesim_simulation_benchmark SimulationBenchmark.cpp)
 target_link_libraries(musclesim_simulation_benchmark PRIVATE musclesim::plugin benchmark::benchmark)
+target_include_directories(musclesim_simulation_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(musclesim_simulation_benchmark PRIVATE
     MUSCLESIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 musclesim_set_warnings(musclesim_simulation_benchmark)
@@ -14,4 +15,5 @@ musclesim_set_warnings(musclesim_simulation_benchmark)
 # The random robustness sweep (issue: reliability); its 200-case subset is a test.
 add_executable(musclesim_robustness_sweep RobustnessSweep.cpp)
 target_link_libraries(musclesim_robustness_sweep PRIVATE musclesim::plugin)
+target_include_directories(musclesim_robustness_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 musclesim_set_warnings(musclesim_robustness_sweep)

@@ -6,7 +6,7 @@
 //   build/bin/musclesim_robustness_sweep [CASES=10000] [SEED=1] [T_END_S=0.5]
 //       [INTEGRATOR=rk-merson] [ACCURACY=1e-5]
 
-#include "RandomArms.h"
+#include "support/RandomArms.h"
 
 #include <chrono>
 #include <cstdio>

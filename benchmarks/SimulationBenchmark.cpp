@@ -7,9 +7,10 @@
 // Whole simulations report, as counters: steps taken and attempted, derivative evaluations, the
 // real-time factor, and the error against OpenSim's accuracy-1e-9 reference at its 10 ms rows.
 
-#include "ArmEquations.h"
+#include "support/ArmEquations.h"
 
-#include "musclesim/Simulation.h"
+#include "musclesim/model/ArmModels.h"
+#include "musclesim/simulation/Simulation.h"
 
 #include <benchmark/benchmark.h>
 

@@ -4,8 +4,8 @@
 //
 //   build-fuzz/bin/musclesim_osim_fuzzer -max_total_time=60 corpus/ models/ data/osim/
 
-#include "musclesim/Log.h"
 #include "musclesim/io/OsimReader.h"
+#include "musclesim/support/Log.h"
 
 #include <cstddef>
 #include <cstdint>

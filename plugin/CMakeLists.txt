@@ -1,23 +1,18 @@
-# The musclesim library: physics (activation dynamics, Millard curves) and, later, the Simbody force
-# elements. Exported as musclesim::plugin for find_package(musclesim) and add_subdirectory alike.
-add_library(musclesim_plugin
-    src/BogackiShampineIntegrator.cpp
-    src/StiffnessSwitchingIntegrator.cpp
-    src/SystemEvaluator.cpp
-    src/Log.cpp
-    src/ModelBuilder.cpp
-    src/ModelSpec.cpp
-    src/MuscleForce.cpp
-    src/MusclePath.cpp
-    src/Simulation.cpp
-    src/Trajectory.cpp
-    src/TrajectoryColumns.cpp
-    src/TrajectoryStatistics.cpp
+# The musclesim library, in layers (docs/ARCHITECTURE.md):
+# - musclesim::physics — the muscle as plain code of scalars (activation dynamics, Millard curves,
+#   pennation, the equilibrium solve, excitation functions). It links nothing and is compiled
+#   without Simbody's include directories, so a physics file that includes Simbody fails to build.
+# - musclesim::plugin — the Simbody layer on top (force element and path, building a model from its
+#   description, integrators, simulation, logging).
+# - musclesim::io — file formats (below), so embedders need not link them.
+# Exported for find_package(musclesim) and add_subdirectory alike.
+add_library(musclesim_physics
     src/physics/Excitation.cpp
     src/physics/ActivationDynamics.cpp
     src/physics/FixedWidthPennation.cpp
     src/physics/MillardConfiguration.cpp
     src/physics/MillardMuscle.cpp
+    src/physics/NumberText.cpp
     src/physics/ParameterError.cpp
     src/physics/curves/CurveCorner.cpp
     src/physics/curves/ForceVelocityKnots.cpp
@@ -27,6 +22,35 @@ add_library(musclesim_plugin
     src/physics/curves/ForceVelocityInverseCurve.cpp
     src/physics/curves/FiberForceLengthCurve.cpp
     src/physics/curves/TendonForceLengthCurve.cpp
+)
+add_library(musclesim::physics ALIAS musclesim_physics)
+set_target_properties(musclesim_physics PROPERTIES
+    OUTPUT_NAME musclesim_physics
+    EXPORT_NAME physics
+    POSITION_INDEPENDENT_CODE ON)
+target_compile_features(musclesim_physics PUBLIC cxx_std_17)
+target_include_directories(musclesim_physics
+    PUBLIC
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE
+        ${CMAKE_CURRENT_SOURCE_DIR}/src/physics)
+musclesim_set_warnings(musclesim_physics)
+
+add_library(musclesim_plugin
+    src/support/Log.cpp
+    src/simbody/MuscleForce.cpp
+    src/simbody/MusclePath.cpp
+    src/model/ModelSpec.cpp
+    src/model/ArmModels.cpp
+    src/model/BuiltModel.cpp
+    src/integrators/BogackiShampineIntegrator.cpp
+    src/integrators/StiffnessSwitchingIntegrator.cpp
+    src/integrators/SystemEvaluator.cpp
+    src/simulation/Simulation.cpp
+    src/simulation/Trajectory.cpp
+    src/simulation/TrajectoryColumns.cpp
+    src/simulation/TrajectoryStatistics.cpp
 )
 add_library(musclesim::plugin ALIAS musclesim_plugin)
 
@@ -43,7 +67,7 @@ target_include_directories(musclesim_plugin
         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE
         ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(musclesim_plugin PUBLIC ${MUSCLESIM_SIMBODY_TARGETS})
+target_link_libraries(musclesim_plugin PUBLIC musclesim_physics ${MUSCLESIM_SIMBODY_TARGETS})
 # Everything that includes Simbody's headers, here and in consumers, must agree with how Simbody
 # was built about NDEBUG, or State internals disagree (cmake/SimbodyBuildFlavor.cmake).
 if(MUSCLESIM_SIMBODY_WITHOUT_NDEBUG)
@@ -64,6 +88,8 @@ add_library(musclesim_io
     src/io/OsimElement.cpp
     src/io/OsimReader.cpp
     src/io/OsimSettings.cpp
+    src/io/ExcitationText.cpp
+    src/io/ResultTable.cpp
 )
 add_library(musclesim::io ALIAS musclesim_io)
 set_target_properties(musclesim_io PROPERTIES OUTPUT_NAME musclesim_io EXPORT_NAME io
@@ -72,11 +98,25 @@ target_link_libraries(musclesim_io PUBLIC musclesim_plugin PRIVATE tinyxml2::tin
 target_include_directories(musclesim_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 musclesim_set_warnings(musclesim_io)
 
+# The sweep engine (plan, shards, thread pool, summary), above the file formats: the app's
+# `sweep` and anything else that drives sweeps link it.
+find_package(Threads REQUIRED)
+add_library(musclesim_sweep
+    src/sweep/SweepPlan.cpp
+    src/sweep/SweepRunner.cpp
+    src/sweep/SweepSummary.cpp
+)
+add_library(musclesim::sweep ALIAS musclesim_sweep)
+set_target_properties(musclesim_sweep PROPERTIES OUTPUT_NAME musclesim_sweep EXPORT_NAME sweep
+                                                 POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(musclesim_sweep PUBLIC musclesim_io PRIVATE Threads::Threads)
+musclesim_set_warnings(musclesim_sweep)
+
 # ---- install and package export ----
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS musclesim_plugin musclesim_io EXPORT musclesimTargets
+install(TARGETS musclesim_physics musclesim_plugin musclesim_io musclesim_sweep EXPORT musclesimTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

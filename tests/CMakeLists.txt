@@ -8,38 +8,58 @@ target_compile_definitions(musclesim_test_support PUBLIC
     MUSCLESIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MUSCLESIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_features(musclesim_test_support PUBLIC cxx_std_17)
 
-function(musclesim_add_test name)
-    add_executable(${name} ${name}.cpp)
+# musclesim_add_test(<layer> <name>): tests/<layer>/<name>.cpp against the whole library.
+function(musclesim_add_test layer name)
+    add_executable(${name} ${layer}/${name}.cpp)
     target_link_libraries(${name} PRIVATE musclesim::plugin musclesim::io musclesim_test_support
                                           GTest::gtest GTest::gtest_main)
     musclesim_set_warnings(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-musclesim_add_test(ActivationDynamicsTest)
-musclesim_add_test(ExcitationTest)
-musclesim_add_test(CurveReferenceTest)
-musclesim_add_test(CurveInvariantsTest)
-musclesim_add_test(CurveParameterValidationTest)
-musclesim_add_test(SegmentedQuinticBezierCurveTest)
-musclesim_add_test(MillardMuscleReferenceTest)
-musclesim_add_test(MillardMuscleTest)
-musclesim_add_test(ArmSimulationReferenceTest)
-musclesim_add_test(BogackiShampineIntegratorTest)
-musclesim_add_test(IntegratorChoiceTest)
-musclesim_add_test(StiffnessSwitchingIntegratorTest)
-musclesim_add_test(MuscleForceTest)
-musclesim_add_test(ModelSpecTest)
-musclesim_add_test(OsimReaderTest)
-musclesim_add_test(StoTest)
-musclesim_add_test(ArmEquationsTest)
-musclesim_add_test(EquilibriumGridTest)
-musclesim_add_test(FuzzCorpusTest)
-musclesim_add_test(RobustnessSweepTest)
-target_include_directories(RobustnessSweepTest PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
+# The physics core's tests link musclesim::physics alone and are compiled without Simbody's
+# include directories: with the physics target itself, they make "the physics core does not use
+# Simbody" a build error to break, not a convention.
+function(musclesim_add_physics_test name)
+    add_executable(${name} physics/${name}.cpp)
+    target_link_libraries(${name} PRIVATE musclesim::physics musclesim_test_support
+                                          GTest::gtest GTest::gtest_main)
+    musclesim_set_warnings(${name})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(test ActivationDynamicsTest ExcitationTest CurveReferenceTest CurveInvariantsTest
+        CurveParameterValidationTest SegmentedQuinticBezierCurveTest MillardMuscleReferenceTest
+        MillardMuscleTest EquilibriumGridTest)
+    musclesim_add_physics_test(${test})
+endforeach()
+# Every public physics header compiles on its own against musclesim::physics alone.
+file(GLOB_RECURSE physics_headers RELATIVE ${PROJECT_SOURCE_DIR}/plugin/include
+     ${PROJECT_SOURCE_DIR}/plugin/include/musclesim/physics/*.h)
+set(physics_header_sources)
+foreach(header ${physics_headers})
+    string(MAKE_C_IDENTIFIER ${header} stem)
+    set(source ${CMAKE_CURRENT_BINARY_DIR}/physics_headers/${stem}.cpp)
+    file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n")
+    list(APPEND physics_header_sources ${source})
+endforeach()
+add_library(musclesim_physics_headers_check OBJECT ${physics_header_sources})
+target_link_libraries(musclesim_physics_headers_check PRIVATE musclesim::physics)
+
+musclesim_add_test(simbody MuscleForceTest)
+musclesim_add_test(model ModelSpecTest)
+musclesim_add_test(integrators BogackiShampineIntegratorTest)
+musclesim_add_test(integrators IntegratorChoiceTest)
+musclesim_add_test(integrators StiffnessSwitchingIntegratorTest)
+musclesim_add_test(simulation ArmSimulationReferenceTest)
+musclesim_add_test(simulation ArmEquationsTest)
+musclesim_add_test(simulation RobustnessSweepTest)
+musclesim_add_test(io OsimReaderTest)
+musclesim_add_test(io StoTest)
+musclesim_add_test(io AtomicFileTest)
+musclesim_add_test(io FuzzCorpusTest)
 target_compile_definitions(FuzzCorpusTest PRIVATE MUSCLESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(ArmEquationsTest PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
-musclesim_add_test(AppCliTest)
+musclesim_add_test(app AppCliTest)
 target_compile_definitions(AppCliTest PRIVATE MUSCLESIM_APP="$<TARGET_FILE:musclesim>")
 add_dependencies(AppCliTest musclesim)
 

@@ -1,6 +1,6 @@
 // Embedding musclesim in your own Simbody program: a forearm on a pin elbow, driven by a biceps.
 // Build against the installed package with find_package(musclesim) and musclesim::plugin.
-#include <musclesim/MuscleForce.h>
+#include <musclesim/simbody/MuscleForce.h>
 
 #include <Simbody.h>
 

@@ -1,5 +1,6 @@
 #include "DemoCommand.h"
 
+#include "musclesim/io/AtomicFile.h"
 #include "musclesim/physics/ActivationDynamics.h"
 #include "musclesim/physics/curves/ActiveForceLengthCurve.h"
 #include "musclesim/physics/curves/FiberForceLengthCurve.h"
@@ -9,7 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -21,14 +22,6 @@ constexpr double kStep_s = 1e-5;    // RK4 step: the fastest time constant is 5 
 constexpr double kStepOn_s = 0.05;  // excitation rises to 1 here
 constexpr double kStepOff_s = 0.55; // and falls back to 0 here
 constexpr double kDuration_s = 1.0;
-
-std::ofstream openOutput(const std::filesystem::path& path) {
-    std::ofstream out(path);
-    if (!out) {
-        throw std::runtime_error("cannot write " + path.string());
-    }
-    return out;
-}
 
 double excitationAt(double t_s) {
     return t_s >= kStepOn_s && t_s < kStepOff_s ? 1.0 : 0.0;
@@ -86,7 +79,7 @@ void activationDemo(const std::filesystem::path& directory) {
     std::printf("  (opensim45 keeps excitation raw: at zero excitation the state drifts below "
                 "a_min while the muscle uses a_min)\n\n");
 
-    auto out = openOutput(directory / "demo_activation.csv");
+    std::ostringstream out;
     out << "time,excitation";
     for (ActivationFormulation formulation : formulations) {
         out << ",activation_" << toString(formulation);
@@ -99,6 +92,7 @@ void activationDemo(const std::filesystem::path& directory) {
                       responses[0][i], responses[1][i], responses[2][i]);
         out << line;
     }
+    io::writeTextFileAtomically((directory / "demo_activation.csv").string(), out.str());
 }
 
 void curveDemo(const std::filesystem::path& directory) {
@@ -133,7 +127,7 @@ void curveDemo(const std::filesystem::path& directory) {
                 "length)\n\n",
                 tendon.calcIntegral(1.049));
 
-    auto out = openOutput(directory / "demo_curves.csv");
+    std::ostringstream out;
     out << "x,active_force_length,force_velocity,force_velocity_inverse,fiber_force_length,"
            "tendon_force_length\n";
     char line[256];
@@ -144,6 +138,7 @@ void curveDemo(const std::filesystem::path& directory) {
                       passive.calcValue(x), tendon.calcValue(x));
         out << line;
     }
+    io::writeTextFileAtomically((directory / "demo_curves.csv").string(), out.str());
 }
 
 } // namespace

@@ -1,57 +1,18 @@
 #include "RunCommand.h"
 
 #include "Outputs.h"
+#include "musclesim/io/AtomicFile.h"
+#include "musclesim/io/ExcitationText.h"
 #include "musclesim/io/OsimReader.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/io/Plot.h"
+#include "musclesim/io/ResultTable.h"
 
 #include <cstdio>
-#include <sstream>
+#include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
 
 namespace musclesim::app {
-
-std::shared_ptr<const ExcitationSource> parseExcitation(const std::string& text) {
-    const std::string form = "expected step:T0,T1,U0,U1 (OpenSim's StepFunction: transition start "
-                             "and end times in s, start and end values) or constant:U";
-    const auto colon = text.find(':');
-    const std::string kind = text.substr(0, colon);
-    std::vector<double> values;
-    if (colon != std::string::npos) {
-        std::stringstream stream(text.substr(colon + 1));
-        for (std::string field; std::getline(stream, field, ',');) {
-            char* end = nullptr;
-            const double value = std::strtod(field.c_str(), &end);
-            if (field.empty() || *end != '\0') {
-                throw std::invalid_argument("--excitation " + text + ": '" + field +
-                                            "' is not a number; " + form);
-            }
-            values.push_back(value);
-        }
-    }
-    if (kind == "step" && values.size() == 4) {
-        return std::make_shared<StepExcitation>(
-            StepExcitation::Parameters{values[0], values[1], values[2], values[3]});
-    }
-    if (kind == "constant" && values.size() == 1) {
-        return std::make_shared<ConstantExcitation>(values[0]);
-    }
-    throw std::invalid_argument("--excitation " + text + ": " + form);
-}
-
-IntegratorKind parseIntegrator(const std::string& name) {
-    for (IntegratorKind kind :
-         {IntegratorKind::BogackiShampineRosenbrock, IntegratorKind::BogackiShampine,
-          IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKuttaFeldberg,
-          IntegratorKind::RungeKutta3, IntegratorKind::CPodes}) {
-        if (name == toString(kind)) {
-            return kind;
-        }
-    }
-    throw std::invalid_argument("--integrator " + name +
-                                ": allowed: bs23-rosw (default), bs23, rk-merson, "
-                                "rk-feldberg, rk3, cpodes");
-}
 
 int runModel(const RunOptions& options) {
     std::vector<io::PropertySetting> settings;
@@ -60,13 +21,17 @@ int runModel(const RunOptions& options) {
     }
     ModelSpec spec = io::readOsimFile(options.model_path, settings);
     if (options.excitation) {
-        const auto excitation = parseExcitation(*options.excitation);
-        for (MuscleSpec& muscle : spec.muscles) {
-            muscle.excitation = excitation;
-        }
+        spec.setEveryExcitation(io::parseExcitationText(*options.excitation, "--excitation"));
     }
+    if (options.activation_formulation) {
+        spec.setEveryActivationFormulation(*options.activation_formulation);
+    }
+    // Where the results go is checked before spending time on the run.
     if (options.output_path) {
-        requireTableExtension(*options.output_path); // before spending time on the run
+        io::requireWritableTablePath(*options.output_path, "--out");
+    }
+    if (options.plot_path) {
+        io::requireOutputFolder(*options.plot_path, "--plot");
     }
     const BuiltModel model(spec);
 
@@ -84,7 +49,7 @@ int runModel(const RunOptions& options) {
     }
 
     if (options.output_path) {
-        writeTable(result, *options.output_path, spec.name);
+        io::writeResultTable(result, *options.output_path, spec.name);
         std::printf("wrote %s (%zu rows)\n", options.output_path->c_str(),
                     result.trajectory.getNumRows());
     }

@@ -1,7 +1,7 @@
 #pragma once
 // `musclesim run MODEL.osim`: OpenSim's scripted forward-simulation workflow on one model file.
 
-#include "musclesim/Simulation.h"
+#include "musclesim/simulation/Simulation.h"
 
 #include <optional>
 #include <string>
@@ -16,13 +16,8 @@ struct RunOptions {
     std::vector<std::string> settings;      // "COMPONENT.PROPERTY=VALUE"
     std::optional<std::string> output_path; // .sto or .csv
     std::optional<std::string> plot_path;   // .png
+    std::optional<ActivationFormulation> activation_formulation; // every muscle's, if given
 };
-
-/// Parses "step:T0,T1,U0,U1" or "constant:U"; throws std::invalid_argument explaining the form.
-std::shared_ptr<const ExcitationSource> parseExcitation(const std::string& text);
-
-/// Parses an integrator name ("rk-merson", "rk-feldberg", "rk3", "cpodes", "bs23").
-IntegratorKind parseIntegrator(const std::string& name);
 
 /// Exit codes: 0 success; 1 bad input (message on stderr); 3 the run stopped early (the rows
 /// computed so far are written).

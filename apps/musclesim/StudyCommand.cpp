@@ -1,16 +1,19 @@
 #include "StudyCommand.h"
 
 #include "Outputs.h"
-#include "musclesim/TrajectoryStatistics.h"
+#include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/Plot.h"
+#include "musclesim/io/ResultTable.h"
 #include "musclesim/io/Sto.h"
+#include "musclesim/model/ArmModels.h"
+#include "musclesim/simulation/TrajectoryStatistics.h"
 
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 namespace musclesim::app {
@@ -62,10 +65,7 @@ void printSummary(const RunSummary& s, const SimulationResult& result) {
 
 void writeMarkdownSummary(const std::vector<RunSummary>& runs, const std::filesystem::path& path,
                           const StudyOptions& options) {
-    std::ofstream out(path);
-    if (!out) {
-        throw std::runtime_error("cannot write " + path.string());
-    }
+    std::ostringstream out;
     char line[512];
     out << "# The study's three simulations, musclesim (OpenSim 4.5.2 physics)\n\n";
     out << "Integrator " << toString(options.integrator) << " at accuracy " << options.accuracy
@@ -96,6 +96,7 @@ void writeMarkdownSummary(const std::vector<RunSummary>& runs, const std::filesy
     out << "\nThe study states neither its angle convention nor its frames, and a 109 N muscle "
            "that reaches only 9.4 N cannot be recovered from the parameters it gives, so these "
            "runs reproduce the study as described, not as reported (see the README).\n";
+    io::writeTextFileAtomically(path.string(), out.str());
 }
 
 io::Figure combinedFigure(const std::vector<Trajectory>& runs) {
@@ -149,8 +150,9 @@ int runStudy(const StudyOptions& options) {
     for (int simulation = 1; simulation <= 3; ++simulation) {
         ModelSpec spec = arm;
         const StepExcitation::Parameters step = studyExcitation(simulation);
-        for (MuscleSpec& muscle : spec.muscles) {
-            muscle.excitation = std::make_shared<StepExcitation>(step);
+        spec.setEveryExcitation(std::make_shared<StepExcitation>(step));
+        if (options.activation_formulation) {
+            spec.setEveryActivationFormulation(*options.activation_formulation);
         }
         const BuiltModel model(spec);
         SimulationOptions simulation_options;
@@ -159,13 +161,13 @@ int runStudy(const StudyOptions& options) {
         simulation_options.output_interval_s = options.output_interval_s;
         const SimulationResult result = simulate(model, simulation_options);
         const std::string stem = "study_sim" + std::to_string(simulation);
-        writeTable(result, (directory / (stem + ".sto")).string(), stem);
-        writeTable(result, (directory / (stem + ".csv")).string(), stem);
+        io::writeResultTable(result, (directory / (stem + ".sto")).string(), stem);
+        io::writeResultTable(result, (directory / (stem + ".csv")).string(), stem);
         if (!result.completed) {
             std::fprintf(stderr, "musclesim: simulation %d failed: %s (rows so far in %s)\n",
                          simulation, result.failure_message.c_str(),
                          (directory / (stem + ".csv")).c_str());
-            exit_code = 1;
+            exit_code = 3; // as `run`: a simulation stopped early, its rows are written
             continue;
         }
         const Trajectory& t = result.trajectory;

@@ -4,8 +4,9 @@
 // study's Fig. 4-6, a combined figure like its Fig. 2, and a Markdown summary beside the values
 // the study reports.
 
-#include "musclesim/Simulation.h"
+#include "musclesim/simulation/Simulation.h"
 
+#include <optional>
 #include <string>
 
 namespace musclesim::app {
@@ -20,6 +21,7 @@ struct StudyOptions {
     double accuracy = 1e-7; // errors below OpenSim's own at 1e-5 (see main.cpp)
     IntegratorKind integrator = IntegratorKind::BogackiShampineRosenbrock;
     double output_interval_s = 0.01;
+    std::optional<ActivationFormulation> activation_formulation; // every muscle's, if given
 };
 
 /// Runs the study; returns the process exit code (non-zero if a simulation failed).

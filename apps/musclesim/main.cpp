@@ -1,49 +1,93 @@
 // musclesim: the command-line app. Argument parsing and dispatch only; the work is in the
 // commands and the library.
+//
+// Exit codes, the same for every command: 0 success; 1 bad input (the message names the option,
+// file or line); 3 a simulation stopped early (its rows so far are written).
 
 #include "DemoCommand.h"
 #include "RunCommand.h"
 #include "StudyCommand.h"
 #include "SweepCommand.h"
 
+#include "musclesim/physics/NumberText.h"
+
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 
 namespace {
 
-/// The options run and sweep share: duration, sampling, accuracy and integrator.
-void addSimulationOptions(CLI::App& cmd, musclesim::SimulationOptions& sim, std::string& integrator,
-                          const std::string& t_end_help) {
-    // With bs23-rosw, 1e-7 is the cheapest setting whose errors stay below OpenSim's own at its
-    // forward-tool setting 1e-5 (benchmarks/RESULTS.md); rk-merson at 1e-5 repeats OpenSim.
-    sim.accuracy = 1e-7;
-    cmd.add_option("--t-end", sim.t_end_s, t_end_help)
-        ->check(CLI::PositiveNumber)
+/// A number option's rule, stated the way the message reads: "--t-end: -1 is not allowed; it
+/// must be > 0 s". (CLI11's own range checks print the double's full range, 300 digits.)
+CLI::Validator numberRule(bool (*allowed)(double), const std::string& rule) {
+    return CLI::Validator(
+        [allowed, rule](std::string& text) -> std::string {
+            const std::optional<double> value = musclesim::parseNumber(text);
+            if (!value) {
+                return "'" + text + "' is not a number";
+            }
+            if (!allowed(*value)) {
+                return text + " is not allowed; it must be " + rule;
+            }
+            return "";
+        },
+        rule);
+}
+const CLI::Validator kPositiveSeconds =
+    numberRule([](double v) { return v > 0.0 && std::isfinite(v); }, "> 0 s");
+const CLI::Validator kAccuracy =
+    numberRule([](double v) { return v > 0.0 && v < 1.0; }, "between 0 and 1 (exclusive)");
+const CLI::Validator kPositiveCount =
+    numberRule([](double v) { return v >= 1.0 && v == std::floor(v); }, "a whole number >= 1");
+
+/// The options run, sweep and study share: duration, sampling, accuracy, integrator and the
+/// activation formulation.
+struct SharedSimulationOptions {
+    std::string integrator = "bs23-rosw";
+    std::string activation_formulation;
+};
+
+void addAccuracyAndIntegrator(CLI::App& cmd, double& accuracy, SharedSimulationOptions& shared) {
+    cmd.add_option("--accuracy", accuracy, "Integrator relative accuracy, in (0, 1)")
+        ->check(kAccuracy)
         ->capture_default_str();
-    cmd.add_option("--output-interval", sim.output_interval_s, "Sampling interval of outputs [s]")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    cmd.add_option("--accuracy", sim.accuracy, "Integrator relative accuracy, in (0, 1)")
-        ->check(CLI::Range(1e-15, 0.999999))
-        ->capture_default_str();
-    cmd.add_option("--integrator", integrator,
+    cmd.add_option("--integrator", shared.integrator,
                    "bs23-rosw (musclesim's Bogacki-Shampine switching to a Rosenbrock-W method "
                    "where the model is stiff), bs23 (without switching), or Simbody's rk-merson "
                    "(OpenSim's), rk-feldberg, rk3, cpodes")
         ->capture_default_str();
+    cmd.add_option("--activation-formulation", shared.activation_formulation,
+                   "Every muscle's activation dynamics: opensim45 (OpenSim 4.5.2's code, the "
+                   "default), clamped_excitation (OpenSim's documentation: excitation clamped "
+                   "to [a_min, 1]) or normalized_activation (the study's Eq. 2-4)");
 }
 
-void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, std::string& integrator,
+void addSimulationOptions(CLI::App& cmd, musclesim::SimulationOptions& sim,
+                          SharedSimulationOptions& shared, const std::string& t_end_help) {
+    // With bs23-rosw, 1e-7 is the cheapest setting whose errors stay below OpenSim's own at its
+    // forward-tool setting 1e-5 (benchmarks/RESULTS.md); rk-merson at 1e-5 repeats OpenSim's
+    // method and settings.
+    sim.accuracy = 1e-7;
+    cmd.add_option("--t-end", sim.t_end_s, t_end_help)
+        ->check(kPositiveSeconds)
+        ->capture_default_str();
+    cmd.add_option("--output-interval", sim.output_interval_s, "Sampling interval of outputs [s]")
+        ->check(kPositiveSeconds)
+        ->capture_default_str();
+    addAccuracyAndIntegrator(cmd, sim.accuracy, shared);
+}
+
+void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulationOptions& shared,
                    bool& no_equilibrate) {
     CLI::App* cmd = app.add_subcommand(
         "run", "Simulate an OpenSim model file (.osim), muscles equilibrated at t = 0 as "
                "OpenSim's Manager does. By default with bs23-rosw at accuracy 1e-7: closer to "
-               "the exact solution than OpenSim's own run at its 1e-5, at a tenth of its time; "
-               "--integrator rk-merson --accuracy 1e-5 repeats OpenSim step for step");
+               "the exact solution than OpenSim's own run at its 1e-5, in a fraction of its "
+               "time; --integrator rk-merson --accuracy 1e-5 uses OpenSim's method and settings");
     cmd->add_option("MODEL", run.model_path, "The .osim model file")->required();
-    addSimulationOptions(*cmd, run.simulation, integrator, "Simulated time [s]");
+    addSimulationOptions(*cmd, run.simulation, shared, "Simulated time [s]");
     cmd->add_option("--excitation", run.excitation,
                     "Replace every muscle's control: step:T0,T1,U0,U1 (OpenSim StepFunction) or "
                     "constant:U");
@@ -62,60 +106,69 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, std::string& 
                   "Start from the file's default_fiber_length instead of the static equilibrium");
 }
 
-void addSweepCommand(CLI::App& app, musclesim::app::SweepOptions& sweep, std::string& integrator) {
+void addSweepCommand(CLI::App& app, musclesim::app::SweepCommandOptions& options,
+                     SharedSimulationOptions& shared) {
     CLI::App* cmd = app.add_subcommand(
         "sweep", "Run a model many times over a list (--runs) and/or grid (--grid) of parameter "
                  "sets, on several threads, optionally one shard of a larger sweep");
+    musclesim::sweep::SweepOptions& sweep = options.sweep;
     cmd->add_option("MODEL", sweep.model_path, "The .osim model file")->required();
-    cmd->add_option("--runs", sweep.runs_file,
+    cmd->add_option("--runs", options.runs_file,
                     "CSV of runs: a header of --set names (e.g. biceps.max_isometric_force), "
                     "excitation, t_end; one run per row (quote excitations: \"step:0.5,3,0.3,1\")");
-    cmd->add_option("--grid", sweep.grids,
+    cmd->add_option("--grid", options.grids,
                     "NAME=START:STOP:COUNT, repeatable: COUNT values of a --set name; the runs are "
                     "the cross product (with --runs, of its rows too)");
     cmd->add_option("--threads", sweep.threads, "Worker threads, one Simbody system each")
-        ->check(CLI::PositiveNumber)
+        ->check(kPositiveCount)
         ->capture_default_str();
-    cmd->add_option("--shard", sweep.shard,
+    cmd->add_option("--shard", options.shard,
                     "K/N: run only the K-th of N contiguous slices (for job arrays)")
         ->capture_default_str();
     cmd->add_option("--out-dir", sweep.output_directory, "Folder for run_<n>.csv and summary.csv")
         ->capture_default_str();
-    addSimulationOptions(*cmd, sweep.simulation, integrator,
+    addSimulationOptions(*cmd, sweep.simulation, shared,
                          "Simulated time [s] (a t_end column overrides)");
     cmd->add_option(
         "--excitation", sweep.excitation,
         "Every run's excitation unless its row gives one: step:T0,T1,U0,U1 or constant:U");
 }
 
+/// Applies the shared options that are not SimulationOptions fields.
+std::optional<musclesim::ActivationFormulation>
+activationFormulationOf(const SharedSimulationOptions& shared) {
+    if (shared.activation_formulation.empty()) {
+        return std::nullopt;
+    }
+    return musclesim::parseActivationFormulation(shared.activation_formulation);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"musclesim: Millard 2012 equilibrium muscles with first-order activation "
-                 "dynamics on Simbody, matching OpenSim 4.5.2"};
+                 "dynamics on Simbody, matching OpenSim 4.5.2. Exit codes: 0 success, 1 bad "
+                 "input, 3 a simulation stopped early (the rows so far are written)"};
     app.require_subcommand(1);
 
     musclesim::app::RunOptions run_options;
-    std::string integrator = "bs23-rosw";
+    SharedSimulationOptions run_shared;
     bool no_equilibrate = false;
-    addRunCommand(app, run_options, integrator, no_equilibrate);
+    addRunCommand(app, run_options, run_shared, no_equilibrate);
 
-    musclesim::app::SweepOptions sweep_options;
-    std::string sweep_integrator = "bs23-rosw";
-    addSweepCommand(app, sweep_options, sweep_integrator);
+    musclesim::app::SweepCommandOptions sweep_options;
+    SharedSimulationOptions sweep_shared;
+    addSweepCommand(app, sweep_options, sweep_shared);
 
     musclesim::app::StudyOptions study_options;
+    SharedSimulationOptions study_shared;
     CLI::App* study = app.add_subcommand(
         "study", "Run the study's three simulations: tables, figures and a summary in results/");
     study->add_option("--out-dir", study_options.output_directory, "Folder for the results")
         ->capture_default_str();
     study->add_option("--model", study_options.model_path, "The study's arm (.osim)")
         ->capture_default_str();
-    study->add_option("--accuracy", study_options.accuracy, "Integrator accuracy")
-        ->check(CLI::Range(1e-15, 0.999999))
-        ->capture_default_str();
-    std::string study_integrator = "bs23-rosw";
-    study->add_option("--integrator", study_integrator, "As for run")->capture_default_str();
+    addAccuracyAndIntegrator(*study, study_options.accuracy, study_shared);
 
     musclesim::app::DemoOptions demo_options;
     CLI::App* demo = app.add_subcommand(
@@ -124,19 +177,29 @@ int main(int argc, char** argv) {
                      "Folder for demo_activation.csv and demo_curves.csv")
         ->capture_default_str();
 
-    CLI11_PARSE(app, argc, argv);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // CLI11 prints help (exit 0) or the error; every error is bad input, exit code 1.
+        return app.exit(e) == 0 ? 0 : 1;
+    }
     try {
         if (app.got_subcommand("run")) {
-            run_options.simulation.integrator = musclesim::app::parseIntegrator(integrator);
+            run_options.simulation.integrator =
+                musclesim::parseIntegratorKind(run_shared.integrator);
             run_options.simulation.equilibrate = !no_equilibrate;
+            run_options.activation_formulation = activationFormulationOf(run_shared);
             return musclesim::app::runModel(run_options);
         }
         if (app.got_subcommand("sweep")) {
-            sweep_options.simulation.integrator = musclesim::app::parseIntegrator(sweep_integrator);
-            return musclesim::app::runSweep(sweep_options);
+            sweep_options.sweep.simulation.integrator =
+                musclesim::parseIntegratorKind(sweep_shared.integrator);
+            sweep_options.sweep.activation_formulation = activationFormulationOf(sweep_shared);
+            return musclesim::app::runSweepCommand(sweep_options);
         }
         if (study->parsed()) {
-            study_options.integrator = musclesim::app::parseIntegrator(study_integrator);
+            study_options.integrator = musclesim::parseIntegratorKind(study_shared.integrator);
+            study_options.activation_formulation = activationFormulationOf(study_shared);
             return musclesim::app::runStudy(study_options);
         }
         if (demo->parsed()) {

@@ -2,9 +2,10 @@
 // What simulate() says when asked for interpolated outputs from an integrator that does not
 // offer them.
 
-#include "musclesim/ModelBuilder.h"
-#include "musclesim/Simulation.h"
+#include "musclesim/model/ArmModels.h"
+#include "musclesim/model/BuiltModel.h"
 #include "musclesim/physics/ParameterError.h"
+#include "musclesim/simulation/Simulation.h"
 
 #include <string>
 

@@ -2,7 +2,7 @@
 // The study arm without its muscle: a pendulum under gravity, whose energy is conserved and whose
 // motion is smooth, for tests of integrators and of what the muscle adds.
 
-#include "musclesim/ModelSpec.h"
+#include "musclesim/model/ArmModels.h"
 
 namespace musclesim::test {
 

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -31,6 +32,20 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
         std::remove(temporary.c_str());
         throw std::runtime_error("cannot move the finished file into place at " + path + ": " +
                                  reason);
+    }
+}
+
+void writeTextFileAtomically(const std::string& path, const std::string& text) {
+    writeFileAtomically(path,
+                        [&](std::FILE* file) { std::fwrite(text.data(), 1, text.size(), file); });
+}
+
+void requireOutputFolder(const std::string& path, const std::string& option) {
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    std::error_code error;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, error)) {
+        throw std::invalid_argument(option + " " + path + ": the folder " + folder.string() +
+                                    " does not exist; create it first");
     }
 }
 

@@ -1,6 +1,7 @@
 #include "musclesim/io/CsvWriter.h"
 
 #include "musclesim/io/AtomicFile.h"
+#include "musclesim/physics/NumberText.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -19,7 +20,9 @@ void writeCsv(const Trajectory& trajectory, const std::string& path) {
         std::fputc('\n', file);
         for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
             for (std::size_t c = 0; c < names.size(); ++c) {
-                std::fprintf(file, c ? ",%.17g" : "%.17g", trajectory.get(r, c));
+                // As writeSto: 17 digits, locale-independent.
+                std::fprintf(file, c ? ",%s" : "%s",
+                             formatNumber(trajectory.get(r, c), 17).c_str());
             }
             std::fputc('\n', file);
         }

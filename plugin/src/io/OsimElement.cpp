@@ -1,5 +1,7 @@
 #include "OsimElement.h"
 
+#include "musclesim/physics/NumberText.h"
+
 #include <cerrno>
 #include <cstdlib>
 #include <sstream>
@@ -95,10 +97,9 @@ bool parseDouble(const std::string& token, double& value) {
     if (token.empty()) {
         return false;
     }
-    char* end = nullptr;
-    errno = 0;
-    value = std::strtod(token.c_str(), &end);
-    return end == token.c_str() + token.size() && errno != ERANGE;
+    const std::optional<double> parsed = parseNumber(token); // locale-independent
+    value = parsed.value_or(0.0);
+    return parsed.has_value();
 }
 } // namespace
 

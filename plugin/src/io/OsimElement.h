@@ -3,8 +3,8 @@
 // read, and a final check that every child was either read or is one musclesim may ignore.
 // Internal to the io library.
 
-#include "musclesim/ModelSpec.h"
 #include "musclesim/io/OsimReader.h"
+#include "musclesim/model/ModelSpec.h"
 
 #include <tinyxml2.h>
 

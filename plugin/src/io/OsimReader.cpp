@@ -309,6 +309,15 @@ void readController(ElementReader r,
     for (std::string name; stream >> name;) {
         actuators.push_back(lastPathComponent(name));
     }
+    // A controls file replaces the controller's functions in OpenSim: reading it changes the
+    // dynamics, so until musclesim reads controls files it refuses one instead of ignoring it.
+    if (const auto controls_file = r.text("controls_file");
+        controls_file && !controls_file->empty()) {
+        r.fail(r.element()->FirstChildElement("controls_file"),
+               describe(r.element()) + " takes its controls from controls_file '" + *controls_file +
+                   "', which musclesim does not read yet; give each actuator a function in its "
+                   "FunctionSet (StepFunction or Constant) instead");
+    }
     std::vector<std::shared_ptr<const ExcitationSource>> functions;
     if (const XMLElement* set = r.child("FunctionSet")) {
         ElementReader set_reader(set, r.context());
@@ -323,8 +332,7 @@ void readController(ElementReader r,
                    " actuator(s) but has " + std::to_string(functions.size()) +
                    " control function(s); it needs one per actuator");
     }
-    r.ignore("controls_file");
-    r.ignore("interpolation_method");
+    r.ignore("interpolation_method"); // only used with a controls_file
     r.finish();
     for (std::size_t k = 0; k < actuators.size(); ++k) {
         if (first_controller.count(actuators[k])) {

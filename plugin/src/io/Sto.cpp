@@ -1,6 +1,7 @@
 #include "musclesim/io/Sto.h"
 
 #include "musclesim/io/AtomicFile.h"
+#include "musclesim/physics/NumberText.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -117,13 +118,12 @@ StoTable readSto(const std::string& path) {
         std::vector<double> row;
         row.reserve(fields.size());
         for (const std::string& field : fields) {
-            char* end = nullptr;
-            const double value = std::strtod(field.c_str(), &end);
-            if (end == field.c_str() || *end != '\0') {
+            const std::optional<double> value = parseNumber(field); // locale-independent
+            if (!value) {
                 throw StoError(path + ":" + std::to_string(line_number) + ": '" + field +
                                "' is not a number");
             }
-            row.push_back(value);
+            row.push_back(*value);
         }
         table.rows.push_back(std::move(row));
     }
@@ -146,7 +146,9 @@ void writeSto(const Trajectory& trajectory, const std::string& path, const std::
         std::fputc('\n', f);
         for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
             for (std::size_t c = 0; c < labels.size(); ++c) {
-                std::fprintf(f, c ? "\t%.17g" : "%.17g", trajectory.get(r, c));
+                // 17 significant digits read back as the same double; to_chars, not printf,
+                // so the decimal point does not follow the process's locale.
+                std::fprintf(f, c ? "\t%s" : "%s", formatNumber(trajectory.get(r, c), 17).c_str());
             }
             std::fputc('\n', f);
         }

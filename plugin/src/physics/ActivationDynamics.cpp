@@ -27,6 +27,20 @@ const char* toString(ActivationFormulation formulation) {
     return "unknown";
 }
 
+ActivationFormulation parseActivationFormulation(const std::string& name) {
+    for (ActivationFormulation formulation :
+         {ActivationFormulation::OpenSim45, ActivationFormulation::ClampedExcitation,
+          ActivationFormulation::NormalizedActivation}) {
+        if (name == toString(formulation)) {
+            return formulation;
+        }
+    }
+    throw InvalidParameterError("activation formulation '" + name +
+                                "' is not allowed; it must be opensim45 (OpenSim 4.5.2's code), "
+                                "clamped_excitation (OpenSim's documentation) or "
+                                "normalized_activation (the study's Eq. 2-4)");
+}
+
 ActivationDynamics::ActivationDynamics() : ActivationDynamics(ActivationParameters{}) {}
 
 ActivationDynamics::ActivationDynamics(const ActivationParameters& parameters)

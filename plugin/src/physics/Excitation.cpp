@@ -1,12 +1,15 @@
 #include "musclesim/physics/Excitation.h"
 
-#include "musclesim/Log.h"
 #include "musclesim/physics/ParameterError.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace musclesim {
+
+ConstantExcitation::ConstantExcitation(double value) : m_value(value) {
+    requireParameter(std::isfinite(value), "Constant", "value", value, "a finite value");
+}
 
 std::string ConstantExcitation::describe() const {
     return "constant " + formatNumber(m_value);
@@ -26,18 +29,21 @@ StepExcitation::StepExcitation(const Parameters& parameters) : m_parameters(para
                      "a finite value");
     requireParameter(std::isfinite(p.end_value), kName, "end_value", p.end_value, "a finite value");
     m_inverse_duration_per_s = 1.0 / (p.transition_end_time_s - p.transition_start_time_s);
-    if (p.transition_end_time_s < p.transition_start_time_s) {
-        // OpenSim accepts a reversed step and so does musclesim (refusing it would refuse valid
-        // OpenSim models), but in a hand-edited file it is more often a slip: say what it means.
-        logMessage(
-            LogLevel::Warning,
-            std::string(kName) + ": transition_end_time " + formatNumber(p.transition_end_time_s) +
-                " s is before transition_start_time " + formatNumber(p.transition_start_time_s) +
-                " s: a reversed step, as in OpenSim (end_value " + formatNumber(p.end_value) +
-                " until " + formatNumber(p.transition_end_time_s) + " s, start_value " +
-                formatNumber(p.start_value) + " from " + formatNumber(p.transition_start_time_s) +
-                " s); swap them for a forward step");
+}
+
+std::vector<std::string> StepExcitation::getWarnings() const {
+    const Parameters& p = m_parameters;
+    if (p.transition_end_time_s > p.transition_start_time_s) {
+        return {};
     }
+    // OpenSim accepts a reversed step and so does musclesim (refusing it would refuse valid
+    // OpenSim models), but in a hand-edited file it is more often a slip: say what it means.
+    return {"StepFunction: transition_end_time " + formatNumber(p.transition_end_time_s) +
+            " s is before transition_start_time " + formatNumber(p.transition_start_time_s) +
+            " s: a reversed step, as in OpenSim (end_value " + formatNumber(p.end_value) +
+            " until " + formatNumber(p.transition_end_time_s) + " s, start_value " +
+            formatNumber(p.start_value) + " from " + formatNumber(p.transition_start_time_s) +
+            " s); swap them for a forward step"};
 }
 
 double StepExcitation::calcValue(double time_s) const {

@@ -1,7 +1,6 @@
 #include "musclesim/physics/MillardMuscle.h"
 
 #include "MillardConfiguration.h"
-#include "musclesim/Log.h"
 #include "musclesim/physics/NumericConstants.h"
 #include "musclesim/physics/ParameterError.h"
 
@@ -85,13 +84,6 @@ MillardMuscle::MillardMuscle(detail::ResolvedMillardConfiguration&& resolved,
         std::max(kSignificantReal,
                  std::max(m_parameters.active_force_length.min_norm_active_fiber_length * l_o,
                           m_pennation.getMinimumFiberLength()));
-}
-
-void MillardMuscle::logConfigurationNotes() const {
-    for (const ConfigurationNote& note : m_notes) {
-        logMessage(note.overrides_explicit_value ? LogLevel::Warning : LogLevel::Info,
-                   note.message);
-    }
 }
 
 double MillardMuscle::getDefaultActivationState() const {
@@ -413,6 +405,14 @@ EquilibriumResult MillardMuscle::calcInitialEquilibrium(double activation,
             break;
         }
         (mid.residual_N < 0.0 ? lo : hi) = mid.g.fiber_length_m;
+    }
+    // The bracket narrowed to rounding without the residual vanishing: a jump, not a root.
+    if (!(std::abs(mid.residual_N) < tolerance_N)) {
+        throw MuscleCannotEquilibrateError(
+            m_name + ": the initial equilibrium has no root between the minimum fiber length " +
+            formatNumber(l_min) + " m and the slack-tendon length " + formatNumber(l_slack) +
+            " m (residual " + formatNumber(mid.residual_N) + " N at fiber length " +
+            formatNumber(mid.g.fiber_length_m) + " m, activation " + formatNumber(a) + ")");
     }
     return {EquilibriumResult::Status::Converged,
             mid.g.fiber_length_m,

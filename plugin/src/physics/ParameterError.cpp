@@ -1,15 +1,6 @@
 #include "musclesim/physics/ParameterError.h"
 
-#include <array>
-#include <charconv>
-
 namespace musclesim {
-
-std::string formatNumber(double value) {
-    std::array<char, 32> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
-}
 
 void throwInvalidParameter(const std::string& component, const std::string& parameter, double value,
                            const std::string& allowed) {

@@ -16,4 +16,11 @@ namespace musclesim::io {
 /// temporary file is removed).
 void writeFileAtomically(const std::string& path, const std::function<void(std::FILE*)>& write);
 
+/// Writes `text` to `path` the same way.
+void writeTextFileAtomically(const std::string& path, const std::string& text);
+
+/// Throws std::invalid_argument "<option> <path>: the folder ... does not exist" unless the
+/// folder `path` would go into exists: checked before a long run, not after it.
+void requireOutputFolder(const std::string& path, const std::string& option);
+
 } // namespace musclesim::io

@@ -4,7 +4,7 @@ Writes a Trajectory as CSV: a header line of column names, then one line per row
 with the 17 significant digits that read back as the same double.
 */
 
-#include "musclesim/Simulation.h"
+#include "musclesim/simulation/Simulation.h"
 
 #include <string>
 

@@ -21,7 +21,7 @@ it (vectors space-separated). A property absent from the file is created; a name
 know is refused like an unknown element.
 */
 
-#include "musclesim/ModelSpec.h"
+#include "musclesim/model/ModelSpec.h"
 
 #include <stdexcept>
 #include <string>

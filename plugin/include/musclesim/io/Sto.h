@@ -16,7 +16,7 @@ The reader accepts what OpenSim writes (with or without the name line and the ro
 counts); the writer produces a file OpenSim and its Python tools read.
 */
 
-#include "musclesim/Trajectory.h"
+#include "musclesim/simulation/Trajectory.h"
 
 #include <stdexcept>
 #include <string>

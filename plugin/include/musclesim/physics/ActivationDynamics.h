@@ -33,6 +33,8 @@ The class is a pure function of scalars (no Simbody state): the force element ma
 calcDerivative(). Evaluation allocates nothing.
 */
 
+#include <string>
+
 namespace musclesim {
 
 /// Which reading of the first-order activation model to use (see the file comment).
@@ -44,6 +46,8 @@ enum class ActivationFormulation {
 
 /// Returns "opensim45", "clamped_excitation" or "normalized_activation".
 const char* toString(ActivationFormulation formulation);
+/// The formulation toString names; throws InvalidParameterError listing the names otherwise.
+ActivationFormulation parseActivationFormulation(const std::string& name);
 
 /// Parameters of the first-order activation model, with OpenSim 4.5.2's defaults. Activation and
 /// excitation are normalized: 0 = none, 1 = full.

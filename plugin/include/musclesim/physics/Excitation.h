@@ -10,6 +10,7 @@ state through MuscleForce instead).
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace musclesim {
 
@@ -22,12 +23,18 @@ public:
     virtual std::unique_ptr<ExcitationSource> clone() const = 0;
     /// One line for logs and reports, e.g. "step 0.3 -> 1 over [0.5, 3] s".
     virtual std::string describe() const = 0;
+    /// What is valid but probably not meant (e.g. a reversed step), one message each, for the
+    /// caller to report (the physics core logs nothing; MuscleForce logs these when the source
+    /// joins a system). Empty by default.
+    virtual std::vector<std::string> getWarnings() const { return {}; }
 };
 
-/// A constant excitation.
+/// A constant excitation (OpenSim's Constant).
 class ConstantExcitation final : public ExcitationSource {
 public:
-    explicit ConstantExcitation(double value) : m_value(value) {}
+    /// Throws InvalidParameterError if `value` is not finite (a NaN excitation would run to the
+    /// end and poison every output).
+    explicit ConstantExcitation(double value);
     double calcValue(double) const override { return m_value; }
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<ConstantExcitation>(*this);
@@ -52,8 +59,8 @@ public:
         double end_value = 1.0;                ///< u after t1 [normalized]
     };
     StepExcitation() : StepExcitation(Parameters{}) {}
-    /// Throws InvalidParameterError if t0 == t1 or a value is not finite; logs a warning for
-    /// t1 < t0 (a reversed step: valid in OpenSim, but often a slip in a hand-edited file).
+    /// Throws InvalidParameterError if t0 == t1 or a value is not finite. t1 < t0 is a reversed
+    /// step, valid in OpenSim but often a slip in a hand-edited file: getWarnings() says so.
     explicit StepExcitation(const Parameters& parameters);
 
     double calcValue(double time_s) const override;
@@ -63,6 +70,7 @@ public:
         return std::make_unique<StepExcitation>(*this);
     }
     std::string describe() const override;
+    std::vector<std::string> getWarnings() const override;
     const Parameters& getParameters() const { return m_parameters; }
 
 private:

@@ -25,8 +25,9 @@ forces by F_o.
 
 Construction resolves the configuration as OpenSim's finalize does (MODEL_SPEC §1.3): it may
 change the active force-length floor and the force-velocity end slopes, and sets damping below
-0.001 to 0. Each change is recorded (getConfigurationNotes()); logConfigurationNotes() logs them,
-as a warning when one overrides a value the caller marked as explicitly set.
+0.001 to 0. Each change is recorded (getConfigurationNotes()), with its message, for the caller to
+report: the physics core logs nothing (MuscleForce logs the notes when the muscle joins a system,
+as a warning when one overrides a value the caller marked as explicitly set).
 
 The evaluation path allocates nothing and does no string work except when it throws.
 */
@@ -183,10 +184,9 @@ public:
     /// The parameters as resolved (what OpenSim would write back into the model).
     const MillardMuscleParameters& getParameters() const { return m_parameters; }
     MillardFormulation getFormulation() const { return m_formulation; }
+    /// What the configuration resolution changed; MuscleForce logs these once when the muscle
+    /// joins a system (a warning when one overrides an explicitly set value, info otherwise).
     const std::vector<ConfigurationNote>& getConfigurationNotes() const { return m_notes; }
-    /// Sends each note to the log: a warning when it overrides an explicitly set value, info
-    /// otherwise. MuscleForce does this once when the muscle joins a system.
-    void logConfigurationNotes() const;
 
     const ActivationDynamics& getActivationDynamics() const { return m_activation; }
     const FixedWidthPennation& getPennation() const { return m_pennation; }
@@ -222,8 +222,9 @@ public:
     /// MuscleCannotEquilibrate), musclesim bisects between the minimum fiber length and the
     /// length that leaves the tendon slack, which always ends: in equilibrium, or with the fiber
     /// at its minimum length when the fiber out-pulls the tendon even there (`bracketed` is set).
-    /// Results OpenSim's Newton reaches are unchanged. Throws MuscleCannotEquilibrateError only
-    /// for non-finite inputs.
+    /// Results OpenSim's Newton reaches are unchanged. Throws MuscleCannotEquilibrateError for
+    /// non-finite inputs, and if the bracket closes without the residual vanishing (a jump in
+    /// the residual rather than a root; the curves are continuous, so not expected).
     EquilibriumResult calcInitialEquilibrium(double activation, double path_length_m) const;
 
     /// Elastic potential energy [J] stored in the fiber and tendon at this fiber and path length.

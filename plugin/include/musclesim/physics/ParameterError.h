@@ -10,6 +10,8 @@ the allowed range, e.g.
     ActiveForceLengthCurve: minimum_value = -0.1 is out of range; allowed: minimum_value >= 0
 */
 
+#include "musclesim/physics/NumberText.h"
+
 #include <initializer_list>
 #include <optional>
 #include <stdexcept>
@@ -23,10 +25,6 @@ class InvalidParameterError : public std::invalid_argument {
 public:
     using std::invalid_argument::invalid_argument;
 };
-
-/// Formats a number with the fewest digits that read back as the same double (e.g. "0.1", not
-/// "0.10000000000000001"), so messages show what the user wrote.
-std::string formatNumber(double value);
 
 /// Throws InvalidParameterError with the standard message:
 /// "<component>: <parameter> = <value> is out of range; allowed: <allowed>".

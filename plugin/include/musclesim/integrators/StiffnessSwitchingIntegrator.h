@@ -1,0 +1,178 @@
+#pragma once
+
+#include "musclesim/integrators/BogackiShampineIntegrator.h"
+#include "musclesim/integrators/SystemEvaluator.h"
+
+#include <Simbody.h>
+
+#include <vector>
+
+namespace musclesim {
+
+/// musclesim's stiffness-switching integrator: the Bogacki–Shampine 3(2) pair
+/// (BogackiShampineIntegrator) while the system is not stiff, and the Rosenbrock-W method
+/// ROS34PW2 (Rang & Angermann 2005: 4 stages, order 3, embedded order 2, L-stable, stiffly
+/// accurate) while stiffness limits the explicit steps — LSODA's idea with one-step methods.
+///
+/// Why: the study arm's damped fiber relaxes at ~500 1/s, so once the arm settles (study
+/// simulation 1 from 3 s on) the explicit pair is held to ~5 ms steps by stability alone, and
+/// spends more than half its evaluations simulating an arm at rest. The W-method is stable there
+/// at any step, so its steps are set by accuracy.
+///
+/// How it switches. Explicit → W: every 10 explicit steps one extra evaluation advances a
+/// nonlinear power iteration (as RKC estimates its spectral radius) to an estimate ρ of the
+/// largest eigenvalue; when h·ρ > 1.5 (the pair is stable to ~2.5) on 15 steps not cut short by a
+/// sample time, with no run of 6 other steps between them (Hairer's count in DOPRI5), stability
+/// limits the step and the W-method is tried. W → explicit: W pays only while its steps are long
+/// enough to cover its cost, (4 + n/10) evaluations per step (n Jacobian columns every 10 steps)
+/// against the explicit pair's 3 at its stable step min(h, 1.5/ρ_J) (ρ_J: the Jacobian's
+/// spectral radius by power iteration); after 5 W steps in a row that do not pay it switches
+/// back, and a try that ends that way doubles the wait before the next (up to 4×). So a moving
+/// arm whose fiber is stiff stays explicit (W's steps are accuracy-limited too), a settled one
+/// goes to W. Both methods control the same error norm to the same accuracy, so switching changes
+/// cost, not accuracy.
+///
+/// The W-method's Jacobian is a forward difference of the whole state (n evaluations), refreshed
+/// every 10 accepted steps and after a rejected one (setJacobianRefreshInterval).
+///
+/// Sampling: explicit steps end at every sample time (like BogackiShampineIntegrator); W steps
+/// run freely and samples inside a step are the cubic Hermite interpolant of its ends (third
+/// order, as the method), realized through Acceleration (one evaluation each, counted).
+///
+/// Supports what BogackiShampineIntegrator supports (no constraints, no events), with the same
+/// failure semantics: a throwing trial stage rejects the step (×0.1); a step that can no longer
+/// advance throws std::runtime_error, leaving the last accepted state in getState().
+class StiffnessSwitchingIntegrator {
+public:
+    /// Which method to use: switching (default), or one of the two throughout (for comparison
+    /// and for systems known to be stiff or not).
+    enum class Mode { Switching, ExplicitOnly, RosenbrockOnly };
+
+    /// `system` must outlive the integrator and have been realized through Topology.
+    explicit StiffnessSwitchingIntegrator(const SimTK::System& system);
+
+    /// As BogackiShampineIntegrator::setAccuracy (the same error norm in both methods).
+    void setAccuracy(double accuracy);
+    /// The first trial step [s]; default 0.01 s.
+    void setInitialStepSize(double step_s);
+    /// As BogackiShampineIntegrator::setPrescribedMotionIsSteady.
+    void setPrescribedMotionIsSteady(bool steady);
+    void setMode(Mode mode) { m_mode = mode; }
+    /// The Jacobian is recomputed after this many accepted W steps (and after a rejected one);
+    /// default 10. 1 makes the W-method a Rosenbrock method proper (third order); a lagged
+    /// Jacobian costs order (about second order measured on the arm) but far fewer evaluations,
+    /// and the error control holds the accuracy either way.
+    void setJacobianRefreshInterval(int steps);
+    /// No step passes this time [s]; default: unbounded (W steps may pass the last sample,
+    /// which is then interpolated).
+    void setFinalTime(double t_final_s);
+
+    /// Starts from `state` (copied; prescribed motion applied) at its time, in the explicit
+    /// method (in the W-method for Mode::RosenbrockOnly). Throws std::invalid_argument for a
+    /// system it cannot handle.
+    void initialize(const SimTK::State& state);
+
+    /// Advances to exactly `t_report_s` (> the current report time) and returns the state there,
+    /// realized through Acceleration: an integrator state if a step ended there, else the
+    /// interpolated state. Calls `after_step(state)` after every accepted step, if given.
+    template <class AfterStep>
+    const SimTK::State& advanceTo(double t_report_s, AfterStep&& after_step);
+    const SimTK::State& advanceTo(double t_report_s) {
+        return advanceTo(t_report_s, [](const SimTK::State&) {});
+    }
+
+    /// The last state returned by advanceTo (or the initial state), realized through
+    /// Acceleration; after a failure, the last accepted state (not realized).
+    const SimTK::State& getState() const;
+
+    int getNumStepsTaken() const { return m_explicit_steps_done + explicitSteps() + m_w_steps; }
+    int getNumStepsAttempted() const;
+    /// Every realization: explicit stages, W stages, Jacobian columns and interpolated samples.
+    int getNumRealizations() const;
+    int getNumRosenbrockSteps() const { return m_w_steps; }
+    int getNumJacobians() const { return m_jacobians; }
+    int getNumSwitches() const { return m_switches; }
+    bool isInRosenbrockPhase() const { return m_in_w_phase; }
+
+private:
+    int explicitSteps() const { return m_explicit.getNumStepsTaken(); }
+    /// One explicit step towards t_stop; returns true if it called for the W-method.
+    bool explicitStep(double t_stop_s);
+    /// One accepted W step (retrying rejected ones), not past m_final_time_s; may set
+    /// m_switch_back_pending.
+    void rosenbrockStep();
+    /// Updates m_probed_radius_per_s with one extra evaluation (see the .cpp).
+    void probeSpectralRadius();
+    void enterRosenbrockPhase();
+    void enterExplicitPhase();
+    void computeJacobian();
+    /// (I − h γ J) factored in place with partial pivoting, into m_lu / m_pivots.
+    void factorIterationMatrix(double h);
+    /// Solves (I − h γ J) x = b in place.
+    void solveIterationMatrix(double* b) const;
+    /// The interpolated state at t_s in the last W step, realized; returns it.
+    const SimTK::State& interpolateTo(double t_s);
+
+    BogackiShampineIntegrator m_explicit;
+    detail::SystemEvaluator m_evaluator;        // the W-method's working state
+    detail::SystemEvaluator m_report_evaluator; // interpolated samples
+    Mode m_mode = Mode::Switching;
+    double m_initial_step_s = 0.01;
+    double m_final_time_s = SimTK::Infinity;
+
+    bool m_in_w_phase = false;
+    bool m_switch_back_pending = false; // acted on once no sample lies in the last W step
+    bool m_go_stiff_pending = false;    // acted on once the explicit step's sample is reported
+    const SimTK::State* m_report_state = nullptr; // what getState() returns
+    // Switching counters (see the class comment).
+    int m_stiff_count = 0, m_nonstiff_run = 0, m_steps_since_probe = 0;
+    int m_costly_run = 0, m_w_steps_this_phase = 0, m_backoff = 1;
+    double m_probed_radius_per_s = 0.0; // the explicit phase's spectral radius estimate [1/s]
+    SimTK::Vector m_probe_direction;
+
+    // The W-method: current (t, y, f), the previous accepted point for interpolation, the next
+    // step size, the Jacobian (row-major n×n), its spectral radius [1/s], and work vectors.
+    double m_t_s = 0.0, m_t_previous_s = 0.0, m_h_s = 0.01, m_spectral_radius_per_s = 0.0;
+    SimTK::Vector m_y, m_f, m_y_previous, m_f_previous, m_stage, m_stage_f, m_trial, m_error,
+        m_interpolated;
+    SimTK::Vector m_k[4];
+    std::vector<double> m_jacobian, m_lu, m_work;
+    std::vector<int> m_pivots;
+    int m_steps_since_jacobian = 0;
+    int m_jacobian_refresh_steps = 10;
+
+    // Statistics carried over from the explicit method's earlier phases.
+    int m_explicit_steps_done = 0, m_explicit_attempts_done = 0, m_explicit_realizations_done = 0;
+    int m_w_steps = 0, m_w_attempts = 0, m_jacobians = 0, m_switches = 0;
+};
+
+template <class AfterStep>
+const SimTK::State& StiffnessSwitchingIntegrator::advanceTo(double t_report_s,
+                                                            AfterStep&& after_step) {
+    for (;;) {
+        if (!m_in_w_phase) {
+            if (m_explicit.getTime() >= t_report_s) {
+                m_report_state = &m_explicit.getState();
+                return *m_report_state;
+            }
+            if (m_go_stiff_pending) {
+                enterRosenbrockPhase();
+                continue;
+            }
+            m_go_stiff_pending = explicitStep(t_report_s);
+            after_step(m_explicit.getState());
+            continue;
+        }
+        if (m_t_s >= t_report_s) {
+            return interpolateTo(t_report_s);
+        }
+        if (m_switch_back_pending) {
+            enterExplicitPhase();
+            continue;
+        }
+        rosenbrockStep();
+        after_step(m_evaluator.getState());
+    }
+}
+
+} // namespace musclesim

@@ -1,0 +1,90 @@
+#pragma once
+/** @file
+ModelSpec: one in-memory description of the class of model musclesim builds (and the .osim reader
+accepts): rigid bodies joined to ground or to each other by pin joints with offset frames, and
+Millard muscles along straight-segment paths, each driven by one excitation source.
+
+Conventions (OpenSim's): a body's mass center and inertia are given in its own frame, the inertia
+about the mass center; a pin joint rotates its child about the common z axis of two offset frames,
+one fixed on the parent and one on the child, each given by a translation and a body-fixed X-Y-Z
+rotation sequence; the joint coordinate is the rotation angle [rad]. Ground is named "ground".
+
+validate() checks the description as a whole (names unique and resolvable, a tree rooted at
+ground, parameters in range) and throws InvalidModelError naming the element and field.
+*/
+
+#include "musclesim/physics/Excitation.h"
+#include "musclesim/physics/MillardMuscle.h"
+
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace musclesim {
+
+/// A three-vector of plain doubles (kept free of Simbody types so descriptions stay simple).
+using Vec3d = std::array<double, 3>;
+
+class InvalidModelError : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+struct BodySpec {
+    std::string name;
+    double mass_kg = 0.0;         ///< > 0
+    Vec3d mass_center_m{0, 0, 0}; ///< in the body frame
+    /// [Ixx Iyy Izz Ixy Ixz Iyz] about the mass center, in the body frame [kg m²].
+    std::array<double, 6> inertia_kgm2{0, 0, 0, 0, 0, 0};
+};
+
+/// A frame fixed on a body: translation from the body origin and body-fixed X-Y-Z rotations.
+struct OffsetFrameSpec {
+    Vec3d translation_m{0, 0, 0};
+    Vec3d orientation_rad{0, 0, 0};
+};
+
+struct PinJointSpec {
+    std::string name;                 ///< e.g. "elbow"
+    std::string parent_body;          ///< "ground" or a body name
+    OffsetFrameSpec parent_frame;     ///< the joint frame on the parent
+    std::string child_body;           ///< the body this joint moves
+    OffsetFrameSpec child_frame;      ///< the joint frame on the child
+    std::string coordinate_name;      ///< e.g. "elbow_coord_0"
+    double default_value_rad = 0.0;   ///< initial angle
+    double default_speed_radps = 0.0; ///< initial angular speed
+    bool locked = false;              ///< held at default_value_rad (speed 0)
+};
+
+struct PathPointSpec {
+    std::string name;          ///< e.g. "origin"
+    std::string body;          ///< "ground" or a body name
+    Vec3d location_m{0, 0, 0}; ///< in that body's frame
+};
+
+struct MuscleSpec {
+    std::string name; ///< e.g. "biceps"
+    MillardMuscleParameters parameters;
+    std::vector<PathPointSpec> path;                    ///< origin, via points, insertion
+    std::shared_ptr<const ExcitationSource> excitation; ///< null: constant 0 (OpenSim's default)
+};
+
+struct ModelSpec {
+    std::string name = "model";
+    Vec3d gravity_mps2{0.0, -9.80665, 0.0};
+    std::vector<BodySpec> bodies;
+    std::vector<PinJointSpec> joints;
+    std::vector<MuscleSpec> muscles;
+
+    /// Throws InvalidModelError naming the element and field at the first problem.
+    void validate() const;
+
+    /// Drives every muscle with `excitation` (what `--excitation` does).
+    void setEveryExcitation(const std::shared_ptr<const ExcitationSource>& excitation);
+    /// Gives every muscle this activation formulation (what `--activation-formulation` does).
+    void setEveryActivationFormulation(ActivationFormulation formulation);
+};
+
+} // namespace musclesim

@@ -1,0 +1,89 @@
+#pragma once
+/** @file
+MuscleForce: a Millard 2012 equilibrium muscle with first-order activation dynamics as a Simbody
+force element (a SimTK::Force::Custom). It works in any MultibodySystem with any bodies.
+
+What it adds to the system:
+- continuous states (Simbody "z" variables of the GeneralForceSubsystem): the activation
+  [normalized] unless activation dynamics are ignored, and the fiber length [m] unless the tendon
+  is rigid;
+- at every realization through Stage::Dynamics: the path kinematics and the muscle solve, done
+  once and cached in the State, then the tension applied as point forces along the path and the
+  state derivatives (da/dt from the excitation source, dl/dt the solved fiber velocity);
+- the elastic potential energy of fiber and tendon.
+
+Typical use:
+@code
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    GeneralForceSubsystem forces(system);
+    // ... bodies ...
+    MusclePath path("biceps/path", {{"origin", humerus, Vec3(0, 0.32, 0)},
+                                    {"insertion", radius, Vec3(0, 0.14, 0)}});
+    MuscleForce biceps(forces, MillardMuscle("biceps", parameters), path,
+                       StepExcitation({0.5, 3.0, 0.3, 1.0}));
+    State state = system.realizeTopology();
+    system.realize(state, Stage::Velocity);
+    biceps.equilibrate(state); // OpenSim's equilibrateMuscles for this muscle
+@endcode
+
+Numerical trouble follows OpenSim (MODEL_SPEC §12-§13): a fiber at its minimum length is clamped
+(getOutputs().clamped); a fiber-velocity solve that fails throws MuscleSolveError, which Simbody's
+integrators treat as a failed trial step.
+*/
+
+#include "musclesim/physics/Excitation.h"
+#include "musclesim/physics/MillardMuscle.h"
+#include "musclesim/simbody/MusclePath.h"
+
+#include <Simbody.h>
+
+namespace musclesim {
+
+class MuscleForceImpl;
+
+/// Handle to the force element (no data members, as Simbody handles require).
+class MuscleForce : public SimTK::Force::Custom {
+public:
+    /// Adds the muscle to `forces`. The excitation source is copied.
+    MuscleForce(SimTK::GeneralForceSubsystem& forces, const MillardMuscle& muscle,
+                const MusclePath& path, const ExcitationSource& excitation);
+    MuscleForce() = default;
+
+    const std::string& getName() const;
+    const MillardMuscle& getMuscle() const;
+    const MusclePath& getPath() const;
+    const ExcitationSource& getExcitationSource() const;
+
+    /// The activation state [normalized] (the excitation if activation dynamics are ignored).
+    double getActivation(const SimTK::State& state) const;
+    /// Stores clamp(a_min, activation, 1), as OpenSim does; no-op without an activation state.
+    void setActivation(SimTK::State& state, double activation) const;
+    /// The fiber-length state [m] (for a rigid tendon, the fiber length from the path).
+    double getFiberLength(const SimTK::State& state) const;
+    /// Stores max(fiber_length, l_min), as OpenSim does; no-op for a rigid tendon.
+    void setFiberLength(SimTK::State& state, double fiber_length_m) const;
+
+    /// u(t) [normalized] at the state's time.
+    double getExcitation(const SimTK::State& state) const;
+    /// Everything the muscle reports at this state (realized to Stage::Velocity at least).
+    const MuscleOutputs& getOutputs(const SimTK::State& state) const;
+    /// L and dL/dt of the path at this state (Stage::Velocity).
+    const PathKinematics& getPathKinematics(const SimTK::State& state) const;
+    /// da/dt [1/s] at this state (Stage::Velocity); 0 without an activation state.
+    double getActivationDerivative(const SimTK::State& state) const;
+    /// The moment arm [m per rad for a pin] about generalized speed `mobility` of `body`'s
+    /// mobilizer: r = −∂L/∂q (Stage::Position).
+    double calcMomentArm(const SimTK::State& state, const SimTK::MobilizedBody& body,
+                         int mobility = 0) const;
+
+    /// Solves the initial fiber equilibrium at the state's activation and path length and
+    /// stores it (OpenSim's equilibrateMuscles for this muscle, MODEL_SPEC §9). The state must be
+    /// realized to Stage::Position. Throws MuscleCannotEquilibrateError if it fails.
+    EquilibriumResult equilibrate(SimTK::State& state) const;
+
+private:
+    const MuscleForceImpl& getMuscleImpl() const;
+};
+
+} // namespace musclesim

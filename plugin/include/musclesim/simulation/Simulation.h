@@ -1,0 +1,93 @@
+#pragma once
+/** @file
+Forward simulation of a BuiltModel, as OpenSim's Manager does it (MODEL_SPEC §12): an
+error-controlled Simbody integrator (Runge-Kutta-Merson by default) from the initial state (muscles
+equilibrated at t = 0 unless asked not to), with outputs sampled at a fixed interval into a table
+of named columns.
+
+Numerical trouble follows OpenSim (MODEL_SPEC §12-§13): a fiber reaching its minimum length is
+clamped and reported once per muscle as a warning with the time and state, and the run goes on; a
+muscle solve that fails inside a trial step makes Simbody reject the step and retry smaller; only
+when the integrator cannot advance does the run stop, and then the result keeps every row computed
+so far and says where and why it stopped.
+*/
+
+#include "musclesim/model/BuiltModel.h"
+#include "musclesim/simulation/Trajectory.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace musclesim {
+
+/// Simbody's Runge-Kutta-Merson (OpenSim's Manager default), Runge-Kutta-Feldberg,
+/// Runge-Kutta 3 and CPodes, and musclesim's own Bogacki-Shampine 3(2) pair
+/// (BogackiShampineIntegrator.h).
+enum class IntegratorKind {
+    RungeKuttaMerson,
+    RungeKuttaFeldberg,
+    RungeKutta3,
+    CPodes,
+    BogackiShampine,
+    /// Bogacki–Shampine 3(2), switching to the Rosenbrock-W ROS34PW2 where stiffness limits it
+    /// (StiffnessSwitchingIntegrator).
+    BogackiShampineRosenbrock
+};
+/// "rk-merson", "rk-feldberg", "rk3", "cpodes", "bs23", "bs23-rosw".
+const char* toString(IntegratorKind kind);
+/// The kind toString names; throws std::invalid_argument listing the allowed names otherwise.
+IntegratorKind parseIntegratorKind(const std::string& name);
+
+struct SimulationOptions {
+    double t_end_s = 10.0;           ///< simulated time [s], > 0
+    double output_interval_s = 0.01; ///< sampling interval [s], > 0
+    double accuracy = 1e-5;          ///< integrator relative accuracy, in (0, 1)
+    IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
+    bool equilibrate = true; ///< solve each muscle's initial fiber equilibrium at t = 0
+    /// false: every sample time ends an integrator step (samples are true integrator states);
+    /// true: steps run freely and samples are interpolated (fewer steps). Not for bs23 and
+    /// bs23-rosw, which have their own rule: bs23 ends a step at every sample; bs23-rosw does in
+    /// its explicit stretches and interpolates in its stiff ones (StiffnessSwitchingIntegrator).
+    bool interpolate_outputs = false;
+    /// Called after each sampled row with (t, t_end) [s]; may be empty.
+    std::function<void(double, double)> progress;
+};
+
+struct IntegratorStatistics {
+    int steps_taken = 0;
+    int steps_attempted = 0;
+    int derivative_evaluations = 0; ///< realizations of the system
+    double wall_time_s = 0.0;       ///< integration only (from initial state to the last row)
+    double real_time_factor = 0.0;  ///< simulated seconds per wall-clock second
+};
+
+/// Something the run reports but survives (a fiber at its minimum length, an initial equilibrium
+/// that ended at the fiber's bound).
+struct SimulationWarning {
+    double time_s;
+    std::string message; ///< includes the state
+};
+
+struct SimulationResult {
+    Trajectory trajectory;
+    IntegratorStatistics statistics;
+    std::vector<SimulationWarning> warnings;
+    std::vector<EquilibriumResult> initial_equilibria; ///< one per muscle when equilibrated
+    bool completed = false;                            ///< reached t_end
+    double stopped_at_s = 0.0;   ///< time of the last good state when !completed
+    std::string failure_message; ///< why it stopped, with the time and state, when !completed
+};
+
+/// Runs the simulation. Throws InvalidParameterError for options out of range and
+/// MuscleCannotEquilibrateError if the initial equilibrium fails; failures during integration
+/// are reported in the result, not thrown.
+SimulationResult simulate(const BuiltModel& model, const SimulationOptions& options);
+
+/// The same from a given initial state (already equilibrated or not, as the caller chose), at
+/// its own time t0: samples at t0, t0 + interval, ... up to options.t_end_s, the end time (which
+/// must be after t0; InvalidParameterError otherwise).
+SimulationResult simulateFrom(const BuiltModel& model, const SimTK::State& initial_state,
+                              const SimulationOptions& options);
+
+} // namespace musclesim

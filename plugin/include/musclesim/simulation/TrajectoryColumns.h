@@ -1,0 +1,35 @@
+#pragma once
+/** @file
+The columns a simulation of a BuiltModel records, and how one row is sampled from a State.
+
+For a model with one muscle and one unlocked coordinate the short names and their order are those
+of the reference data (shared/reference/README.md): time, excitation, activation, <joint>_angle,
+<joint>_speed, mtu_length, fiber_length, ..., fiber_force_along_tendon. With several muscles each
+muscle's columns are prefixed "<muscle>."; with several unlocked coordinates moment_arm becomes
+moment_arm_<joint>. OpenSim labels follow OpenSim's conventions: states
+`/jointset/<joint>/<coordinate>/value`, outputs `/forceset/<muscle>|<output>`, path outputs
+`/forceset/<muscle>/path|length`.
+*/
+
+#include "musclesim/model/BuiltModel.h"
+#include "musclesim/simulation/Trajectory.h"
+
+namespace musclesim {
+
+/// An empty trajectory with the model's columns.
+Trajectory makeTrajectory(const BuiltModel& model);
+
+/// One row for `state` (realized to Stage::Acceleration), in makeTrajectory's column order.
+std::vector<double> sampleRow(const BuiltModel& model, const SimTK::State& state);
+
+/// The joint of the first coordinate column ("elbow" for `elbow_angle`), found by its OpenSim
+/// label `/jointset/<joint>/<coordinate>/value`, so no muscle output ending in "_angle" is
+/// taken for a joint; "" if the trajectory has no coordinate column.
+std::string findFirstJointName(const Trajectory& trajectory);
+
+/// The columns of one muscle output (a short name such as "fiber_force"), one per muscle in
+/// model order: {"fiber_force"} with one muscle, {"biceps.fiber_force", "triceps.fiber_force"}
+/// with several. Empty if no muscle has that output.
+std::vector<std::string> findMuscleColumns(const Trajectory& trajectory, const std::string& output);
+
+} // namespace musclesim

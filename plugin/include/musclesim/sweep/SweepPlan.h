@@ -1,0 +1,58 @@
+#pragma once
+/** @file
+The runs of a sweep: the rows of a runs file (a header of `--set` names such as
+biceps.max_isometric_force, and optionally `excitation` and `t_end`; one run per row) crossed with
+every grid NAME=START:STOP:COUNT (COUNT evenly spaced values from START to STOP), numbered 0..R-1
+in that order; and the K-th of N contiguous slices of them (a shard, for job arrays).
+*/
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace musclesim::sweep {
+
+/// At most this many runs in one sweep (a grid typo such as COUNT 1e10 is refused, not
+/// attempted). Larger studies are several sweeps.
+inline constexpr std::size_t kMaxSweepRuns = 10'000'000;
+
+/// One run of a sweep: its number, its settings and overrides.
+struct SweepRun {
+    std::size_t number = 0;
+    std::vector<std::pair<std::string, std::string>> settings; ///< --set name -> value
+    std::optional<std::string> excitation;                     ///< "step:..." or "constant:..."
+    std::optional<double> t_end_s;
+};
+
+/// A grid: a --set name and its values as text.
+struct SweepGrid {
+    std::string name;
+    std::vector<std::string> values;
+};
+
+/// Parses NAME=START:STOP:COUNT; throws std::invalid_argument naming the option and the rule.
+SweepGrid parseSweepGrid(const std::string& text);
+
+/// Reads a runs file; throws std::invalid_argument naming the file and line at the first problem
+/// (a malformed excitation is refused here, not mid-sweep).
+std::vector<SweepRun> readSweepRunsFile(const std::string& path);
+
+/// The runs of a sweep before sharding. Throws std::invalid_argument naming the file, line or
+/// option at the first problem, and when the sweep would exceed kMaxSweepRuns.
+std::vector<SweepRun> planSweep(const std::optional<std::string>& runs_file,
+                                const std::vector<std::string>& grids);
+
+/// A slice "K/N" (1 <= K <= N).
+struct Shard {
+    long index = 1; ///< K
+    long count = 1; ///< N
+};
+/// Parses "K/N"; throws std::invalid_argument for anything else.
+Shard parseShard(const std::string& text);
+
+/// The runs of one slice: runs [floor((K-1) R / N), floor(K R / N)), in order.
+std::vector<SweepRun> selectShard(const std::vector<SweepRun>& runs, const Shard& shard);
+
+} // namespace musclesim::sweep

@@ -1,0 +1,52 @@
+#pragma once
+/** @file
+Runs the runs of a sweep (SweepPlan.h) on a pool of threads, each run alone from its own model
+(one Simbody system per run), so results do not depend on the thread count or the sharding. Each
+run writes `run_<number>.csv` (io/ResultTable.h) and reports its outcome: completed or failed
+with the message, the extremes of the first joint's angle and of each muscle's fiber force.
+
+Used by `musclesim sweep` and by anything else that drives sweeps (scripts, cluster runners).
+*/
+
+#include "musclesim/simulation/Simulation.h"
+#include "musclesim/simulation/TrajectoryStatistics.h"
+#include "musclesim/sweep/SweepPlan.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace musclesim::sweep {
+
+struct SweepOptions {
+    std::string model_path;                ///< the .osim model every run starts from
+    SimulationOptions simulation;          ///< every run's settings (a run's t_end overrides)
+    std::optional<std::string> excitation; ///< every run's excitation unless its row gives one
+    std::optional<ActivationFormulation> activation_formulation; ///< every muscle's, if given
+    int threads = 1;                                             ///< worker threads, >= 1
+    std::string output_directory = "sweep"; ///< run_<n>.csv go here (created if missing)
+    /// Called after each run (from the worker that ran it, under a lock) with the number of runs
+    /// done so far, the total and the run's outcome; may be empty.
+    std::function<void(std::size_t done, std::size_t total, const struct SweepOutcome&)> progress;
+};
+
+/// What one run reports.
+struct SweepOutcome {
+    std::size_t run_number = 0;
+    bool completed = false;
+    std::string message;        ///< why it failed, when !completed
+    bool has_angle = false;     ///< the model has an unlocked joint and the run has rows
+    ColumnExtremes angle_rad{}; ///< the first joint's angle
+    double final_angle_rad = 0.0;
+    std::vector<ColumnExtremes> fiber_force_N; ///< one per muscle, model order (empty: no rows)
+};
+
+/// The muscles of the sweep's model, in order, as the summary names them.
+std::vector<std::string> readSweepMuscleNames(const std::string& model_path);
+
+/// Runs `runs` and returns their outcomes in the same order. Throws std::invalid_argument for a
+/// bad model file or options before any run starts; a run that fails is an outcome, not a throw.
+std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const SweepOptions& options);
+
+} // namespace musclesim::sweep

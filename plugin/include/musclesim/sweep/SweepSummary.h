@@ -1,0 +1,24 @@
+#pragma once
+/** @file
+The summary of a sweep as CSV, one line per run in run order: its number, settings, excitation,
+t_end, status, the extremes of the first joint's angle, its final angle, each muscle's largest
+fiber force and when it occurred, and the failure message. With one muscle the force columns are
+`max_fiber_force_N,max_fiber_force_time_s`; with several, `<muscle>.max_fiber_force_N,...` per
+muscle. A value a run does not have (a failed run without rows, a model without an unlocked
+joint) is left empty. Numbers are written with 17 significant digits (they read back exactly).
+*/
+
+#include "musclesim/sweep/SweepRunner.h"
+
+#include <string>
+#include <vector>
+
+namespace musclesim::sweep {
+
+/// Writes the summary atomically to `path`; throws std::runtime_error naming it if it cannot.
+/// `runs` and `outcomes` are in the same order; `muscles` names the model's muscles.
+void writeSweepSummary(const std::string& path, const std::vector<SweepRun>& runs,
+                       const std::vector<SweepOutcome>& outcomes,
+                       const std::vector<std::string>& muscles, const SweepOptions& options);
+
+} // namespace musclesim::sweep

@@ -1,0 +1,113 @@
+#include "musclesim/model/BuiltModel.h"
+
+#include <stdexcept>
+
+namespace musclesim {
+
+using namespace SimTK;
+
+namespace {
+
+Vec3 toVec3(const Vec3d& v) {
+    return Vec3(v[0], v[1], v[2]);
+}
+
+Transform toTransform(const OffsetFrameSpec& frame) {
+    const Vec3d& o = frame.orientation_rad;
+    const Rotation R(BodyRotationSequence, o[0], XAxis, o[1], YAxis, o[2], ZAxis);
+    return Transform(R, toVec3(frame.translation_m));
+}
+
+/// Simbody wants the inertia about the body origin; OpenSim gives it about the mass center.
+MassProperties toMassProperties(const BodySpec& body) {
+    const auto& I = body.inertia_kgm2;
+    const Vec3 com = toVec3(body.mass_center_m);
+    const Inertia about_com(Vec3(I[0], I[1], I[2]), Vec3(I[3], I[4], I[5]));
+    return MassProperties(body.mass_kg, com, about_com.shiftFromMassCenter(com, body.mass_kg));
+}
+
+} // namespace
+
+BuiltModel::BuiltModel(const ModelSpec& spec)
+    : m_spec(spec), m_matter(m_system), m_forces(m_system) {
+    m_spec.validate();
+    m_bodies.emplace("ground", m_matter.updGround());
+
+    // Joints in tree order: a joint is added once its parent body exists.
+    std::vector<bool> added(m_spec.joints.size(), false);
+    for (std::size_t remaining = m_spec.joints.size(); remaining > 0;) {
+        const std::size_t before = remaining;
+        for (std::size_t k = 0; k < m_spec.joints.size(); ++k) {
+            const PinJointSpec& joint = m_spec.joints[k];
+            if (added[k] || !m_bodies.count(joint.parent_body)) {
+                continue;
+            }
+            const BodySpec* body = nullptr;
+            for (const BodySpec& b : m_spec.bodies) {
+                body = b.name == joint.child_body ? &b : body;
+            }
+            MobilizedBody::Pin pin(m_bodies.at(joint.parent_body), toTransform(joint.parent_frame),
+                                   Body::Rigid(toMassProperties(*body)),
+                                   toTransform(joint.child_frame));
+            pin.setDefaultAngle(joint.default_value_rad);
+            if (joint.locked) {
+                Motion::Steady(pin, 0.0);
+            }
+            m_bodies.emplace(joint.child_body, pin);
+            m_coordinates.push_back({joint.name, joint.coordinate_name, pin, joint.locked,
+                                     joint.default_value_rad, joint.default_speed_radps});
+            added[k] = true;
+            --remaining;
+        }
+        if (remaining == before) {
+            throw InvalidModelError("model '" + m_spec.name +
+                                    "': joints do not form a tree rooted "
+                                    "at ground");
+        }
+    }
+
+    Force::Gravity(m_forces, m_matter, toVec3(m_spec.gravity_mps2));
+
+    for (const MuscleSpec& spec_muscle : m_spec.muscles) {
+        std::vector<PathPoint> points;
+        for (const PathPointSpec& point : spec_muscle.path) {
+            points.push_back({point.name, m_bodies.at(point.body), toVec3(point.location_m)});
+        }
+        const ConstantExcitation zero(0.0);
+        const ExcitationSource& excitation = spec_muscle.excitation
+                                                 ? *spec_muscle.excitation
+                                                 : static_cast<const ExcitationSource&>(zero);
+        m_muscles.emplace_back(m_forces, MillardMuscle(spec_muscle.name, spec_muscle.parameters),
+                               MusclePath(spec_muscle.name + "/path", points), excitation);
+    }
+    m_system.realizeTopology();
+}
+
+const MobilizedBody& BuiltModel::getBody(const std::string& name) const {
+    const auto it = m_bodies.find(name);
+    if (it == m_bodies.end()) {
+        throw std::out_of_range("model '" + m_spec.name + "' has no body '" + name + "'");
+    }
+    return it->second;
+}
+
+State BuiltModel::makeInitialState(bool equilibrate,
+                                   std::vector<EquilibriumResult>* equilibria) const {
+    State state = m_system.getDefaultState();
+    for (const BuiltCoordinate& coordinate : m_coordinates) {
+        coordinate.body.setOneU(state, 0, coordinate.locked ? 0.0 : coordinate.default_speed_radps);
+    }
+    m_system.realize(state, Stage::Velocity);
+    if (equilibrate) {
+        for (const MuscleForce& muscle : m_muscles) {
+            const EquilibriumResult result = muscle.equilibrate(state);
+            if (equilibria) {
+                equilibria->push_back(result);
+            }
+        }
+        m_system.realize(state, Stage::Velocity);
+    }
+    return state;
+}
+
+} // namespace musclesim

@@ -1,0 +1,231 @@
+#include "musclesim/simbody/MuscleForce.h"
+
+#include "musclesim/support/Log.h"
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace musclesim {
+
+using SimTK::Stage;
+using SimTK::State;
+
+namespace {
+/// Everything computed once per state through Stage::Dynamics.
+struct MuscleSolution {
+    PathKinematics path;
+    double excitation;
+    double activation_derivative_per_s;
+    MuscleOutputs outputs;
+};
+} // namespace
+
+/// The implementation behind MuscleForce (see MuscleForce.h).
+class MuscleForceImpl : public SimTK::Force::Custom::Implementation {
+public:
+    MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces, const MillardMuscle& muscle,
+                    const MusclePath& path, const ExcitationSource& excitation)
+        : m_subsystem(forces.getMySubsystemIndex()), m_muscle(muscle), m_path(path),
+          m_excitation(excitation.clone()) {}
+
+    const MillardMuscle& muscle() const { return m_muscle; }
+    const MusclePath& path() const { return m_path; }
+    const ExcitationSource& excitation() const { return *m_excitation; }
+
+    void realizeTopology(State& state) const override {
+        const int num_states =
+            (m_muscle.hasActivationState() ? 1 : 0) + (m_muscle.hasFiberLengthState() ? 1 : 0);
+        if (num_states > 0) {
+            SimTK::Vector initial(num_states);
+            int k = 0;
+            if (m_muscle.hasActivationState()) {
+                initial[k++] = m_muscle.getDefaultActivationState();
+            }
+            if (m_muscle.hasFiberLengthState()) {
+                initial[k++] = m_muscle.getDefaultFiberLengthState();
+            }
+            m_first_z = state.allocateZ(m_subsystem, initial);
+        }
+        // Computable once velocities are known, so it stays valid while Dynamics is being
+        // realized: calcForce() and realizeDynamics() share one solution per realization (an
+        // entry whose earliest stage were Dynamics would be recomputed in each, the subsystem
+        // being at Velocity until Dynamics completes). Invalidated by t, q and u through the
+        // Velocity stage and by z as an explicit prerequisite.
+        m_solution_cache = state.allocateCacheEntryWithPrerequisites(
+            m_subsystem, Stage::Velocity, Stage::Infinity, false, false, true, {}, {},
+            new SimTK::Value<MuscleSolution>());
+    }
+
+    double activationState(const State& state) const {
+        if (!m_muscle.hasActivationState()) {
+            return m_excitation->calcValue(state.getTime());
+        }
+        return state.getZ(m_subsystem)[activationZ()];
+    }
+    void setActivationState(State& state, double activation) const {
+        if (m_muscle.hasActivationState()) {
+            state.updZ(m_subsystem)[activationZ()] =
+                m_muscle.getActivationDynamics().clampActivation(activation);
+        }
+    }
+    double fiberLengthState(const State& state) const {
+        if (!m_muscle.hasFiberLengthState()) {
+            return getSolution(state).outputs.fiber_length_m;
+        }
+        return state.getZ(m_subsystem)[fiberLengthZ()];
+    }
+    void setFiberLengthState(State& state, double fiber_length_m) const {
+        if (m_muscle.hasFiberLengthState()) {
+            state.updZ(m_subsystem)[fiberLengthZ()] =
+                std::max(fiber_length_m, m_muscle.getMinimumFiberLength());
+        }
+    }
+
+    const MuscleSolution& getSolution(const State& state) const {
+        auto& entry = SimTK::Value<MuscleSolution>::updDowncast(
+            state.updCacheEntry(m_subsystem, m_solution_cache));
+        if (state.isCacheValueRealized(m_subsystem, m_solution_cache)) {
+            return entry.get();
+        }
+        MuscleSolution& s = entry.upd();
+        s.path = m_path.calcKinematics(state);
+        s.excitation = m_excitation->calcValue(state.getTime());
+        const double activation =
+            m_muscle.hasActivationState() ? state.getZ(m_subsystem)[activationZ()] : s.excitation;
+        const double fiber_length =
+            m_muscle.hasFiberLengthState() ? state.getZ(m_subsystem)[fiberLengthZ()] : 0.0;
+        m_muscle.calcOutputs(
+            {activation, fiber_length, s.path.length_m, s.path.lengthening_speed_mps}, s.outputs);
+        s.activation_derivative_per_s =
+            m_muscle.hasActivationState()
+                ? m_muscle.getActivationDynamics().calcDerivative(activation, s.excitation)
+                : 0.0;
+        state.markCacheValueRealized(m_subsystem, m_solution_cache);
+        return s;
+    }
+
+    void calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+        m_path.applyTension(state, getSolution(state).outputs.tendon_force_N, body_forces);
+    }
+
+    void realizeDynamics(const State& state) const override {
+        if (!m_muscle.hasActivationState() && !m_muscle.hasFiberLengthState()) {
+            return;
+        }
+        const MuscleSolution& s = getSolution(state);
+        SimTK::Vector& zdot = state.updZDot(m_subsystem);
+        if (m_muscle.hasActivationState()) {
+            zdot[activationZ()] = s.activation_derivative_per_s;
+        }
+        if (m_muscle.hasFiberLengthState()) {
+            zdot[fiberLengthZ()] = s.outputs.fiber_length_derivative_mps;
+        }
+    }
+
+    SimTK::Real calcPotentialEnergy(const State& state) const override {
+        const double fiber_length =
+            m_muscle.hasFiberLengthState() ? state.getZ(m_subsystem)[fiberLengthZ()] : 0.0;
+        return m_muscle.calcPotentialEnergy(fiber_length, m_path.calcLength(state));
+    }
+
+    SimTK::SubsystemIndex subsystem() const { return m_subsystem; }
+
+private:
+    int activationZ() const { return m_first_z; }
+    int fiberLengthZ() const { return m_first_z + (m_muscle.hasActivationState() ? 1 : 0); }
+
+    SimTK::SubsystemIndex m_subsystem;
+    MillardMuscle m_muscle;
+    MusclePath m_path;
+    std::unique_ptr<ExcitationSource> m_excitation;
+    // Set in realizeTopology (const by Simbody's design; the same for every State of the system).
+    mutable SimTK::ZIndex m_first_z{0};
+    mutable SimTK::CacheEntryIndex m_solution_cache;
+};
+
+MuscleForce::MuscleForce(SimTK::GeneralForceSubsystem& forces, const MillardMuscle& muscle,
+                         const MusclePath& path, const ExcitationSource& excitation)
+    : SimTK::Force::Custom(forces, new MuscleForceImpl(forces, muscle, path, excitation)) {
+    // The physics core reports what it resolved or suspects; joining a system is where it is
+    // said, once per muscle.
+    for (const ConfigurationNote& note : muscle.getConfigurationNotes()) {
+        logMessage(note.overrides_explicit_value ? LogLevel::Warning : LogLevel::Info,
+                   note.message);
+    }
+    for (const std::string& warning : excitation.getWarnings()) {
+        logMessage(LogLevel::Warning, muscle.getName() + ": " + warning);
+    }
+}
+
+const MuscleForceImpl& MuscleForce::getMuscleImpl() const {
+    return static_cast<const MuscleForceImpl&>(getImplementation());
+}
+
+const std::string& MuscleForce::getName() const {
+    return getMuscleImpl().muscle().getName();
+}
+const MillardMuscle& MuscleForce::getMuscle() const {
+    return getMuscleImpl().muscle();
+}
+const MusclePath& MuscleForce::getPath() const {
+    return getMuscleImpl().path();
+}
+const ExcitationSource& MuscleForce::getExcitationSource() const {
+    return getMuscleImpl().excitation();
+}
+
+double MuscleForce::getActivation(const State& state) const {
+    return getMuscleImpl().activationState(state);
+}
+void MuscleForce::setActivation(State& state, double activation) const {
+    getMuscleImpl().setActivationState(state, activation);
+}
+double MuscleForce::getFiberLength(const State& state) const {
+    return getMuscleImpl().fiberLengthState(state);
+}
+void MuscleForce::setFiberLength(State& state, double fiber_length_m) const {
+    getMuscleImpl().setFiberLengthState(state, fiber_length_m);
+}
+double MuscleForce::getExcitation(const State& state) const {
+    return getMuscleImpl().excitation().calcValue(state.getTime());
+}
+const MuscleOutputs& MuscleForce::getOutputs(const State& state) const {
+    return getMuscleImpl().getSolution(state).outputs;
+}
+const PathKinematics& MuscleForce::getPathKinematics(const State& state) const {
+    return getMuscleImpl().getSolution(state).path;
+}
+double MuscleForce::getActivationDerivative(const State& state) const {
+    return getMuscleImpl().getSolution(state).activation_derivative_per_s;
+}
+
+double MuscleForce::calcMomentArm(const State& state, const SimTK::MobilizedBody& body,
+                                  int mobility) const {
+    const int mobilities = body.getNumU(state);
+    if (mobility < 0 || mobility >= mobilities) {
+        throw std::out_of_range(
+            getName() + ": calcMomentArm about mobility " + std::to_string(mobility) + " of body " +
+            std::to_string(body.getMobilizedBodyIndex()) + ", whose mobilizer has " +
+            std::to_string(mobilities) + " (allowed: 0 to " + std::to_string(mobilities - 1) + ")");
+    }
+    const SimTK::Vector arms =
+        getMuscleImpl().path().calcMomentArms(state, body.getMatterSubsystem());
+    return arms[body.getFirstUIndex(state) + mobility];
+}
+
+EquilibriumResult MuscleForce::equilibrate(State& state) const {
+    const MuscleForceImpl& muscle_impl = getMuscleImpl();
+    const double activation = muscle_impl.activationState(state);
+    const double path_length_m = muscle_impl.path().calcLength(state);
+    const EquilibriumResult result =
+        muscle_impl.muscle().calcInitialEquilibrium(activation, path_length_m);
+    if (result.status != EquilibriumResult::Status::RigidTendon) {
+        muscle_impl.setFiberLengthState(state, result.fiber_length_m);
+    }
+    return result;
+}
+
+} // namespace musclesim

@@ -1,0 +1,351 @@
+#include "musclesim/simulation/Simulation.h"
+
+#include "musclesim/integrators/BogackiShampineIntegrator.h"
+#include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
+
+#include "musclesim/simulation/TrajectoryColumns.h"
+
+#include "musclesim/physics/ParameterError.h"
+#include "musclesim/support/Log.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+
+namespace musclesim {
+
+using namespace SimTK;
+
+namespace {
+
+/// One integrator behind the sampling loop: Simbody's (through its Integrator interface) or
+/// musclesim's own Bogacki-Shampine pair.
+class Stepper {
+public:
+    virtual ~Stepper() = default;
+    virtual void initialize(const State& state) = 0;
+    /// Steps until `t_report_s` is reached, calling `after_step` with every accepted state.
+    virtual void advanceTo(double t_report_s,
+                           const std::function<void(const State&)>& after_step) = 0;
+    virtual const State& getState() const = 0;
+    virtual IntegratorStatistics getStatistics() const = 0;
+};
+
+class SimbodyStepper final : public Stepper {
+public:
+    SimbodyStepper(IntegratorKind kind, const System& system, const SimulationOptions& options)
+        : m_integrator(make(kind, system)) {
+        m_integrator->setAccuracy(options.accuracy);
+        // Simbody 3.7's CPodes without interpolation stops one sample short of the final time
+        // and reports it reached (EndOfSimulation at t_end - interval): it always interpolates.
+        m_integrator->setAllowInterpolation(options.interpolate_outputs ||
+                                            kind == IntegratorKind::CPodes);
+        m_integrator->setReturnEveryInternalStep(true);
+        m_integrator->setFinalTime(options.t_end_s);
+    }
+    void initialize(const State& state) override { m_integrator->initialize(state); }
+    void advanceTo(double t_report_s,
+                   const std::function<void(const State&)>& after_step) override {
+        for (;;) {
+            const Integrator::SuccessfulStepStatus status = m_integrator->stepTo(t_report_s);
+            after_step(m_integrator->getState());
+            if (status == Integrator::ReachedReportTime || status == Integrator::EndOfSimulation ||
+                m_integrator->getTime() >= t_report_s) {
+                break;
+            }
+        }
+        if (m_integrator->isSimulationOver() &&
+            m_integrator->getTerminationReason() != Integrator::ReachedFinalTime) {
+            throw std::runtime_error(
+                Integrator::getTerminationReasonString(m_integrator->getTerminationReason()));
+        }
+        if (m_integrator->getTime() < t_report_s) {
+            throw std::runtime_error("the integrator ended before the report time " +
+                                     formatNumber(t_report_s) + " s");
+        }
+    }
+    const State& getState() const override { return m_integrator->getState(); }
+    IntegratorStatistics getStatistics() const override {
+        IntegratorStatistics s;
+        s.steps_taken = m_integrator->getNumStepsTaken();
+        s.steps_attempted = m_integrator->getNumStepsAttempted();
+        s.derivative_evaluations = m_integrator->getNumRealizations();
+        return s;
+    }
+
+private:
+    static std::unique_ptr<Integrator> make(IntegratorKind kind, const System& system) {
+        switch (kind) {
+        case IntegratorKind::RungeKuttaMerson:
+            return std::make_unique<RungeKuttaMersonIntegrator>(system);
+        case IntegratorKind::RungeKuttaFeldberg:
+            return std::make_unique<RungeKuttaFeldbergIntegrator>(system);
+        case IntegratorKind::RungeKutta3:
+            return std::make_unique<RungeKutta3Integrator>(system);
+        case IntegratorKind::CPodes:
+            return std::make_unique<CPodesIntegrator>(system);
+        case IntegratorKind::BogackiShampine:
+        case IntegratorKind::BogackiShampineRosenbrock:
+            break;
+        }
+        throw std::invalid_argument("not one of Simbody's integrators");
+    }
+    std::unique_ptr<Integrator> m_integrator;
+};
+
+/// The step and evaluation counts of one of musclesim's own integrators.
+template <class OwnIntegrator> IntegratorStatistics countsOf(const OwnIntegrator& integrator) {
+    IntegratorStatistics s;
+    s.steps_taken = integrator.getNumStepsTaken();
+    s.steps_attempted = integrator.getNumStepsAttempted();
+    s.derivative_evaluations = integrator.getNumRealizations();
+    return s;
+}
+
+class BogackiShampineStepper final : public Stepper {
+public:
+    BogackiShampineStepper(const System& system, const SimulationOptions& options)
+        : m_integrator(system) {
+        m_integrator.setAccuracy(options.accuracy);
+        // A BuiltModel's only prescribed motion is Motion::Steady on its locked coordinates.
+        m_integrator.setPrescribedMotionIsSteady(true);
+    }
+    void initialize(const State& state) override { m_integrator.initialize(state); }
+    void advanceTo(double t_report_s,
+                   const std::function<void(const State&)>& after_step) override {
+        while (m_integrator.getTime() < t_report_s) {
+            m_integrator.step(t_report_s);
+            after_step(m_integrator.getState());
+        }
+    }
+    const State& getState() const override { return m_integrator.getState(); }
+    IntegratorStatistics getStatistics() const override { return countsOf(m_integrator); }
+
+private:
+    BogackiShampineIntegrator m_integrator;
+};
+
+class StiffnessSwitchingStepper final : public Stepper {
+public:
+    StiffnessSwitchingStepper(const System& system, const SimulationOptions& options)
+        : m_integrator(system) {
+        m_integrator.setAccuracy(options.accuracy);
+        m_integrator.setPrescribedMotionIsSteady(true); // as BogackiShampineStepper
+        m_integrator.setFinalTime(options.t_end_s);
+    }
+    void initialize(const State& state) override { m_integrator.initialize(state); }
+    void advanceTo(double t_report_s,
+                   const std::function<void(const State&)>& after_step) override {
+        m_integrator.advanceTo(t_report_s, after_step);
+    }
+    const State& getState() const override { return m_integrator.getState(); }
+    IntegratorStatistics getStatistics() const override { return countsOf(m_integrator); }
+
+private:
+    StiffnessSwitchingIntegrator m_integrator;
+};
+
+std::unique_ptr<Stepper> makeStepper(const System& system, const SimulationOptions& options) {
+    if (options.integrator == IntegratorKind::BogackiShampine) {
+        return std::make_unique<BogackiShampineStepper>(system, options);
+    }
+    if (options.integrator == IntegratorKind::BogackiShampineRosenbrock) {
+        return std::make_unique<StiffnessSwitchingStepper>(system, options);
+    }
+    return std::make_unique<SimbodyStepper>(options.integrator, system, options);
+}
+
+/// "t = 1.25 s; elbow_coord_0 = 1.3 rad, ...; biceps.activation = 0.4, biceps.fiber_length = ..."
+std::string describeState(const BuiltModel& model, const State& state) {
+    std::string text = "t = " + formatNumber(state.getTime()) + " s;";
+    for (const BuiltCoordinate& c : model.getCoordinates()) {
+        text += " " + c.coordinate_name + " = " + formatNumber(c.body.getOneQ(state, 0)) +
+                " rad, speed " + formatNumber(c.body.getOneU(state, 0)) + " rad/s;";
+    }
+    for (const MuscleForce& m : model.getMuscles()) {
+        text += " " + m.getName() + ".activation = " + formatNumber(m.getActivation(state));
+        if (m.getMuscle().hasFiberLengthState()) {
+            text += ", " + m.getName() +
+                    ".fiber_length = " + formatNumber(m.getFiberLength(state)) + " m";
+        }
+        text += ";";
+    }
+    text.pop_back();
+    return text;
+}
+
+/// Simbody's messages span several lines; a report keeps them on one.
+std::string oneLine(const std::string& text) {
+    std::string out;
+    bool space = false;
+    for (char c : text) {
+        const bool blank = c == '\n' || c == '\r' || c == ' ' || c == '\t';
+        if (blank) {
+            space = !out.empty();
+            continue;
+        }
+        if (space) {
+            out += ' ';
+            space = false;
+        }
+        out += c;
+    }
+    return out;
+}
+
+void validateOptions(const SimulationOptions& o) {
+    const char* kName = "simulation";
+    requireParameter(o.t_end_s > 0.0 && std::isfinite(o.t_end_s), kName, "t_end", o.t_end_s,
+                     "t_end > 0 s");
+    requireParameter(o.output_interval_s > 0.0 && std::isfinite(o.output_interval_s), kName,
+                     "output_interval", o.output_interval_s, "output_interval > 0 s");
+    requireParameter(o.accuracy > 0.0 && o.accuracy < 1.0, kName, "accuracy", o.accuracy,
+                     "0 < accuracy < 1");
+    if (o.interpolate_outputs && o.integrator == IntegratorKind::BogackiShampine) {
+        throw InvalidParameterError(std::string(kName) +
+                                    ": interpolate_outputs is not available with bs23 (its "
+                                    "steps end at every sample time)");
+    }
+    if (o.interpolate_outputs && o.integrator == IntegratorKind::BogackiShampineRosenbrock) {
+        throw InvalidParameterError(std::string(kName) +
+                                    ": interpolate_outputs is not available with bs23-rosw (its "
+                                    "explicit steps end at every sample time, its stiff stretches "
+                                    "always interpolate)");
+    }
+}
+
+} // namespace
+
+const char* toString(IntegratorKind kind) {
+    switch (kind) {
+    case IntegratorKind::RungeKuttaMerson:
+        return "rk-merson";
+    case IntegratorKind::RungeKuttaFeldberg:
+        return "rk-feldberg";
+    case IntegratorKind::RungeKutta3:
+        return "rk3";
+    case IntegratorKind::CPodes:
+        return "cpodes";
+    case IntegratorKind::BogackiShampine:
+        return "bs23";
+    case IntegratorKind::BogackiShampineRosenbrock:
+        return "bs23-rosw";
+    }
+    return "unknown";
+}
+
+IntegratorKind parseIntegratorKind(const std::string& name) {
+    for (IntegratorKind kind :
+         {IntegratorKind::BogackiShampineRosenbrock, IntegratorKind::BogackiShampine,
+          IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKuttaFeldberg,
+          IntegratorKind::RungeKutta3, IntegratorKind::CPodes}) {
+        if (name == toString(kind)) {
+            return kind;
+        }
+    }
+    throw std::invalid_argument("--integrator " + name +
+                                ": allowed: bs23-rosw, bs23, rk-merson, rk-feldberg, rk3, cpodes");
+}
+
+SimulationResult simulate(const BuiltModel& model, const SimulationOptions& options) {
+    validateOptions(options);
+    std::vector<EquilibriumResult> equilibria;
+    const State initial = model.makeInitialState(options.equilibrate, &equilibria);
+    // The initial equilibria's warnings come first, in muscle order, and are logged before the
+    // run's own (in the order they happen).
+    std::vector<SimulationWarning> initial_warnings;
+    for (std::size_t k = 0; k < equilibria.size(); ++k) {
+        if (equilibria[k].status == EquilibriumResult::Status::FiberAtMinimumLength) {
+            const std::string& name = model.getMuscles()[k].getName();
+            initial_warnings.push_back(
+                {initial.getTime(), name +
+                                        ": the initial equilibrium did not converge and the "
+                                        "fiber is at its minimum length " +
+                                        formatNumber(equilibria[k].fiber_length_m) + " m"});
+            logMessage(LogLevel::Warning, initial_warnings.back().message);
+        }
+    }
+    SimulationResult result = simulateFrom(model, initial, options);
+    result.warnings.insert(result.warnings.begin(), initial_warnings.begin(),
+                           initial_warnings.end());
+    result.initial_equilibria = std::move(equilibria);
+    return result;
+}
+
+SimulationResult simulateFrom(const BuiltModel& model, const State& initial_state,
+                              const SimulationOptions& options) {
+    validateOptions(options);
+    const System& system = model.getSystem();
+    SimulationResult result;
+    result.trajectory = makeTrajectory(model);
+
+    std::unique_ptr<Stepper> stepper = makeStepper(system, options);
+
+    std::vector<bool> clamp_reported(model.getMuscles().size(), false);
+    auto checkClamps = [&](const State& state) {
+        for (std::size_t k = 0; k < model.getMuscles().size(); ++k) {
+            const MuscleForce& muscle = model.getMuscles()[k];
+            if (!clamp_reported[k] && muscle.getOutputs(state).clamped) {
+                clamp_reported[k] = true;
+                result.warnings.push_back(
+                    {state.getTime(), muscle.getName() + ": fiber at its minimum length " +
+                                          formatNumber(muscle.getMuscle().getMinimumFiberLength()) +
+                                          " m and shortening; clamped (forces 0) from " +
+                                          describeState(model, state)});
+                logMessage(LogLevel::Warning, result.warnings.back().message);
+            }
+        }
+    };
+    const std::function<void(const State&)> after_step = checkClamps;
+
+    const auto start = std::chrono::steady_clock::now();
+    // Samples at t0 + k * interval up to t_end (the end time, not a duration): a run may start
+    // from any state's time.
+    const double t0 = initial_state.getTime();
+    const double t_end = options.t_end_s;
+    if (!(t_end > t0)) {
+        throw InvalidParameterError("simulation: t_end = " + formatNumber(t_end) +
+                                    " s is not allowed; it must be after the initial state's "
+                                    "time " +
+                                    formatNumber(t0) + " s");
+    }
+    const auto num_intervals =
+        static_cast<long>(std::ceil((t_end - t0) / options.output_interval_s - 1e-9));
+    try {
+        stepper->initialize(initial_state);
+        system.realize(stepper->getState(), Stage::Acceleration);
+        result.trajectory.appendRow(sampleRow(model, stepper->getState()));
+        checkClamps(stepper->getState());
+        for (long k = 1; k <= num_intervals; ++k) {
+            const double t_report =
+                std::min(t_end, t0 + static_cast<double>(k) * options.output_interval_s);
+            stepper->advanceTo(t_report, after_step);
+            const State& state = stepper->getState();
+            system.realize(state, Stage::Acceleration);
+            result.trajectory.appendRow(sampleRow(model, state));
+            if (options.progress) {
+                options.progress(state.getTime(), t_end);
+            }
+        }
+        result.completed = true;
+        result.stopped_at_s = stepper->getState().getTime();
+    } catch (const std::exception& e) {
+        result.completed = false;
+        result.stopped_at_s = stepper->getState().getTime();
+        result.failure_message = "integration stopped at t = " + formatNumber(result.stopped_at_s) +
+                                 " s: " + oneLine(e.what()) +
+                                 "; last state: " + describeState(model, stepper->getState());
+    }
+    const auto stop = std::chrono::steady_clock::now();
+
+    IntegratorStatistics& s = result.statistics;
+    s = stepper->getStatistics();
+    s.wall_time_s = std::chrono::duration<double>(stop - start).count();
+    s.real_time_factor = s.wall_time_s > 0.0 ? result.stopped_at_s / s.wall_time_s : 0.0;
+    return result;
+}
+
+} // namespace musclesim

@@ -1,0 +1,213 @@
+#include "musclesim/simulation/TrajectoryColumns.h"
+
+namespace musclesim {
+
+using SimTK::State;
+
+namespace {
+
+/// How a muscle column is labelled in OpenSim.
+enum class LabelKind { Output, PathOutput };
+
+using Getter = double (*)(const MuscleForce&, const State&);
+
+struct MuscleColumn {
+    const char* name; // the short (CSV) name
+    LabelKind kind;
+    const char* opensim_name; // the output's name in OpenSim
+    Getter get;
+};
+
+// Before the coordinates (the reference data's order).
+const MuscleColumn kLeadingColumns[] = {
+    {"excitation", LabelKind::Output, "excitation",
+     [](const MuscleForce& m, const State& s) { return m.getExcitation(s); }},
+    {"activation", LabelKind::Output, "activation",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).activation; }},
+};
+
+// After the coordinates; the moment arms follow tendon_force.
+const MuscleColumn kColumnsBeforeMomentArm[] = {
+    {"mtu_length", LabelKind::PathOutput, "length",
+     [](const MuscleForce& m, const State& s) { return m.getPathKinematics(s).length_m; }},
+    {"fiber_length", LabelKind::Output, "fiber_length",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).fiber_length_m; }},
+    {"normalized_fiber_length", LabelKind::Output, "normalized_fiber_length",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).normalized_fiber_length; }},
+    {"fiber_velocity", LabelKind::Output, "fiber_velocity",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).fiber_velocity_mps; }},
+    {"normalized_fiber_velocity", LabelKind::Output, "normalized_fiber_velocity",
+     [](const MuscleForce& m, const State& s) {
+         return m.getOutputs(s).normalized_fiber_velocity;
+     }},
+    {"pennation_angle", LabelKind::Output, "pennation_angle",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).pennation_angle_rad; }},
+    {"tendon_length", LabelKind::Output, "tendon_length",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).tendon_length_m; }},
+    {"tendon_strain", LabelKind::Output, "tendon_strain",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).tendon_strain; }},
+    {"active_force_length_multiplier", LabelKind::Output, "active_force_length_multiplier",
+     [](const MuscleForce& m, const State& s) {
+         return m.getOutputs(s).active_force_length_multiplier;
+     }},
+    {"force_velocity_multiplier", LabelKind::Output, "force_velocity_multiplier",
+     [](const MuscleForce& m, const State& s) {
+         return m.getOutputs(s).force_velocity_multiplier;
+     }},
+    {"passive_force_multiplier", LabelKind::Output, "passive_force_multiplier",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).passive_force_multiplier; }},
+    {"active_fiber_force", LabelKind::Output, "active_fiber_force",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).active_fiber_force_N; }},
+    {"passive_fiber_force", LabelKind::Output, "passive_fiber_force",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).passive_fiber_force_N; }},
+    {"fiber_force", LabelKind::Output, "fiber_force",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).fiber_force_N; }},
+    {"tendon_force", LabelKind::Output, "tendon_force",
+     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).tendon_force_N; }},
+};
+
+// After the moment arms.
+const MuscleColumn kColumnsAfterMomentArm[] = {
+    {"passive_fiber_elastic_force", LabelKind::Output, "passive_fiber_elastic_force",
+     [](const MuscleForce& m, const State& s) {
+         return m.getOutputs(s).passive_fiber_elastic_force_N;
+     }},
+    {"passive_fiber_damping_force", LabelKind::Output, "passive_fiber_damping_force",
+     [](const MuscleForce& m, const State& s) {
+         return m.getOutputs(s).passive_fiber_damping_force_N;
+     }},
+    {"activation_derivative", LabelKind::Output, "activation_derivative",
+     [](const MuscleForce& m, const State& s) { return m.getActivationDerivative(s); }},
+    {"mtu_lengthening_speed", LabelKind::PathOutput, "lengthening_speed",
+     [](const MuscleForce& m, const State& s) {
+         return m.getPathKinematics(s).lengthening_speed_mps;
+     }},
+    {"fiber_force_along_tendon", LabelKind::Output, "fiber_force_along_tendon",
+     [](const MuscleForce& m, const State& s) {
+         return m.getOutputs(s).fiber_force_along_tendon_N;
+     }},
+};
+
+std::vector<const BuiltCoordinate*> unlockedCoordinates(const BuiltModel& model) {
+    std::vector<const BuiltCoordinate*> result;
+    for (const BuiltCoordinate& c : model.getCoordinates()) {
+        if (!c.locked) {
+            result.push_back(&c);
+        }
+    }
+    return result;
+}
+
+struct Columns {
+    std::vector<std::string> names, labels;
+    void add(std::string name, std::string label) {
+        names.push_back(std::move(name));
+        labels.push_back(std::move(label));
+    }
+};
+
+template <std::size_t N>
+void addMuscleColumns(Columns& columns, const std::string& prefix, const std::string& muscle,
+                      const MuscleColumn (&list)[N]) {
+    for (const MuscleColumn& c : list) {
+        columns.add(prefix + c.name, c.kind == LabelKind::PathOutput
+                                         ? "/forceset/" + muscle + "/path|" + c.opensim_name
+                                         : "/forceset/" + muscle + "|" + c.opensim_name);
+    }
+}
+
+template <std::size_t N>
+void appendMuscleValues(std::vector<double>& row, const MuscleForce& m, const State& state,
+                        const MuscleColumn (&list)[N]) {
+    for (const MuscleColumn& c : list) {
+        row.push_back(c.get(m, state));
+    }
+}
+
+} // namespace
+
+Trajectory makeTrajectory(const BuiltModel& model) {
+    const auto coordinates = unlockedCoordinates(model);
+    const bool several_muscles = model.getMuscles().size() > 1;
+    auto prefixOf = [&](const MuscleForce& m) {
+        return several_muscles ? m.getName() + "." : std::string();
+    };
+    Columns columns;
+    columns.add("time", "time");
+    for (const MuscleForce& m : model.getMuscles()) {
+        addMuscleColumns(columns, prefixOf(m), m.getName(), kLeadingColumns);
+    }
+    for (const BuiltCoordinate* c : coordinates) {
+        const std::string base = "/jointset/" + c->joint_name + "/" + c->coordinate_name;
+        columns.add(c->joint_name + "_angle", base + "/value");
+        columns.add(c->joint_name + "_speed", base + "/speed");
+    }
+    for (const MuscleForce& m : model.getMuscles()) {
+        addMuscleColumns(columns, prefixOf(m), m.getName(), kColumnsBeforeMomentArm);
+        for (const BuiltCoordinate* c : coordinates) {
+            columns.add(prefixOf(m) + "moment_arm" +
+                            (coordinates.size() > 1 ? "_" + c->joint_name : std::string()),
+                        "/forceset/" + m.getName() + "|moment_arm_" + c->coordinate_name);
+        }
+        addMuscleColumns(columns, prefixOf(m), m.getName(), kColumnsAfterMomentArm);
+    }
+    return Trajectory(columns.names, columns.labels);
+}
+
+std::vector<double> sampleRow(const BuiltModel& model, const State& state) {
+    const auto coordinates = unlockedCoordinates(model);
+    std::vector<double> row{state.getTime()};
+    for (const MuscleForce& m : model.getMuscles()) {
+        appendMuscleValues(row, m, state, kLeadingColumns);
+    }
+    for (const BuiltCoordinate* c : coordinates) {
+        row.push_back(c->body.getOneQ(state, 0));
+        row.push_back(c->body.getOneU(state, 0));
+    }
+    for (const MuscleForce& m : model.getMuscles()) {
+        appendMuscleValues(row, m, state, kColumnsBeforeMomentArm);
+        for (const BuiltCoordinate* c : coordinates) {
+            row.push_back(m.calcMomentArm(state, c->body));
+        }
+        appendMuscleValues(row, m, state, kColumnsAfterMomentArm);
+    }
+    return row;
+}
+
+std::string findFirstJointName(const Trajectory& trajectory) {
+    const auto& names = trajectory.getColumnNames();
+    const auto& labels = trajectory.getOpenSimLabels();
+    const std::string kSuffix = "_angle";
+    for (std::size_t c = 0; c < names.size(); ++c) {
+        const std::string& label = labels[c];
+        const bool coordinate = label.rfind("/jointset/", 0) == 0 && label.size() > 6 &&
+                                label.compare(label.size() - 6, 6, "/value") == 0;
+        const std::string& name = names[c];
+        if (coordinate && name.size() > kSuffix.size() &&
+            name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0) {
+            return name.substr(0, name.size() - kSuffix.size());
+        }
+    }
+    return "";
+}
+
+std::vector<std::string> findMuscleColumns(const Trajectory& trajectory,
+                                           const std::string& output) {
+    std::vector<std::string> columns;
+    const auto& names = trajectory.getColumnNames();
+    const auto& labels = trajectory.getOpenSimLabels();
+    for (std::size_t c = 0; c < names.size(); ++c) {
+        const std::string& name = names[c];
+        const bool muscle_output = labels[c].rfind("/forceset/", 0) == 0;
+        const bool prefixed =
+            name.size() > output.size() + 1 &&
+            name.compare(name.size() - output.size(), output.size(), output) == 0 &&
+            name[name.size() - output.size() - 1] == '.';
+        if (muscle_output && (name == output || prefixed)) {
+            columns.push_back(name);
+        }
+    }
+    return columns;
+}
+
+} // namespace musclesim

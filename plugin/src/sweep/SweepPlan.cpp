@@ -1,0 +1,181 @@
+#include "musclesim/sweep/SweepPlan.h"
+
+#include "musclesim/io/ExcitationText.h"
+#include "musclesim/physics/NumberText.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace musclesim::sweep {
+
+namespace {
+
+/// Splits one CSV line, honouring double quotes (a field like "step:0.5,3,0.3,1").
+std::vector<std::string> splitCsv(const std::string& line) {
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (char c : line) {
+        if (c == '"') {
+            quoted = !quoted;
+        } else if (c == ',' && !quoted) {
+            fields.emplace_back();
+        } else if (c != '\r') {
+            fields.back() += c;
+        }
+    }
+    return fields;
+}
+
+double parseFiniteNumber(const std::string& text, const std::string& where) {
+    const std::optional<double> value = parseNumber(text);
+    if (!value || !std::isfinite(*value)) {
+        throw std::invalid_argument(where + ": '" + text + "' is not a finite number");
+    }
+    return *value;
+}
+
+} // namespace
+
+std::vector<SweepRun> readSweepRunsFile(const std::string& path) {
+    std::ifstream file(path);
+    if (!file) {
+        throw std::invalid_argument("--runs " + path + ": cannot open the file");
+    }
+    std::string line;
+    if (!std::getline(file, line)) {
+        throw std::invalid_argument(path + ":1: empty; expected a header of --set names, "
+                                           "excitation and t_end");
+    }
+    const std::vector<std::string> header = splitCsv(line);
+    for (const std::string& name : header) {
+        if (name != "excitation" && name != "t_end" && name.find('.') == std::string::npos) {
+            throw std::invalid_argument(path + ":1: column '" + name +
+                                        "' is neither excitation, t_end nor a --set name "
+                                        "COMPONENT.PROPERTY");
+        }
+    }
+    std::vector<SweepRun> runs;
+    for (int line_number = 2; std::getline(file, line); ++line_number) {
+        if (line.empty() || line == "\r") {
+            continue;
+        }
+        const std::vector<std::string> fields = splitCsv(line);
+        const std::string where = path + ":" + std::to_string(line_number);
+        if (fields.size() != header.size()) {
+            throw std::invalid_argument(where + ": " + std::to_string(fields.size()) +
+                                        " fields, the header has " + std::to_string(header.size()));
+        }
+        SweepRun run;
+        for (std::size_t c = 0; c < header.size(); ++c) {
+            if (header[c] == "excitation") {
+                run.excitation = fields[c];
+                io::parseExcitationText(fields[c], where + ": excitation");
+            } else if (header[c] == "t_end") {
+                run.t_end_s = parseFiniteNumber(fields[c], where + " (t_end)");
+            } else {
+                run.settings.emplace_back(header[c], fields[c]);
+            }
+        }
+        runs.push_back(std::move(run));
+        if (runs.size() > kMaxSweepRuns) {
+            throw std::invalid_argument(where + ": more than " + std::to_string(kMaxSweepRuns) +
+                                        " runs in one file; split the sweep");
+        }
+    }
+    return runs;
+}
+
+SweepGrid parseSweepGrid(const std::string& text) {
+    const std::string form = "--grid " + text +
+                             ": expected NAME=START:STOP:COUNT, e.g. "
+                             "biceps.max_isometric_force=50:200:4";
+    const auto equals = text.find('=');
+    if (equals == std::string::npos || text.find('.') > equals) {
+        throw std::invalid_argument(form);
+    }
+    std::vector<std::string> parts;
+    std::stringstream stream(text.substr(equals + 1));
+    for (std::string part; std::getline(stream, part, ':');) {
+        parts.push_back(part);
+    }
+    if (parts.size() != 3) {
+        throw std::invalid_argument(form);
+    }
+    const double start = parseFiniteNumber(parts[0], "--grid " + text + " (START)");
+    const double stop = parseFiniteNumber(parts[1], "--grid " + text + " (STOP)");
+    const double count_value = parseFiniteNumber(parts[2], "--grid " + text + " (COUNT)");
+    if (count_value < 1 || count_value != std::floor(count_value) ||
+        count_value > static_cast<double>(kMaxSweepRuns) || (count_value == 1 && start != stop)) {
+        throw std::invalid_argument("--grid " + text + ": COUNT " + parts[2] +
+                                    " is not allowed; it must be a whole number from 1 to " +
+                                    std::to_string(kMaxSweepRuns) +
+                                    " (1 only when START equals STOP)");
+    }
+    const auto count = static_cast<std::size_t>(count_value);
+    SweepGrid grid{text.substr(0, equals), {}};
+    grid.values.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        grid.values.push_back(formatNumber(count == 1
+                                               ? start
+                                               : start + (stop - start) * static_cast<double>(i) /
+                                                             static_cast<double>(count - 1)));
+    }
+    return grid;
+}
+
+std::vector<SweepRun> planSweep(const std::optional<std::string>& runs_file,
+                                const std::vector<std::string>& grids) {
+    std::vector<SweepRun> runs =
+        runs_file ? readSweepRunsFile(*runs_file) : std::vector<SweepRun>{SweepRun{}};
+    for (const std::string& text : grids) {
+        const SweepGrid grid = parseSweepGrid(text);
+        if (runs.size() > kMaxSweepRuns / grid.values.size()) {
+            throw std::invalid_argument(
+                "--grid " + text + ": the sweep would have " + std::to_string(runs.size()) + " x " +
+                std::to_string(grid.values.size()) + " runs, more than " +
+                std::to_string(kMaxSweepRuns) + "; split it into several sweeps");
+        }
+        std::vector<SweepRun> crossed;
+        crossed.reserve(runs.size() * grid.values.size());
+        for (const SweepRun& run : runs) {
+            for (const std::string& value : grid.values) {
+                SweepRun next = run;
+                next.settings.emplace_back(grid.name, value);
+                crossed.push_back(std::move(next));
+            }
+        }
+        runs = std::move(crossed);
+    }
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        runs[k].number = k;
+    }
+    return runs;
+}
+
+Shard parseShard(const std::string& text) {
+    const auto slash = text.find('/');
+    const std::optional<double> k =
+        slash == std::string::npos ? std::nullopt : parseNumber(text.substr(0, slash));
+    const std::optional<double> n =
+        slash == std::string::npos ? std::nullopt : parseNumber(text.substr(slash + 1));
+    const bool whole = k && n && *k == std::floor(*k) && *n == std::floor(*n);
+    if (!whole || *n < 1 || *k < 1 || *k > *n || *n > static_cast<double>(kMaxSweepRuns)) {
+        throw std::invalid_argument("--shard " + text +
+                                    ": expected K/N with whole numbers 1 <= K <= N, e.g. 2/8");
+    }
+    return {static_cast<long>(*k), static_cast<long>(*n)};
+}
+
+std::vector<SweepRun> selectShard(const std::vector<SweepRun>& runs, const Shard& shard) {
+    const std::size_t total = runs.size();
+    const auto k = static_cast<std::size_t>(shard.index);
+    const auto n = static_cast<std::size_t>(shard.count);
+    const std::size_t first = (k - 1) * total / n;
+    const std::size_t last = k * total / n;
+    return std::vector<SweepRun>(runs.begin() + static_cast<long>(first),
+                                 runs.begin() + static_cast<long>(last));
+}
+
+} // namespace musclesim::sweep

@@ -1,0 +1,489 @@
+// The musclesim command line as a user meets it: each option of `run`, --help, the error paths
+// with their messages, a mid-run failure that keeps its rows, and `study`'s results folder.
+
+#include "support/Convergence.h"
+#include "support/CsvTable.h"
+#include "support/TempFolder.h"
+
+#include "musclesim/io/Sto.h"
+#include "musclesim/physics/NumberText.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace musclesim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Invocation {
+    int exit_code;
+    std::string output; // stdout and stderr together
+};
+
+/// Runs `musclesim <arguments>` in a shell (after `environment`, e.g. "PATH=...:$PATH ") and
+/// captures its output and exit code.
+Invocation run(const std::string& arguments, const std::string& environment = "") {
+    const std::string command =
+        environment + std::string(MUSCLESIM_APP) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    Invocation result{-1, ""};
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) {
+        result.output.append(buffer, n);
+    }
+    const int status = pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+class AppCli : public ::testing::Test {
+protected:
+    std::string path(const std::string& name) const { return m_folder.file(name); }
+    static std::string model(const std::string& file = "paper_sim1") {
+        return test::dataPath("osim/" + file + ".osim");
+    }
+    test::TempFolder m_folder{"cli"};
+    const fs::path& m_dir = m_folder.getPath();
+};
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+TEST_F(AppCli, HelpDocumentsEveryRunOption) {
+    const Invocation help = run("run --help");
+    EXPECT_EQ(help.exit_code, 0);
+    for (const char* option : {"--t-end", "--output-interval", "--accuracy", "--integrator",
+                               "--excitation", "--set", "--out", "--plot", "--no-equilibrate"}) {
+        EXPECT_TRUE(contains(help.output, option)) << option << "\n" << help.output;
+    }
+    EXPECT_TRUE(contains(run("--help").output, "study"));
+}
+
+TEST_F(AppCli, RunWritesCsvWithTheReferenceColumnsAndASummary) {
+    const Invocation r = run("run " + model() + " --t-end 1 --out " + path("out.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "wrote " + path("out.csv") + " (101 rows)"));
+    EXPECT_TRUE(contains(r.output, "musclesim: 1 s simulated in ")) << r.output;
+    EXPECT_TRUE(contains(r.output, " steps (")) << r.output;
+    const auto table = test::CsvTable::read(path("out.csv"));
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
+    EXPECT_EQ(table.getColumnNames(), reference.getColumnNames());
+    EXPECT_EQ(table.getNumRows(), 101u);
+}
+
+TEST_F(AppCli, RunAtAccuracy1e9ReproducesOpenSim) {
+    const Invocation r =
+        run("run " + model() + " --t-end 2 --accuracy 1e-9 --out " + path("out.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto ours = test::CsvTable::read(path("out.csv"));
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
+    const auto angle = ours.getColumn("elbow_angle"),
+               ref_angle = reference.getColumn("elbow_angle");
+    const auto force = ours.getColumn("fiber_force"),
+               ref_force = reference.getColumn("fiber_force");
+    for (std::size_t i = 0; i < angle.size(); ++i) {
+        EXPECT_NEAR(angle[i], ref_angle[i], 1e-5) << i; // the issue's bounds
+        EXPECT_NEAR(force[i], ref_force[i], 1e-4) << i;
+    }
+}
+
+TEST_F(AppCli, TheDefaultRunStaysWithinOpenSimsOwnError) {
+    // No integrator or accuracy given: bs23-rosw at 1e-7. Against OpenSim's accuracy-1e-9 run
+    // it must do no worse than OpenSim at its own 1e-5 (the performance issue's figures:
+    // 1.1e-7 rad, 7.7e-3 N, 5.3e-6), which is what makes it a fair default.
+    const Invocation r = run("run " + model() + " --out " + path("out.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto ours = test::CsvTable::read(path("out.csv"));
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
+    ASSERT_EQ(ours.getNumRows(), reference.getNumRows());
+    auto worst = [&](const char* column) {
+        return test::worstDifference(ours.getColumn(column), reference.getColumn(column));
+    };
+    const double angle = worst("elbow_angle"), force = worst("fiber_force"),
+                 activation = worst("activation");
+    std::cout << "[ measured ] default run vs OpenSim at 1e-9: " << angle << " rad, " << force
+              << " N, " << activation << "\n";
+    // Measured 5.9e-8 rad, 7.5e-5 N, 4.0e-7.
+    EXPECT_LT(angle, 1.1e-7);
+    EXPECT_LT(force, 7.7e-3);
+    EXPECT_LT(activation, 5.3e-6);
+}
+
+TEST_F(AppCli, RunWritesStoWithOpenSimLabels) {
+    const Invocation r = run("run " + model() + " --t-end 0.5 --out " + path("out.sto"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const io::StoTable table = io::readSto(path("out.sto"));
+    EXPECT_EQ(table.labels[3], "/jointset/elbow/elbow_coord_0/value");
+    EXPECT_EQ(table.labels[18], "/forceset/biceps|fiber_force");
+    EXPECT_EQ(table.rows.size(), 51u);
+}
+
+TEST_F(AppCli, OptionsChangeTheRun) {
+    auto lastRow = [&](const std::string& options) {
+        const Invocation r = run("run " + model() + " " + options + " --out " + path("o.csv"));
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        const auto table = test::CsvTable::read(path("o.csv"));
+        return std::make_pair(table.getNumRows(), table.getRow(table.getNumRows() - 1));
+    };
+    const auto base = lastRow("--t-end 1");
+    const std::size_t excitation = 1, time = 0, angle = 3;
+    // --output-interval: rows every 0.25 s.
+    EXPECT_EQ(lastRow("--t-end 1 --output-interval 0.25").first, 5u);
+    // --excitation replaces the model's step.
+    EXPECT_EQ(lastRow("--t-end 1 --excitation constant:0.8").second[excitation], 0.8);
+    EXPECT_DOUBLE_EQ(lastRow("--t-end 1 --excitation step:0,0.5,0.2,0.6").second[excitation], 0.6);
+    // --set changes a property: a stronger biceps flexes the elbow further (1.87 vs 1.47 rad).
+    EXPECT_GT(lastRow("--t-end 1 --set biceps.max_isometric_force=300").second[angle],
+              base.second[angle] + 0.2);
+    // --set on a coordinate's default value by path moves the start.
+    EXPECT_NE(
+        lastRow("--t-end 1 --set /jointset/elbow/elbow_coord_0.default_value=1.2").second[angle],
+        base.second[angle]);
+    // --integrator: another error-controlled method ends within its tolerance of the default.
+    EXPECT_NEAR(lastRow("--t-end 1 --integrator rk-feldberg").second[angle], base.second[angle],
+                1e-4);
+    EXPECT_EQ(base.second[time], 1.0);
+}
+
+TEST_F(AppCli, NoEquilibrateStartsFromTheDefaultFiberLength) {
+    ASSERT_EQ(
+        run("run " + model() + " --t-end 0.1 --no-equilibrate --out " + path("o.csv")).exit_code,
+        0);
+    const auto table = test::CsvTable::read(path("o.csv"));
+    // default_fiber_length 0.1 m is below l_min = 0.4441 x 0.34 m: the state starts at l_min.
+    EXPECT_DOUBLE_EQ(table.getColumn("fiber_length")[0], 0.4441 * 0.34);
+    ASSERT_EQ(run("run " + model() + " --t-end 0.1 --out " + path("e.csv")).exit_code, 0);
+    EXPECT_NEAR(test::CsvTable::read(path("e.csv")).getColumn("fiber_length")[0],
+                0.2128720913656761, 1e-9);
+}
+
+TEST_F(AppCli, PlotWritesAPng) {
+    const Invocation r = run("run " + model() + " --t-end 1 --plot " + path("fig.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream png(path("fig.png"), std::ios::binary);
+    char signature[8] = {};
+    png.read(signature, 8);
+    EXPECT_EQ(std::string(signature + 1, 3), "PNG");
+}
+
+TEST_F(AppCli, ErrorsSayWhatIsWrong) {
+    Invocation r = run("run " + path("missing.osim"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "musclesim: error: " + path("missing.osim") +
+                                       ": cannot open the model file"))
+        << r.output;
+
+    std::ofstream(path("bad.osim")) << "<OpenSimDocument Version=\"40600\"><Model>\n</Modl>";
+    r = run("run " + path("bad.osim"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, path("bad.osim") + ":1: malformed XML")) << r.output;
+
+    std::ofstream(path("weld.osim"))
+        << "<OpenSimDocument Version=\"40600\"><Model name=\"m\">\n<JointSet><objects>\n"
+           "<WeldJoint name=\"w\"/></objects></JointSet></Model></OpenSimDocument>";
+    r = run("run " + path("weld.osim"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(
+        contains(r.output, path("weld.osim") +
+                               ":3: unsupported joint WeldJoint 'w' (musclesim reads PinJoint)"))
+        << r.output;
+
+    r = run("run " + model() + " --set biceps.max_isometric_forse=1");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output,
+                         "--set biceps.max_isometric_forse=1: unknown property "
+                         "<max_isometric_forse> in Millard2012EquilibriumMuscle 'biceps'"))
+        << r.output;
+
+    r = run("run " + model() + " --set biceps.max_isometric_force=strong");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "is 'strong', not a number")) << r.output;
+
+    // A range error is bad input (exit 1, not CLI11's own code) and reads as a rule.
+    r = run("run " + model() + " --t-end -1");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--t-end: -1 is not allowed; it must be > 0 s")) << r.output;
+    EXPECT_LT(r.output.size(), 400u) << r.output; // not the double's 300-digit range
+    r = run("run " + model() + " --accuracy 2");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--accuracy: 2 is not allowed; it must be between 0 and 1"))
+        << r.output;
+    r = run("run " + model() + " --no-such-option");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    r = run("sweep " + model() + " --threads 0");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--threads: 0 is not allowed; it must be a whole number >= 1"))
+        << r.output;
+
+    // A non-finite constant is refused like a non-finite step (it ran to the end with NaN).
+    r = run("run " + model() + " --t-end 0.1 --excitation constant:nan");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(
+        contains(r.output, "Constant: value = nan is out of range; allowed: a finite value"))
+        << r.output;
+
+    // An output folder that does not exist is found before the run, not after it.
+    r = run("run " + model() + " --out " + path("missing/out.csv"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--out " + path("missing/out.csv") + ": the folder " +
+                                       path("missing") + " does not exist"))
+        << r.output;
+    EXPECT_FALSE(contains(r.output, "simulated in")) << r.output; // refused before running
+    r = run("run " + model() + " --plot " + path("missing/figure.png"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--plot " + path("missing/figure.png") + ": the folder"))
+        << r.output;
+
+    // The seeds' activation formulations are chosen by name; a wrong name is refused.
+    r = run("run " + model() + " --activation-formulation hill");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "activation formulation 'hill' is not allowed")) << r.output;
+
+    r = run("run " + model() + " --out " + path("out.txt"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "the extension must be .sto or .csv")) << r.output;
+
+    r = run("run " + model() + " --integrator euler");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--integrator euler: allowed: bs23-rosw, bs23, "
+                                   "rk-merson, rk-feldberg, rk3, cpodes"))
+        << r.output;
+
+    r = run("run " + model() + " --excitation step:1,2");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--excitation step:1,2: expected step:T0,T1,U0,U1")) << r.output;
+}
+
+TEST_F(AppCli, AControlsFileIsRefusedNotIgnored) {
+    // OpenSim would take the excitation from the file; running with zero excitation instead
+    // (exit 0) would be a silent wrong answer.
+    std::ifstream in(model());
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string controller = "<PrescribedController";
+    const auto at = text.find(controller);
+    ASSERT_NE(at, std::string::npos);
+    const auto open_end = text.find('>', at);
+    text.insert(open_end + 1, "\n<controls_file>excitations.sto</controls_file>");
+    std::ofstream(path("controls.osim")) << text;
+    const Invocation r = run("run " + path("controls.osim") + " --t-end 0.1");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "takes its controls from controls_file 'excitations.sto', "
+                                   "which musclesim does not read yet"))
+        << r.output;
+    EXPECT_TRUE(contains(r.output, path("controls.osim") + ":")) << r.output; // with the line
+}
+
+TEST_F(AppCli, AGnuplotThatStopsReadingIsAnErrorWithAMessage) {
+    // A gnuplot that exits at once: the app used to die of SIGPIPE (status 141, no message).
+    fs::create_directories(path("bin"));
+    std::ofstream(path("bin/gnuplot")) << "#!/bin/sh\n[ \"$1\" = --version ] && exit 0\nexit 7\n";
+    fs::permissions(path("bin/gnuplot"), fs::perms::owner_all);
+    // 10,001 rows: the script is far larger than a pipe's buffer, so the write itself fails.
+    const Invocation r = run("run " + model() + " --output-interval 0.001 --out " + path("o.csv") +
+                                 " --plot " + path("o.png"),
+                             "PATH=" + path("bin") + ":$PATH ");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "musclesim: error: gnuplot failed drawing " + path("o.png")))
+        << r.output;
+    EXPECT_TRUE(fs::exists(path("o.csv"))); // the table was written before the figure
+    EXPECT_FALSE(fs::exists(path("o.png")));
+}
+
+TEST_F(AppCli, AMidRunFailureKeepsTheRowsAndSaysWhere) {
+    // An absurd excitation from 0.5 s on drives the activation state to overflow: the integrator
+    // cannot advance past 0.5 s.
+    const Invocation r = run(
+        "run " + model() + " --t-end 2 --excitation step:0.5,0.6,0.3,1e300 --out " + path("o.csv"));
+    EXPECT_EQ(r.exit_code, 3);
+    EXPECT_TRUE(contains(r.output, "musclesim: error: integration stopped at t = 0.5 s"))
+        << r.output;
+    EXPECT_TRUE(contains(r.output, "elbow_coord_0 = ")) << r.output;
+    const auto table = test::CsvTable::read(path("o.csv"));
+    EXPECT_EQ(table.getNumRows(), 51u); // 0, 0.01, ..., 0.5 s
+    // Beside the .csv, a sidecar says where and why it stopped.
+    std::ifstream sidecar(path("o.csv.error"));
+    std::string marker;
+    std::getline(sidecar, marker);
+    EXPECT_EQ(marker.rfind("stopped at t = 0.5 s: integration stopped at t = 0.5 s", 0), 0u)
+        << marker;
+    // A .sto carries the same marker as a header line and stays readable.
+    EXPECT_EQ(run("run " + model() + " --t-end 2 --excitation step:0.5,0.6,0.3,1e300 --out " +
+                  path("o.sto"))
+                  .exit_code,
+              3);
+    const io::StoTable sto = io::readSto(path("o.sto"));
+    EXPECT_EQ(sto.rows.size(), 51u);
+    EXPECT_EQ(sto.getMetadata("musclesim_incomplete").rfind("stopped at t = 0.5 s: ", 0), 0u);
+    // A later complete run to the same file removes the stale sidecar.
+    ASSERT_EQ(run("run " + model() + " --t-end 0.1 --out " + path("o.csv")).exit_code, 0);
+    EXPECT_FALSE(fs::exists(path("o.csv.error")));
+}
+
+TEST_F(AppCli, AKilledRunLeavesNoTruncatedFile) {
+    // A long run killed while it integrates (or writes) must not leave a file under the final
+    // name: outputs are written to a temporary name and renamed when complete.
+    const std::string command = std::string(MUSCLESIM_APP) + " run " + model() +
+                                " --t-end 1000 --out " + path("long.csv") + " > /dev/null 2>&1 & " +
+                                "pid=$!; sleep 0.5; kill -9 $pid; wait $pid 2>/dev/null; true";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    EXPECT_FALSE(fs::exists(path("long.csv")));
+    // And a finished write leaves no temporary file behind.
+    ASSERT_EQ(run("run " + model() + " --t-end 0.1 --out " + path("short.csv")).exit_code, 0);
+    for (const auto& entry : fs::directory_iterator(m_dir)) {
+        EXPECT_EQ(entry.path().string().find(".partial-"), std::string::npos) << entry.path();
+    }
+}
+
+TEST_F(AppCli, StudyFillsTheResultsFolder) {
+    const Invocation r = run("study --out-dir " + path("results"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* file : {"study_sim1.sto", "study_sim2.csv", "study_sim3.png",
+                             "study_combined.png", "study_summary.md"}) {
+        EXPECT_TRUE(fs::exists(path("results/") + file)) << file;
+    }
+    std::ifstream summary(path("results/study_summary.md"));
+    const std::string text((std::istreambuf_iterator<char>(summary)),
+                           std::istreambuf_iterator<char>());
+    EXPECT_TRUE(contains(text, "| 1 (0.5, 3, 0.3, 1) | 79.44° at 0.47 s")) << text;
+    EXPECT_TRUE(contains(text, "What the study reports")) << text;
+    // Every run's last row is at 10 s.
+    EXPECT_EQ(test::CsvTable::read(path("results/study_sim3.csv")).getColumn("time").back(), 10.0);
+}
+
+std::string fileText(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+}
+
+TEST_F(AppCli, SweepResultsDoNotDependOnThreadsOrShards) {
+    const std::string sweep = "sweep " + model() +
+                              " --t-end 0.5 --grid biceps.max_isometric_force=60:200:3 "
+                              "--grid biceps.tendon_slack_length=0.12:0.13:2 ";
+    ASSERT_EQ(run(sweep + "--threads 1 --out-dir " + path("one")).exit_code, 0);
+    ASSERT_EQ(run(sweep + "--threads 2 --out-dir " + path("two")).exit_code, 0);
+    ASSERT_EQ(run(sweep + "--shard 1/2 --out-dir " + path("shards")).exit_code, 0);
+    const Invocation second = run(sweep + "--shard 2/2 --out-dir " + path("shards"));
+    ASSERT_EQ(second.exit_code, 0);
+    EXPECT_TRUE(contains(second.output, "musclesim sweep: 3 run(s) of 6 (shard 2/2), 0 failed"))
+        << second.output;
+    for (int k = 0; k < 6; ++k) {
+        const std::string file = "/run_" + std::to_string(k) + ".csv";
+        const std::string reference = fileText(path("one") + file);
+        ASSERT_FALSE(reference.empty()) << file;
+        EXPECT_EQ(fileText(path("two") + file), reference) << file;
+        EXPECT_EQ(fileText(path("shards") + file), reference) << file;
+    }
+    EXPECT_EQ(fileText(path("two") + "/summary.csv"), fileText(path("one") + "/summary.csv"));
+    const auto summary = fileText(path("one") + "/summary.csv");
+    // Grid order: the last --grid varies fastest.
+    EXPECT_TRUE(contains(summary, "\n1,\"biceps.max_isometric_force=60 "
+                                  "biceps.tendon_slack_length=0.13\",\"\",0.5,completed,"))
+        << summary;
+}
+
+TEST_F(AppCli, SweepReadsARunsFile) {
+    std::ofstream(path("runs.csv")) << "biceps.max_isometric_force,excitation,t_end\n"
+                                       "109,\"step:0.1,0.2,0.3,1\",0.3\n"
+                                       "150,constant:0.5,0.2\n";
+    const Invocation r = run("sweep " + model() + " --runs " + path("runs.csv") +
+                             " --grid biceps.fiber_damping=0.1:0.2:2 --out-dir " + path("out"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "4 run(s) of 4")) << r.output;
+    const auto last = test::CsvTable::read(path("out/run_3.csv"));
+    EXPECT_EQ(last.getColumn("time").back(), 0.2);       // the row's t_end
+    EXPECT_EQ(last.getColumn("excitation").back(), 0.5); // the row's excitation
+}
+
+TEST_F(AppCli, SweepRefusesBadPlans) {
+    Invocation r = run("sweep " + model() + " --grid biceps.max_isometric_force=1:2");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--grid biceps.max_isometric_force=1:2: expected "
+                                   "NAME=START:STOP:COUNT"))
+        << r.output;
+    // A count that overflowed an int ran 0 runs with exit 0.
+    r = run("sweep " + model() + " --grid biceps.max_isometric_force=0:1:1e10");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--grid biceps.max_isometric_force=0:1:1e10: COUNT 1e10 is "
+                                   "not allowed; it must be a whole number from 1 to 10000000"))
+        << r.output;
+    r = run("sweep " + model() +
+            " --grid biceps.max_isometric_force=1:2:5000 "
+            "--grid biceps.tendon_slack_length=0.1:0.2:5000");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "the sweep would have 5000 x 5000 runs, more than 10000000"))
+        << r.output;
+    r = run("sweep " + model() + " --shard 3/2");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--shard 3/2: expected K/N with whole numbers 1 <= K <= N"))
+        << r.output;
+    std::ofstream(path("runs.csv")) << "strength\n109\n";
+    r = run("sweep " + model() + " --runs " + path("runs.csv"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, path("runs.csv") + ":1: column 'strength' is neither "
+                                                      "excitation, t_end nor a --set name"))
+        << r.output;
+    // A bad value in one run is that run's failure, reported in the summary; the others run.
+    std::ofstream(path("runs2.csv")) << "biceps.max_isometric_force\n109\n-5\n";
+    r = run("sweep " + model() + " --t-end 0.1 --runs " + path("runs2.csv") + " --out-dir " +
+            path("o"));
+    EXPECT_EQ(r.exit_code, 3);
+    const std::string summary = fileText(path("o") + "/summary.csv");
+    EXPECT_TRUE(contains(summary, "0,\"biceps.max_isometric_force=109\",\"\",0.1,completed"))
+        << summary;
+    EXPECT_TRUE(contains(summary, "max_isometric_force = -5 is out of range")) << summary;
+}
+
+/// The study arm with a second flexor: a copy of the biceps named "brachialis" with half its
+/// strength, so the two muscles' columns differ.
+std::string writeTwoMuscleArm(const std::string& to) {
+    std::ifstream in(std::string(MUSCLESIM_MODELS_DIR) + "/study_arm.osim");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string open = "<Millard2012EquilibriumMuscle name=\"biceps\">";
+    const std::string close = "</Millard2012EquilibriumMuscle>";
+    const auto first = text.find(open);
+    const auto last = text.find(close, first) + close.size();
+    std::string copy = text.substr(first, last - first);
+    copy.replace(copy.find("name=\"biceps\""), 13, "name=\"brachialis\"");
+    const auto force = copy.find("<max_isometric_force>");
+    copy.replace(force, copy.find("</max_isometric_force>") - force, "<max_isometric_force>54.5");
+    text.insert(last, "\n" + copy);
+    std::ofstream(to) << text;
+    return to;
+}
+
+TEST_F(AppCli, TwoMusclesRunPlotAndSweep) {
+    const std::string arm = writeTwoMuscleArm(path("two.osim"));
+    Invocation r = run("run " + arm + " --t-end 0.5 --excitation step:0.1,0.2,0.3,1 --out " +
+                       path("two.csv") + " --plot " + path("two.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto table = test::CsvTable::read(path("two.csv"));
+    const auto biceps = table.getColumn("biceps.fiber_force");
+    const auto brachialis = table.getColumn("brachialis.fiber_force");
+    EXPECT_GT(biceps.back(), 1.5 * brachialis.back()); // twice as strong, same path
+    EXPECT_TRUE(fs::exists(path("two.png")));
+    // The sweep's summary reads each muscle's force and the elbow (not a muscle's
+    // "pennation_angle") as the joint: every run completes.
+    r = run("sweep " + arm +
+            " --t-end 0.5 --excitation step:0.1,0.2,0.3,1 --grid "
+            "biceps.max_isometric_force=80:109:2 --out-dir " +
+            path("sweep"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string summary = fileText(path("sweep/summary.csv"));
+    EXPECT_TRUE(contains(summary, "final_angle_rad,biceps.max_fiber_force_N,biceps.max_fiber_"
+                                  "force_time_s,brachialis.max_fiber_force_N,"))
+        << summary;
+    EXPECT_FALSE(contains(summary, "failed")) << summary;
+    const auto sweep_table = test::CsvTable::read(path("sweep/run_1.csv"));
+    const auto angle = sweep_table.getColumn("elbow_angle");
+    EXPECT_TRUE(contains(summary, formatNumber(angle.back(), 17))) << summary;
+}
+
+} // namespace
+} // namespace musclesim

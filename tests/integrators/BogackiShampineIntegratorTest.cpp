@@ -1,0 +1,177 @@
+// musclesim's own Bogacki-Shampine 3(2) integrator: it reproduces OpenSim's reference run of the
+// study, conserves the energy of the unactuated arm, converges at third order, keeps prescribed
+// motion, rejects and retries steps whose evaluation throws, stops with time and state when it
+// cannot go on, and refuses systems it cannot integrate.
+
+#include "support/ConstrainedPendulum.h"
+#include "support/Convergence.h"
+#include "support/CsvTable.h"
+#include "support/FailingExcitation.h"
+#include "support/InterpolationRefusal.h"
+#include "support/UnactuatedArm.h"
+
+#include "musclesim/integrators/BogackiShampineIntegrator.h"
+#include "musclesim/model/ArmModels.h"
+#include "musclesim/physics/ParameterError.h"
+#include "musclesim/simulation/Simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace musclesim {
+namespace {
+
+using SimTK::Stage;
+
+using test::worstDifference;
+
+TEST(BogackiShampineIntegrator, ReproducesOpenSimsStudySimulation) {
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    SimulationOptions options;
+    options.integrator = IntegratorKind::BogackiShampine;
+    options.accuracy = 1e-10;
+    const SimulationResult result = simulate(model, options);
+    ASSERT_TRUE(result.completed) << result.failure_message;
+    ASSERT_EQ(result.trajectory.getNumRows(), reference.getNumRows());
+    const double angle = worstDifference(result.trajectory.getColumn("elbow_angle"),
+                                         reference.getColumn("elbow_angle"));
+    const double force = worstDifference(result.trajectory.getColumn("fiber_force"),
+                                         reference.getColumn("fiber_force"));
+    const double activation = worstDifference(result.trajectory.getColumn("activation"),
+                                              reference.getColumn("activation"));
+    std::cout << "[ measured ] bs23 at 1e-10 vs OpenSim at 1e-9: angle " << angle << " rad, force "
+              << force << " N, activation " << activation << "; "
+              << result.statistics.derivative_evaluations << " evaluations\n";
+    // Measured 1.7e-10 rad, 7.0e-7 N, 4.2e-9: the size of the reference's own integration error
+    // at 1e-9 (ArmSimulationReferenceTest); bounds ~5-10x, well inside OpenSim's error at 1e-5.
+    EXPECT_LT(angle, 2e-9);
+    EXPECT_LT(force, 5e-6);
+    EXPECT_LT(activation, 2e-8);
+}
+
+TEST(BogackiShampineIntegrator, ConservesTheEnergyOfTheUnactuatedArm) {
+    const BuiltModel model(test::unactuatedArm(2.0, 1.5));
+    const auto& system = model.getSystem();
+    BogackiShampineIntegrator integrator(system);
+    integrator.setAccuracy(1e-9);
+    integrator.initialize(model.makeInitialState(false));
+    const double energy0 = system.calcEnergy(integrator.getState());
+    double worst_drift = 0.0;
+    for (int k = 1; k <= 100; ++k) {
+        while (integrator.getTime() < 0.1 * k) {
+            integrator.step(0.1 * k);
+        }
+        worst_drift =
+            std::max(worst_drift, std::abs(system.calcEnergy(integrator.getState()) - energy0));
+    }
+    std::cout << "[ measured ] energy drift " << worst_drift << " J of " << energy0 << " J\n";
+    // Measured 7.5e-8 J of 5.5 J over 10 s (bound ~7x); a wrong stage weight drifts by orders more.
+    EXPECT_LT(worst_drift, 1e-7 * std::abs(energy0));
+    // The shoulder stays locked by its prescribed motion.
+    EXPECT_EQ(model.getCoordinates().at(0).body.getOneQ(integrator.getState(), 0), 0.0);
+    EXPECT_EQ(model.getCoordinates().at(0).body.getOneU(integrator.getState(), 0), 0.0);
+}
+
+/// The state after 1 s of study simulation 1, prescribing at every stage or only at the start.
+SimTK::Vector stateAfterOneSecond(const BuiltModel& model, bool steady, int* steps) {
+    BogackiShampineIntegrator integrator(model.getSystem());
+    integrator.setAccuracy(1e-7);
+    integrator.setPrescribedMotionIsSteady(steady);
+    integrator.initialize(model.makeInitialState(true));
+    while (integrator.getTime() < 1.0) {
+        integrator.step(1.0);
+    }
+    *steps = integrator.getNumStepsTaken();
+    return integrator.getState().getY();
+}
+
+TEST(BogackiShampineIntegrator, ASteadyLockNeedsPrescribingOnlyOnce) {
+    // The arm's shoulder is locked by Motion::Steady: skipping System::prescribe() at each stage
+    // must change nothing at all, bit for bit.
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    int steps_every_stage = 0, steps_once = 0;
+    const SimTK::Vector every_stage = stateAfterOneSecond(model, false, &steps_every_stage);
+    const SimTK::Vector once = stateAfterOneSecond(model, true, &steps_once);
+    EXPECT_EQ(steps_every_stage, steps_once);
+    ASSERT_EQ(every_stage.size(), once.size());
+    for (int i = 0; i < once.size(); ++i) {
+        EXPECT_EQ(every_stage[i], once[i]) << "y[" << i << "]";
+    }
+}
+
+/// Elbow angle after 1 s of the unactuated arm, with every step forced to `step_s` (stop times
+/// one step apart, a loose accuracy that never rejects).
+double angleAfterOneSecond(const BuiltModel& model, double step_s) {
+    BogackiShampineIntegrator integrator(model.getSystem());
+    integrator.setAccuracy(0.5);
+    integrator.setInitialStepSize(step_s);
+    integrator.initialize(model.makeInitialState(false));
+    const int steps = static_cast<int>(std::lround(1.0 / step_s));
+    for (int k = 1; k <= steps; ++k) {
+        integrator.step(k * step_s);
+    }
+    EXPECT_EQ(integrator.getNumStepsTaken(), steps);
+    return model.getCoordinates().at(1).body.getOneQ(integrator.getState(), 0);
+}
+
+TEST(BogackiShampineIntegrator, ConvergesAtThirdOrder) {
+    const BuiltModel model(test::unactuatedArm(2.0, 0.0));
+    const double order =
+        test::observedOrder([&](double step_s) { return angleAfterOneSecond(model, step_s); });
+    // Measured 3.01; a second-order slip (a wrong weight) gives 2, a fourth-order claim 4.
+    EXPECT_NEAR(order, 3.0, 0.1);
+}
+
+TEST(BogackiShampineIntegrator, AThrowingTrialStageRejectsTheStepAndStopsWithTimeAndState) {
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    spec.muscles[0].excitation = std::make_shared<test::FailingExcitation>(0.5);
+    const BuiltModel model(spec);
+    SimulationOptions options;
+    options.integrator = IntegratorKind::BogackiShampine;
+    options.t_end_s = 2.0;
+    options.accuracy = 1e-6;
+    const SimulationResult result = simulate(model, options);
+    EXPECT_FALSE(result.completed);
+    // Time cannot pass 0.5 s: each failed trial shrinks the step ×0.1 until it vanishes.
+    EXPECT_LT(result.stopped_at_s, 0.5);
+    EXPECT_GT(result.stopped_at_s, 0.5 - 1e-9);
+    EXPECT_GT(result.statistics.steps_attempted, result.statistics.steps_taken + 10);
+    EXPECT_EQ(result.trajectory.getNumRows(), 50u); // rows 0, 0.01, ..., 0.49 s kept
+    EXPECT_NE(result.failure_message.find("cannot advance time at t = 0.4"), std::string::npos)
+        << result.failure_message;
+    EXPECT_NE(result.failure_message.find("biceps.activation = "), std::string::npos)
+        << result.failure_message;
+}
+
+TEST(BogackiShampineIntegrator, RefusesConstraintsAndInterpolation) {
+    const test::ConstrainedPendulum pendulum;
+    const SimTK::MultibodySystem& system = pendulum.system;
+    BogackiShampineIntegrator integrator(system);
+    try {
+        integrator.initialize(system.getDefaultState());
+        FAIL() << "a constrained system was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("nQErr = 0, nUErr = 1, nUDotErr = 1"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(integrator.setAccuracy(0.0), InvalidParameterError);
+    EXPECT_THROW(integrator.setAccuracy(1.0), InvalidParameterError);
+    try {
+        integrator.setInitialStepSize(-0.01);
+        FAIL() << "a negative step was accepted";
+    } catch (const InvalidParameterError& e) {
+        EXPECT_NE(std::string(e.what()).find("initial_step_size > 0 s"), std::string::npos)
+            << e.what();
+    }
+
+    const std::string refusal = test::interpolationRefusal(IntegratorKind::BogackiShampine);
+    EXPECT_NE(refusal.find("interpolate_outputs is not available with bs23"), std::string::npos)
+        << refusal;
+}
+
+} // namespace
+} // namespace musclesim

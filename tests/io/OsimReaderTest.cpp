@@ -1,0 +1,299 @@
+// The .osim reader: what it reads equals the model built inline, OpenSim's defaults fill what a
+// file leaves out, --set settings, and every refusal names the file, the line and the element.
+
+#include "support/CsvTable.h"
+
+#include "musclesim/io/OsimReader.h"
+#include "musclesim/model/ArmModels.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace musclesim {
+namespace {
+
+std::string studyOsimText() {
+    std::ifstream file(test::dataPath("osim/paper_sim1.osim"));
+    std::ostringstream text;
+    text << file.rdbuf();
+    return text.str();
+}
+
+/// The study file with `from` replaced by `to` (which must occur).
+std::string studyOsimWith(const std::string& from, const std::string& to) {
+    std::string text = studyOsimText();
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+std::string errorOf(const std::string& text,
+                    const std::vector<io::PropertySetting>& settings = {}) {
+    try {
+        io::parseOsimText(text, "arm.osim", settings);
+    } catch (const io::OsimError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+int lineOf(const std::string& text, const std::string& needle) {
+    const auto at = text.find(needle);
+    return 1 +
+           static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+TEST(OsimReader, ReadsTheStudyFileAsTheInlineModel) {
+    const ModelSpec read = io::readOsimFile(test::dataPath("osim/paper_sim1.osim"));
+    const ModelSpec built = makeArmModel(studyArmParameters());
+    ASSERT_EQ(read.bodies.size(), 2u);
+    for (std::size_t b = 0; b < 2; ++b) {
+        EXPECT_EQ(read.bodies[b].name, built.bodies[b].name);
+        EXPECT_EQ(read.bodies[b].mass_kg, built.bodies[b].mass_kg);
+        for (int k = 0; k < 3; ++k) {
+            // OpenSim wrote 0.32 - 0.14 as 0.17999999999999999: the same double.
+            EXPECT_NEAR(read.bodies[b].mass_center_m[k], built.bodies[b].mass_center_m[k], 1e-16);
+        }
+        EXPECT_EQ(read.bodies[b].inertia_kgm2, built.bodies[b].inertia_kgm2);
+    }
+    ASSERT_EQ(read.joints.size(), 2u);
+    EXPECT_TRUE(read.joints[0].locked);
+    EXPECT_EQ(read.joints[1].coordinate_name, "elbow_coord_0");
+    EXPECT_EQ(read.joints[1].parent_body, "humerus");
+    EXPECT_EQ(read.joints[1].child_frame.translation_m, built.joints[1].child_frame.translation_m);
+    EXPECT_EQ(read.joints[1].default_value_rad, built.joints[1].default_value_rad);
+    ASSERT_EQ(read.muscles.size(), 1u);
+    const auto& m = read.muscles[0];
+    EXPECT_EQ(m.parameters.max_isometric_force, 109.0);
+    EXPECT_EQ(m.parameters.tendon_slack_length, 0.125);
+    EXPECT_EQ(m.parameters.fiber_damping, 0.1);                     // absent: OpenSim's default
+    EXPECT_EQ(m.parameters.active_force_length.minimum_value, 0.0); // written resolved
+    EXPECT_EQ(m.path[1].body, "radius");
+    EXPECT_EQ(m.excitation->describe(), "step 0.3 -> 1 over [0.5, 3] s");
+    EXPECT_EQ(read.gravity_mps2, (Vec3d{0, -9.80665, 0}));
+}
+
+TEST(OsimReader, AbsentPropertiesTakeOpenSimDefaults) {
+    // Remove the whole ForceVelocityCurve and the step's times: all defaults.
+    std::string text = studyOsimWith("<transition_start_time>0.5</transition_start_time>", "");
+    const auto start = text.find("<ForceVelocityCurve");
+    const auto end =
+        text.find("</ForceVelocityCurve>") + std::string("</ForceVelocityCurve>").size();
+    text.erase(start, end - start);
+    const ModelSpec model = io::parseOsimText(text, "arm.osim");
+    const auto& fv = model.muscles[0].parameters.force_velocity;
+    EXPECT_EQ(fv.isometric_slope, 5.0);
+    EXPECT_EQ(fv.concentric_curviness, 0.6);
+    EXPECT_EQ(model.muscles[0].excitation->describe(), "step 0.3 -> 1 over [0.99, 3] s");
+}
+
+TEST(OsimReader, ReadsOlderActuatorListsAndConstantControls) {
+    const std::string text = studyOsimWith("<socket_actuators>/forceset/biceps</socket_actuators>",
+                                           "<actuator_list>biceps</actuator_list>");
+    std::string with_constant = text;
+    const auto start = with_constant.find("<StepFunction>");
+    const auto end = with_constant.find("</StepFunction>") + std::string("</StepFunction>").size();
+    with_constant.replace(start, end - start, "<Constant><value>0.7</value></Constant>");
+    EXPECT_EQ(io::parseOsimText(text, "arm.osim").muscles[0].excitation->describe(),
+              "step 0.3 -> 1 over [0.5, 3] s");
+    EXPECT_EQ(io::parseOsimText(with_constant, "arm.osim").muscles[0].excitation->calcValue(4.0),
+              0.7);
+}
+
+TEST(OsimReader, RecordsWhichMusclePropertiesTheFileSets) {
+    const ModelSpec model = io::readOsimFile(test::dataPath("osim/paper_sim1.osim"));
+    const auto& explicit_set = model.muscles[0].parameters.explicitly_set;
+    EXPECT_NE(
+        std::find(explicit_set.begin(), explicit_set.end(), "ActiveForceLengthCurve.minimum_value"),
+        explicit_set.end());
+    EXPECT_EQ(std::find(explicit_set.begin(), explicit_set.end(), "fiber_damping"),
+              explicit_set.end());
+}
+
+// ---- --set
+// ---------------------------------------------------------------------------------------
+
+ModelSpec withSettings(const std::vector<std::string>& settings) {
+    std::vector<io::PropertySetting> parsed;
+    for (const auto& s : settings) {
+        parsed.push_back(io::parsePropertySetting(s));
+    }
+    return io::parseOsimText(studyOsimText(), "arm.osim", parsed);
+}
+
+TEST(OsimSettings, SetPropertiesByNameAndByPath) {
+    const ModelSpec model = withSettings(
+        {"biceps.max_isometric_force=250", "biceps.ActiveForceLengthCurve.minimum_value=0.1",
+         "biceps.fiber_damping=0.2", "/jointset/elbow/elbow_coord_0.default_value=1.2",
+         "radius.mass_center=0 0.08 0.01"});
+    EXPECT_EQ(model.muscles[0].parameters.max_isometric_force, 250.0);
+    EXPECT_EQ(model.muscles[0].parameters.active_force_length.minimum_value, 0.1);
+    EXPECT_EQ(model.muscles[0].parameters.fiber_damping, 0.2); // created: absent from the file
+    EXPECT_EQ(model.joints[1].default_value_rad, 1.2);
+    EXPECT_EQ(model.bodies[1].mass_center_m, (Vec3d{0, 0.08, 0.01}));
+}
+
+TEST(OsimSettings, UnknownNamesAreErrorsNeverIgnored) {
+    EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("triceps.max_isometric_force=1")}),
+              "--set triceps.max_isometric_force=1: the model has no component named 'triceps'");
+    EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("biceps.max_isometrc_force=1")}),
+              "--set biceps.max_isometrc_force=1: unknown property <max_isometrc_force> in "
+              "Millard2012EquilibriumMuscle 'biceps'");
+    EXPECT_EQ(
+        errorOf(studyOsimText(), {io::parsePropertySetting("biceps.max_isometric_force=abc")}),
+        "--set biceps.max_isometric_force=abc: <max_isometric_force> of "
+        "Millard2012EquilibriumMuscle 'biceps' is 'abc', not a number");
+    EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("radius.mass_center=0 1")}),
+              "--set radius.mass_center=0 1: <mass_center> of Body 'radius' has 2 numbers ('0 "
+              "1'); expected 3, space-separated");
+    EXPECT_EQ(
+        errorOf(studyOsimText(),
+                {io::parsePropertySetting("/jointset/knee/knee_coord.default_value=1")}),
+        "--set /jointset/knee/knee_coord.default_value=1: no component 'knee' in '/jointset'");
+    EXPECT_EQ(errorOf(studyOsimText(), {io::parsePropertySetting("biceps.GeometryPath=1")}),
+              "--set biceps.GeometryPath=1: <GeometryPath> is an object, not a value; name one of "
+              "its properties");
+    // A name shared by two components (each joint has a frame called humerus_offset) needs a path.
+    EXPECT_EQ(
+        errorOf(studyOsimText(), {io::parsePropertySetting("humerus_offset.translation=0 0 0")}),
+        "--set humerus_offset.translation=0 0 0: 'humerus_offset' names several components; "
+        "use a path: /jointset/shoulder/humerus_offset /jointset/elbow/humerus_offset");
+    // A value out of range is caught by the model's validation, naming the setting's target.
+    EXPECT_EQ(
+        errorOf(studyOsimText(), {io::parsePropertySetting("biceps.tendon_slack_length=-1")}),
+        "arm.osim:" + std::to_string(lineOf(studyOsimText(), "<Millard2012EquilibriumMuscle")) +
+            ": muscle 'biceps': biceps: tendon_slack_length = -1 is out of range; allowed: "
+            "tendon_slack_length > 0 m");
+}
+
+TEST(OsimSettings, MalformedSettingsExplainTheForm) {
+    try {
+        io::parsePropertySetting("biceps=3");
+        FAIL();
+    } catch (const io::OsimError& e) {
+        EXPECT_STREQ(e.what(), "--set biceps=3: expected COMPONENT.PROPERTY=VALUE, e.g. "
+                               "biceps.max_isometric_force=109 or "
+                               "/jointset/elbow/elbow_coord_0.default_value=1.2");
+    }
+    const auto path = io::parsePropertySetting("/jointset/elbow/elbow_coord_0.default_value=1.2");
+    EXPECT_EQ(path.component, "/jointset/elbow/elbow_coord_0");
+    EXPECT_EQ(path.property_path, std::vector<std::string>{"default_value"});
+    EXPECT_EQ(path.value, "1.2");
+}
+
+// ---- Refusals
+// ------------------------------------------------------------------------------------
+
+TEST(OsimRefusals, MalformedXmlGivesTheLine) {
+    // tinyxml2 reports a mismatched closing tag at the line of the element it closes badly.
+    const std::string text = studyOsimWith("</BodySet>", "</BodySe>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<BodySet")) +
+                                 ": malformed XML (XML_ERROR_MISMATCHED_ELEMENT): XMLElement "
+                                 "name=BodySet");
+}
+
+TEST(OsimRefusals, UnsupportedElementsAreNamedWithTheirLine) {
+    std::string text = studyOsimWith("<PinJoint name=\"elbow\">", "<WeldJoint name=\"elbow\">");
+    text.replace(text.find("</PinJoint>", text.find("<WeldJoint")), 11, "</WeldJoint>");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<WeldJoint")) +
+                  ": unsupported joint WeldJoint 'elbow' (musclesim reads PinJoint)");
+
+    text = studyOsimWith("<ForceSet name=\"forceset\">\n\t\t\t<objects>",
+                         "<ForceSet name=\"forceset\">\n\t\t\t<objects><CoordinateLimitForce "
+                         "name=\"limit\"/>");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<CoordinateLimitForce")) +
+                  ": unsupported force CoordinateLimitForce 'limit' (musclesim reads "
+                  "Millard2012EquilibriumMuscle)");
+
+    text = studyOsimWith(
+        "<max_isometric_force>109</max_isometric_force>",
+        "<max_isometric_force>109</max_isometric_force><spindle_gain>2</spindle_gain>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<spindle_gain>")) +
+                                 ": unsupported element <spindle_gain> in "
+                                 "Millard2012EquilibriumMuscle 'biceps' (it would change the "
+                                 "dynamics, and musclesim does not model it)");
+
+    text = studyOsimWith("</JointSet>", "</JointSet><ConstraintSet name=\"constraintset\"><objects>"
+                                        "<WeldConstraint name=\"w\"/></objects></ConstraintSet>");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<WeldConstraint")) +
+                  ": unsupported WeldConstraint 'w' in ConstraintSet 'constraintset' "
+                  "(it would change the dynamics, and musclesim does not model it)");
+}
+
+TEST(OsimReader, IgnoresReportersButNotOtherComponents) {
+    std::string text = studyOsimWith("</ForceSet>", "</ForceSet><components><TableReporter "
+                                                    "name=\"reporter\"><report_time_interval>0.01"
+                                                    "</report_time_interval></TableReporter>"
+                                                    "</components>");
+    EXPECT_EQ(io::parseOsimText(text, "arm.osim").muscles.size(), 1u);
+    text = studyOsimWith("</ForceSet>", "</ForceSet><components><PointActuator name=\"push\"/>"
+                                        "</components>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<PointActuator")) +
+                                 ": unsupported PointActuator 'push' in <components> (it would "
+                                 "change the dynamics, and musclesim does not model it)");
+}
+
+TEST(OsimRefusals, BadValuesNameTheFieldAndLine) {
+    std::string text = studyOsimWith("<mass>1.6799999999999999</mass>", "<mass>heavy</mass>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<mass>heavy")) +
+                                 ": <mass> of Body 'humerus' is 'heavy', not a number");
+    text = studyOsimWith("<locked>true</locked>", "<locked>yes</locked>");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<locked>yes")) +
+                  ": <locked> of Coordinate 'shoulder_coord_0' is 'yes'; allowed: true "
+                  "or false");
+    text = studyOsimWith("<mass>1.6799999999999999</mass>", "<mass>-1</mass>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<Body name=\"humerus\">")) +
+                                 ": body 'humerus': mass = -1 kg; allowed: mass > 0 kg");
+    text = studyOsimWith("<socket_parent_frame>/bodyset/radius</socket_parent_frame>",
+                         "<socket_parent_frame>/bodyset/ulna</socket_parent_frame>");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<PathPoint name=\"insertion\">")) +
+                  ": PathPoint 'insertion': socket_parent_frame '/bodyset/ulna' is "
+                  "not ground or a body of the model");
+}
+
+TEST(OsimRefusals, NotAModelAndOldVersions) {
+    EXPECT_EQ(
+        errorOf("<?xml version=\"1.0\"?>\n<Scene/>"),
+        "arm.osim:2: not an OpenSim model: the root element is <Scene>, not <OpenSimDocument>");
+    EXPECT_EQ(errorOf("<OpenSimDocument Version=\"30000\"><Model/></OpenSimDocument>"),
+              "arm.osim:1: written by OpenSim 3.x or older (Version=\"30000\"); musclesim reads "
+              "the OpenSim 4 format: open and save the model in OpenSim 4");
+    try {
+        io::readOsimFile("/nonexistent/arm.osim");
+        FAIL();
+    } catch (const io::OsimError& e) {
+        EXPECT_STREQ(e.what(), "/nonexistent/arm.osim: cannot open the model file");
+    }
+}
+
+TEST(OsimRefusals, ControllerMismatches) {
+    std::string text = studyOsimWith("<socket_actuators>/forceset/biceps</socket_actuators>",
+                                     "<socket_actuators>/forceset/triceps</socket_actuators>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<PrescribedController")) +
+                                 ": the controller names actuator 'triceps', which is not a muscle "
+                                 "of the model");
+    text = studyOsimWith("<socket_actuators>/forceset/biceps</socket_actuators>",
+                         "<socket_actuators>/forceset/biceps /forceset/biceps2</socket_actuators>");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<socket_actuators>")) +
+                  ": PrescribedController 'prescribedcontroller' names 2 actuator(s) "
+                  "but has 1 control function(s); it needs one per actuator");
+}
+
+TEST(OsimReader, TheModelsFolderFilesLoad) {
+    for (const char* file : {"readme_arm.osim", "study_arm.osim"}) {
+        const ModelSpec model = io::readOsimFile(std::string(MUSCLESIM_MODELS_DIR) + "/" + file);
+        EXPECT_EQ(model.muscles.size(), 1u) << file;
+    }
+}
+
+} // namespace
+} // namespace musclesim

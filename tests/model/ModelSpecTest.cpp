@@ -1,0 +1,101 @@
+// ModelSpec validation as a whole, and the builder's frames and inertias against OpenSim's
+// conventions.
+
+#include "musclesim/model/ArmModels.h"
+#include "musclesim/model/BuiltModel.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+namespace musclesim {
+namespace {
+
+std::string errorOf(const std::function<void(ModelSpec&)>& mutate) {
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    mutate(spec);
+    try {
+        spec.validate();
+    } catch (const InvalidModelError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(ModelSpecValidation, TheArmsAreValid) {
+    EXPECT_NO_THROW(makeArmModel(studyArmParameters()).validate());
+    EXPECT_NO_THROW(makeArmModel(readmeArmParameters()).validate());
+}
+
+TEST(ModelSpecValidation, NamesTheElementAndField) {
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.bodies[0].mass_kg = 0.0; }),
+              "body 'humerus': mass = 0 kg; allowed: mass > 0 kg");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.bodies[1].inertia_kgm2 = {-1, 1, 1, 0, 0, 0}; }),
+              "body 'radius': inertia Ixx = -1 kg m^2; allowed: >= 0");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.bodies[1].inertia_kgm2 = {3, 1, 1, 0, 0, 0}; }),
+              "body 'radius': inertia moments (3, 1, 1) kg m^2 violate the triangle inequality "
+              "(each must be at most the sum of the other two)");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.joints[1].parent_body = "scapula"; }),
+              "joint 'elbow': parent body 'scapula' does not exist");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.joints[1].child_body = "humerus"; }),
+              "joint 'elbow': body 'humerus' is already the child of another joint");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.joints.pop_back(); }),
+              "body 'radius': no joint connects it (each body needs one pin joint)");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.muscles[0].path.pop_back(); }),
+              "muscle 'biceps': its path has 1 point(s); it needs at least an origin and an "
+              "insertion");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.muscles[0].path[1].body = "ulna"; }),
+              "muscle 'biceps': path point 'insertion' is on body 'ulna', which does not exist");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.muscles[0].parameters.tendon_slack_length = -0.1; }),
+              "muscle 'biceps': biceps: tendon_slack_length = -0.1 is out of range; allowed: "
+              "tendon_slack_length > 0 m");
+    // Zero inertia is allowed (OpenSim's README arm has point masses).
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.bodies[0].inertia_kgm2 = {0, 0, 0, 0, 0, 0}; }),
+              "(no error)");
+}
+
+TEST(ModelSpecValidation, RefusesAJointLoopNotConnectedToGround) {
+    EXPECT_EQ(errorOf([](ModelSpec& m) {
+                  m.joints[0].parent_body = "radius"; // humerus <- radius <- humerus
+              }),
+              "joint 'shoulder': is part of a loop not connected to ground");
+}
+
+TEST(ModelBuilder, InertiaIsShiftedFromTheMassCenterToTheBodyOrigin) {
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    const auto& mass_properties =
+        model.getBody("radius").getBodyMassProperties(model.makeInitialState(false));
+    // Izz about the origin = Izz about the mass center + m d², d = 0.08 m (OpenSim's convention).
+    EXPECT_NEAR(mass_properties.getInertia().getMoments()[2], 0.0187 + 1.32 * 0.08 * 0.08, 1e-15);
+    EXPECT_NEAR(mass_properties.getInertia().getMoments()[1], 0.0187, 1e-15); // along the offset
+    EXPECT_EQ(mass_properties.getMass(), 1.32);
+}
+
+TEST(ModelBuilder, JointOffsetFramesPlaceTheBodies) {
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    const SimTK::State state = model.makeInitialState(false);
+    // Shoulder at Ground's origin, humerus origin (its distal end, the elbow) 0.32 m below it.
+    EXPECT_NEAR(
+        (model.getBody("humerus").getBodyOriginLocation(state) - SimTK::Vec3(0, -0.32, 0)).norm(),
+        0.0, 1e-15);
+    // At 90 degrees of flexion the radius points horizontally from the elbow: its origin (distal
+    // end) is 0.25 m from the elbow, at the elbow's height.
+    const SimTK::Vec3 radius_origin = model.getBody("radius").getBodyOriginLocation(state);
+    EXPECT_NEAR(radius_origin[1], -0.32, 1e-15);
+    EXPECT_NEAR(std::abs(radius_origin[0]), 0.25, 1e-15);
+}
+
+TEST(ModelBuilder, ABodyOrientationOffsetRotatesAboutXThenYThenZ) {
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    spec.joints[0].parent_frame.orientation_rad = {0.0, 0.0, 0.5 * M_PI}; // shoulder frame turned
+    const BuiltModel model(spec);
+    const SimTK::State state = model.makeInitialState(false);
+    // The humerus hangs along the frame's -y, which a +90 degree z rotation turns to +x.
+    EXPECT_NEAR(
+        (model.getBody("humerus").getBodyOriginLocation(state) - SimTK::Vec3(0.32, 0, 0)).norm(),
+        0.0, 1e-15);
+}
+
+} // namespace
+} // namespace musclesim

@@ -1,0 +1,122 @@
+// Whole simulations against OpenSim 4.5.2: the README arm and the study's three simulations,
+// 10 s each at integrator accuracy 1e-9 (Runge-Kutta-Merson), compared at every row kept in
+// data/simulations/ (every 10 ms).
+
+#include "support/CsvTable.h"
+
+#include "musclesim/io/OsimReader.h"
+#include "musclesim/model/ArmModels.h"
+#include "musclesim/simulation/Simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace musclesim {
+namespace {
+
+struct SimulationCase {
+    std::string file;
+    ArmParameters arm;
+    bool from_osim; // read data/osim/<file>.osim (as OpenSim wrote it) instead of building inline
+};
+
+std::ostream& operator<<(std::ostream& out, const SimulationCase& c) {
+    return out << c.file;
+}
+
+std::vector<SimulationCase> cases(bool from_osim) {
+    ArmParameters sim2 = studyArmParameters(), sim3 = studyArmParameters();
+    sim2.excitation = studyExcitation(2);
+    sim3.excitation = studyExcitation(3);
+    return {{"readme_arm", readmeArmParameters(), from_osim},
+            {"paper_sim1", studyArmParameters(), from_osim},
+            {"paper_sim2", sim2, from_osim},
+            {"paper_sim3", sim3, from_osim}};
+}
+
+struct Tolerance {
+    const char* column;
+    double asked;   // the issue's bound
+    double reached; // this test's bound: ~10x the worst error measured over the four runs
+};
+
+// Measured worst over the four runs: elbow angle 1.8e-9 rad, activation 4.5e-9, fiber length
+// 5.4e-10 m, fiber and tendon force 1.5e-6 N, fiber velocity 1.4e-7 m/s (all on the README arm) --
+// the size of OpenSim's own reproducibility (5.5e-9 rad, 2.3e-8, 1.4e-9 m, 3.6e-6 N:
+// shared/reference/README.md). The bounds are ~10x the measured errors, well inside the issue's.
+constexpr Tolerance kTolerances[] = {
+    {"elbow_angle", 1e-5, 2e-8},      {"activation", 3e-7, 5e-8},   {"fiber_length", 1e-7, 6e-9},
+    {"fiber_force", 1e-4, 2e-5},      {"tendon_force", 1e-4, 2e-5}, {"elbow_speed", 1e-4, 1e-7},
+    {"mtu_length", 1e-7, 6e-9},       {"moment_arm", 1e-7, 2e-9},   {"excitation", 1e-12, 1e-15},
+    {"fiber_velocity", 1e-5, 1.5e-6},
+};
+
+constexpr bool reachedWithinAsked() {
+    for (const Tolerance& t : kTolerances) {
+        if (t.reached > t.asked) {
+            return false;
+        }
+    }
+    return true;
+}
+static_assert(reachedWithinAsked(), "a bound looser than the issue asks");
+
+class ArmSimulationReference : public ::testing::TestWithParam<SimulationCase> {};
+
+TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
+    const SimulationCase& c = GetParam();
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/" + c.file + ".csv"));
+    const BuiltModel model(c.from_osim
+                               ? io::readOsimFile(test::dataPath("osim/" + c.file + ".osim"))
+                               : makeArmModel(c.arm));
+    SimulationOptions options;
+    options.t_end_s = 10.0;
+    options.output_interval_s = 0.01; // the rows kept in data/
+    options.accuracy = 1e-9;
+    const SimulationResult result = simulate(model, options);
+    ASSERT_TRUE(result.completed) << result.failure_message;
+    ASSERT_EQ(result.trajectory.getNumRows(), reference.getNumRows());
+    // The same columns, in the same order, as OpenSim's tables (the .csv format).
+    EXPECT_EQ(result.trajectory.getColumnNames(), reference.getColumnNames());
+    EXPECT_TRUE(result.warnings.empty());
+
+    const auto times = result.trajectory.getColumn("time");
+    const auto reference_times = reference.getColumn("time");
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        ASSERT_NEAR(times[i], reference_times[i], 1e-12);
+    }
+    for (const Tolerance& t : kTolerances) {
+        const auto ours = result.trajectory.getColumn(t.column);
+        const auto theirs = reference.getColumn(t.column);
+        double worst = 0.0;
+        std::size_t worst_row = 0;
+        for (std::size_t i = 0; i < ours.size(); ++i) {
+            if (std::abs(ours[i] - theirs[i]) > worst) {
+                worst = std::abs(ours[i] - theirs[i]);
+                worst_row = i;
+            }
+        }
+        EXPECT_LE(worst, t.reached) << t.column << " worst at t = " << times[worst_row];
+        std::cout << "[ measured ] " << c.file << " " << t.column << ": max |error| " << worst
+                  << " at t = " << times[worst_row] << " s\n";
+    }
+    std::cout << "[ measured ] " << c.file << ": " << result.statistics.steps_taken << " steps ("
+              << result.statistics.steps_attempted << " attempted), "
+              << result.statistics.derivative_evaluations << " evaluations, "
+              << result.statistics.wall_time_s << " s\n";
+}
+
+std::string caseName(const ::testing::TestParamInfo<SimulationCase>& param_info) {
+    return param_info.param.file;
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltInline, ArmSimulationReference, ::testing::ValuesIn(cases(false)),
+                         caseName);
+// The .osim files OpenSim itself wrote for the same runs, read by musclesim's reader.
+INSTANTIATE_TEST_SUITE_P(ReadFromOsim, ArmSimulationReference, ::testing::ValuesIn(cases(true)),
+                         caseName);
+
+} // namespace
+} // namespace musclesim
