@@ -8,9 +8,10 @@
 set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-# clang and its runtime (libFuzzer, sanitizers) from Debian, if missing.
+# clang and its runtime (libFuzzer, sanitizers) from Debian, if missing: the distribution's
+# default clang (unversioned packages), whatever version that is.
 missing=()
-for package in clang-14 libclang-rt-14-dev; do
+for package in clang libclang-rt-dev; do
     if [[ "$(dpkg-query -W -f='${Status}' "${package}" 2>/dev/null || true)" != "install ok installed" ]]; then
         missing+=("${package}")
     fi
@@ -18,7 +19,7 @@ done
 if ((${#missing[@]} > 0)); then
     echo "musclesim fuzz: installing ${missing[*]}"
     sudo_cmd=()
-    [[ "$(id -u)" -ne 0 ]] && sudo_cmd=(sudo)
+    [[ "$(id -u)" -ne 0 ]] && sudo_cmd=(sudo -n)
     DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get update -qq
     DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
@@ -26,7 +27,7 @@ build_dir="${repo_dir}/build-fuzz"
 seconds="${FUZZ_SECONDS:-60}"
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cmake -S "${repo_dir}" -B "${build_dir}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="${flags}" \
+    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="${flags}" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
     -DMUSCLESIM_BUILD_FUZZERS=ON -DMUSCLESIM_BUILD_TESTS=OFF -DMUSCLESIM_BUILD_BENCHMARKS=OFF \
     -DMUSCLESIM_BUILD_APPS=OFF >/dev/null

@@ -40,10 +40,21 @@ required_packages=(
     gnuplot-nox      # gnuplot: the study's figures (PNG through its cairo terminal)
 )
 
+# Non-interactive sudo (-n): a set-up in CI or a script fails with a message rather than waiting
+# for a password nobody types.
 sudo_cmd=()
 if [[ "$(id -u)" -ne 0 ]] && command -v sudo >/dev/null 2>&1; then
-    sudo_cmd=(sudo)
+    sudo_cmd=(sudo -n)
 fi
+
+# apt-get update, at most once per run of this script, before the first install.
+apt_updated=0
+apt_update_once() {
+    if ((apt_updated == 0)); then
+        DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get update -qq || return 1
+        apt_updated=1
+    fi
+}
 
 missing_packages=()
 for package in "${required_packages[@]}"; do
@@ -65,7 +76,7 @@ if ((${#missing_packages[@]} > 0)); then
         exit 1
     fi
     export DEBIAN_FRONTEND=noninteractive
-    "${sudo_cmd[@]}" apt-get update -qq
+    apt_update_once
     "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing_packages[@]}"
 else
     echo "musclesim set-up: all required Debian packages are installed"
@@ -76,19 +87,66 @@ install_if_missing() {
     local package
     for package in "$@"; do
         if [[ "$(dpkg-query -W -f='${Status}' "${package}" 2>/dev/null || true)" != "install ok installed" ]]; then
-            "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${package}" || return 1
+            apt_update_once || return 1
+            DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq \
+                --no-install-recommends "${package}" || return 1
         fi
     done
 }
 
-# Makes sure apt can fetch source packages (apt-get source needs a deb-src entry).
+# The keyring (Signed-By) the machine's own entries give for repository URI $1: from a deb822
+# .sources stanza listing it, or from a one-line entry's [signed-by=...] option; empty if none.
+keyring_for_uri() {
+    local uri="$1"
+    awk -v uri="${uri}" 'BEGIN { RS = ""; FS = "\n" }
+        { listed = 0; key = ""
+          for (i = 1; i <= NF; i++) {
+              if ($i ~ /^URIs:/) { n = split(substr($i, 6), u, " "); for (k = 1; k <= n; k++) if (u[k] == uri) listed = 1 }
+              if ($i ~ /^Signed-By:/) { key = substr($i, 11); gsub(/^ +| +$/, "", key) } }
+          if (listed && key != "") { print key; exit } }' /etc/apt/sources.list.d/*.sources 2>/dev/null
+    grep -hs "^deb .*${uri}" /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null |
+        sed -n 's/.*signed-by=\([^] ]*\).*/\1/p' | head -n 1
+}
+
+# The deb-src entry for package $1, derived from the binary entries that provide it on this
+# machine (apt-cache policy's "500 URI SUITE/COMPONENT ARCH Packages" lines): the same URIs,
+# suites, components and keyring. Nothing about any repository is written into this script.
+derived_deb_src_entries() {
+    local package="$1" uri where suite component keyring
+    apt-cache policy "${package}" | awk '$NF == "Packages" && $2 ~ /:\/\// { print $2, $3 }' |
+        sort -u | while read -r uri where; do
+        suite="${where%/*}"
+        component="${where##*/}"
+        keyring="$(keyring_for_uri "${uri}" | head -n 1)"
+        printf 'Types: deb-src\nURIs: %s\nSuites: %s\nComponents: %s\n' "${uri}" "${suite}" \
+            "${component}"
+        [[ -n "${keyring}" ]] && printf 'Signed-By: %s\n' "${keyring}"
+        printf '\n'
+    done
+}
+
+# Makes sure apt can fetch the source of package $1 (apt-get source needs a deb-src entry): when
+# the machine has none, one is derived from its own binary entries for that package.
 ensure_deb_src() {
-    if ! grep -rqs "^Types: deb-src" /etc/apt/sources.list.d/ && ! grep -qs "^deb-src" /etc/apt/sources.list; then
-        echo "musclesim set-up: adding a deb-src entry for bookworm (source packages)"
-        printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
-            | "${sudo_cmd[@]}" tee /etc/apt/sources.list.d/musclesim-deb-src.sources >/dev/null
-        "${sudo_cmd[@]}" apt-get update -qq || return 1
+    local package="$1" entries
+    if grep -rqs "^Types:.*deb-src" /etc/apt/sources.list.d/ ||
+        grep -qs "^deb-src" /etc/apt/sources.list; then
+        return 0
     fi
+    apt_update_once || return 1
+    entries="$(derived_deb_src_entries "${package}")"
+    if [[ -z "${entries}" ]]; then
+        echo "musclesim set-up: no configured package repository provides ${package}; cannot" \
+            "add a source entry for it" >&2
+        return 1
+    fi
+    echo "musclesim set-up: source packages are not enabled; adding a deb-src entry derived" \
+        "from this machine's binary entries for ${package}" \
+        "(/etc/apt/sources.list.d/musclesim-deb-src.sources):"
+    printf '%s\n' "${entries}" | sed 's/^/    /'
+    printf '%s\n' "${entries}" |
+        "${sudo_cmd[@]}" tee /etc/apt/sources.list.d/musclesim-deb-src.sources >/dev/null
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get update -qq || return 1
 }
 
 # Fetches Debian's source package $1 at version $2 into the directory $3 and prints the unpacked
@@ -119,9 +177,10 @@ build_once() {
 # progress every 10%; on failure prints the end of the build log and returns non-zero.
 build_release_simbody() {
     local version="$1" prefix="$2" work_dir source_dir
-    install_if_missing dpkg-dev liblapack-dev libblas-dev && ensure_deb_src || return 1
+    install_if_missing dpkg-dev liblapack-dev libblas-dev && ensure_deb_src libsimbody-dev || return 1
     work_dir="$(mktemp -d)"
-    source_dir="$(fetch_debian_source simbody "${version}" "${work_dir}")" || return 1
+    source_dir="$(fetch_debian_source simbody "${version}" "${work_dir}")" ||
+        { rm -rf "${work_dir}"; return 1; }
     if ! { cmake -S "${source_dir}" -B "${work_dir}/build" -DCMAKE_BUILD_TYPE=Release \
             -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF -DBUILD_VISUALIZER=OFF \
             -DBUILD_DYNAMIC_LIBRARIES=OFF -DBUILD_STATIC_LIBRARIES=ON \
@@ -133,6 +192,9 @@ build_release_simbody() {
                      if (p >= next_p) { printf "musclesim set-up: Simbody build %d%%\n", p; fflush(); next_p = p + 10 } }' &&
         "${sudo_cmd[@]}" cmake --install "${work_dir}/build" >> "${work_dir}/build.log" 2>&1; }; then
         tail -n 30 "${work_dir}/build.log" >&2
+        # Nothing half-done stays behind: the build tree and a partial install go.
+        rm -rf "${work_dir}"
+        "${sudo_cmd[@]}" rm -rf "${prefix}"
         return 1
     fi
     rm -rf "${work_dir}"
@@ -144,15 +206,18 @@ build_release_simbody() {
 build_static_tinyxml2() {
     local version="$1" prefix="$2" work_dir source_dir gcc_major
     gcc_major="$(gcc -dumpversion | cut -d. -f1)"
-    install_if_missing dpkg-dev "libgfortran-${gcc_major}-dev" && ensure_deb_src || return 1
+    install_if_missing dpkg-dev "libgfortran-${gcc_major}-dev" && ensure_deb_src libtinyxml2-dev || return 1
     work_dir="$(mktemp -d)"
-    source_dir="$(fetch_debian_source tinyxml2 "${version}" "${work_dir}")" || return 1
+    source_dir="$(fetch_debian_source tinyxml2 "${version}" "${work_dir}")" ||
+        { rm -rf "${work_dir}"; return 1; }
     if ! { cmake -S "${source_dir}" -B "${work_dir}/build" -DCMAKE_BUILD_TYPE=Release \
             -DBUILD_SHARED_LIBS=OFF -DCMAKE_POSITION_INDEPENDENT_CODE=ON \
             -Dtinyxml2_BUILD_TESTING=OFF -DCMAKE_INSTALL_PREFIX="${prefix}" &&
         cmake --build "${work_dir}/build" --parallel "${jobs}" &&
         "${sudo_cmd[@]}" cmake --install "${work_dir}/build"; } > "${work_dir}/build.log" 2>&1; then
         tail -n 30 "${work_dir}/build.log" >&2
+        rm -rf "${work_dir}"
+        "${sudo_cmd[@]}" rm -rf "${prefix}"
         return 1
     fi
     rm -rf "${work_dir}"
@@ -173,6 +238,14 @@ if [[ "${simbody_choice}" == "release" ]]; then
     cache_dir="${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}"
     simbody_version="$(dpkg-query -W -f='${Version}' libsimbody-dev)"
     simbody_prefix="${cache_dir}/simbody-${simbody_version}-release-static"
+    # A cache that cannot be written is found now, not after a 9-minute build.
+    if ! "${sudo_cmd[@]}" mkdir -p "${cache_dir}" 2>/dev/null ||
+        ! "${sudo_cmd[@]}" test -w "${cache_dir}"; then
+        echo "musclesim set-up: error: the cache folder ${cache_dir} cannot be written (as" \
+            "$(id -un)${sudo_cmd[*]:+, with ${sudo_cmd[*]}}); set MUSCLESIM_CACHE_DIR to a" \
+            "writable folder, or MUSCLESIM_SIMBODY=debian to skip the Release build" >&2
+        exit 1
+    fi
     if ! build_once "${simbody_prefix}" "Simbody ${simbody_version} from Debian's source package in \
 Release mode (~8-10 min on 2 cores)" build_release_simbody "${simbody_version}" "${simbody_prefix}"; then
         echo "musclesim set-up: warning: the Release build of Simbody failed (above); falling" \

@@ -8,6 +8,7 @@
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/physics/ParameterError.h"
 #include "musclesim/simulation/Simulation.h"
+#include "musclesim/support/Log.h"
 
 #include <gtest/gtest.h>
 
@@ -55,6 +56,26 @@ TEST(MuscleForceStates, DefaultStateHoldsActivationAndFiberLength) {
     // default_fiber_length 0.1 m is below l_min = 0.4441 x 0.34 m, so the state starts at l_min.
     EXPECT_DOUBLE_EQ(biceps.getMuscle().getMinimumFiberLength(), 0.4441 * 0.34);
     EXPECT_DOUBLE_EQ(biceps.getFiberLength(state), 0.4441 * 0.34);
+}
+
+TEST(MuscleForceStates, JoiningASystemLogsTheMusclesNotesAndTheExcitationsWarnings) {
+    // The physics core logs nothing; MuscleForce says once what it resolved or suspects.
+    std::vector<std::string> infos, warnings;
+    const LogSink previous = setLogSink([&](LogLevel level, const std::string& message) {
+        (level == LogLevel::Warning ? warnings : infos).push_back(message);
+    });
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    spec.muscles[0].excitation = std::make_shared<StepExcitation>(
+        StepExcitation::Parameters{3.0, 0.5, 0.3, 1.0}); // reversed
+    const BuiltModel model(spec);
+    setLogSink(previous);
+    ASSERT_EQ(infos.size(), 1u);
+    EXPECT_EQ(infos[0].rfind("biceps: ActiveForceLengthCurve.minimum_value 0.1 is used as 0", 0),
+              0u)
+        << infos[0];
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].rfind("biceps: StepFunction: transition_end_time 0.5 s is before", 0), 0u)
+        << warnings[0];
 }
 
 TEST(MuscleForceStates, SettersClampAsOpenSimDoes) {
@@ -148,6 +169,23 @@ TEST(MusclePathGeometry, LengthAndMomentArmMatchTheClosedForm) {
         EXPECT_NEAR(biceps.getPath().calcLength(state), analyticPathLength(q), 1e-15) << q;
         EXPECT_NEAR(biceps.calcMomentArm(state, elbow(model).body), analyticMomentArm(q), 1e-15)
             << q;
+    }
+}
+
+TEST(MusclePathGeometry, AMomentArmAboutAMobilityThePinDoesNotHaveIsRefused) {
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    const MuscleForce& biceps = model.getMuscles().at(0);
+    const State state = stateAt(model, 1.0, 0.0);
+    EXPECT_NO_THROW(biceps.calcMomentArm(state, elbow(model).body, 0));
+    for (int mobility : {1, -1}) {
+        try {
+            biceps.calcMomentArm(state, elbow(model).body, mobility);
+            FAIL() << "mobility " << mobility << " of a pin was accepted";
+        } catch (const std::out_of_range& e) {
+            EXPECT_NE(std::string(e.what()).find("whose mobilizer has 1 (allowed: 0 to 0)"),
+                      std::string::npos)
+                << e.what();
+        }
     }
 }
 
@@ -389,6 +427,31 @@ TEST(SimulationTrouble, BadOptionsAreRefusedWithTheirRange) {
     options = {};
     options.accuracy = 2.0;
     EXPECT_THROW(simulate(model, options), InvalidParameterError);
+}
+
+TEST(SimulationTrouble, ARunFromALaterTimeSamplesFromThatTime) {
+    // simulateFrom used to assume t0 = 0: from a state at 1 s it sampled 0.01, 0.02, ... again.
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    State initial = model.makeInitialState(true);
+    initial.updTime() = 1.0;
+    SimulationOptions options;
+    options.t_end_s = 1.5;
+    options.integrator = IntegratorKind::BogackiShampineRosenbrock;
+    const SimulationResult result = simulateFrom(model, initial, options);
+    ASSERT_TRUE(result.completed) << result.failure_message;
+    const std::vector<double> t = result.trajectory.getColumn("time");
+    ASSERT_EQ(t.size(), 51u); // 1.00, 1.01, ..., 1.50 s
+    EXPECT_EQ(t.front(), 1.0);
+    EXPECT_NEAR(t[1], 1.01, 1e-12);
+    EXPECT_NEAR(t.back(), 1.5, 1e-12);
+    options.t_end_s = 0.5; // before the state's time
+    try {
+        simulateFrom(model, initial, options);
+        FAIL() << "an end before the start was accepted";
+    } catch (const InvalidParameterError& e) {
+        EXPECT_STREQ(e.what(), "simulation: t_end = 0.5 s is not allowed; it must be after the "
+                               "initial state's time 1 s");
+    }
 }
 
 } // namespace
