@@ -2,6 +2,12 @@
 # Runs musclesim's benchmarks and writes their figures as a Markdown table.
 #
 #   bash benchmarks/run_benchmarks.sh [BUILD_DIR] [OUTPUT.md]     (defaults: build, benchmarks/RESULTS.md)
+#   OPENSIM_ORACLE="opensim-cmd run-tool setup.xml" bash benchmarks/run_benchmarks.sh
+#
+# OpenSim is timed only when OPENSIM_ORACLE names a command that runs OpenSim's forward tool on
+# study simulation 1 (it is not on this project's machines); its runs alternate with musclesim's
+# default run so the ratio is measured in one stretch. Without it the table says OpenSim was not
+# measured here.
 #
 # Benchmarks are not tests: run them on a quiet machine; compare ratios measured in one run.
 set -euo pipefail
@@ -42,6 +48,28 @@ process_default="$(process_ms "${app}" run "${model}")"
 process_fast="$(process_ms "${app}" run "${model}" --accuracy 2e-7)"
 process_bs23="$(process_ms "${app}" run "${model}" --integrator bs23 --accuracy 1e-7)"
 process_opensim="$(process_ms "${app}" run "${model}" --integrator rk-merson --accuracy 1e-5)"
+opensim_line="OpenSim was not measured in this run (no OPENSIM_ORACLE command given). Measured elsewhere,
+side by side on 2026-12-15: OpenSim 4.5.2's forward tool took 8.1x as long as musclesim's default run
+(283 ms against 34 ms); see the README."
+if [[ -n "${OPENSIM_ORACLE:-}" ]]; then
+    echo "timing OpenSim: ${OPENSIM_ORACLE}, alternating with the default run" >&2
+    oracle_times=() default_times=()
+    for _ in $(seq 11); do
+        start=${EPOCHREALTIME/./}
+        ${OPENSIM_ORACLE} > /dev/null 2>&1 # a command line: split into words on purpose
+        end=${EPOCHREALTIME/./}
+        oracle_times+=($(( end - start )))
+        start=${EPOCHREALTIME/./}
+        "${app}" run "${model}" > /dev/null 2>&1
+        end=${EPOCHREALTIME/./}
+        default_times+=($(( end - start )))
+    done
+    median() { printf '%s\n' "$@" | sort -n | awk '{ t[NR] = $1 } END { printf "%.1f", t[6] / 1000 }'; }
+    oracle_ms="$(median "${oracle_times[@]}")"
+    paired_default_ms="$(median "${default_times[@]}")"
+    opensim_line="OpenSim measured in this run (\`${OPENSIM_ORACLE}\`, median of 11 alternating with the default
+run): ${oracle_ms} ms against ${paired_default_ms} ms, $(awk -v a="${oracle_ms}" -v b="${paired_default_ms}" 'BEGIN { printf "%.1f", a / b }')x."
+fi
 
 # Sweep throughput: the same 64 runs of 10 s on 1 and on 2 threads (median of 3 each).
 sweep_ms() { # threads
@@ -101,8 +129,7 @@ whole_rows='function within_opensim() {
     echo "are interpolated (1) or every 10 ms sample ends an integrator step (0); the integrator (0 rk-merson,"
     echo "1 rk-feldberg, 2 rk3, 3 cpodes: Simbody's; 4 bs23, 5 bs23-rosw: musclesim's). Errors are the largest differences from"
     echo "OpenSim's accuracy-1e-9 run at its 10 ms rows; \"OpenSim's\" marks the runs whose three errors"
-    echo "are all within OpenSim 4.5.2's own at accuracy 1e-5 (0.27 s integration, 1276 steps, 1570"
-    echo "attempted; errors 1.1e-7 rad, 7.7e-3 N, 5.3e-6)."
+    echo "are all within OpenSim 4.5.2's own at accuracy 1e-5 (errors 1.1e-7 rad, 7.7e-3 N, 5.3e-6)."
     echo
     echo "| benchmark | wall time | steps | attempted | evaluations | err angle [rad] | err force [N] | err activation | within OpenSim's |"
     echo "|---|---|---|---|---|---|---|---|---|"
@@ -137,7 +164,7 @@ whole_rows='function within_opensim() {
     echo "| \`musclesim run paper_sim1.osim --integrator bs23 --accuracy 1e-7\` | ${process_bs23} ms |"
     echo "| \`musclesim run paper_sim1.osim --integrator rk-merson --accuracy 1e-5\` (OpenSim's settings) | ${process_opensim} ms |"
     echo
-    echo "OpenSim 4.5.2 on the same kind of machine: 0.33 s for the whole process."
+    echo "${opensim_line}"
     echo
     echo "## Sweep throughput (64 runs of 10 s, the default bs23-rosw at 1e-7, median of 3)"
     echo
