@@ -52,6 +52,11 @@ protected:
     const fs::path& m_dir = m_folder.getPath();
 };
 
+std::string fileText(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+}
+
 bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
@@ -264,8 +269,7 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
 TEST_F(AppCli, AControlsFileIsRefusedNotIgnored) {
     // OpenSim would take the excitation from the file; running with zero excitation instead
     // (exit 0) would be a silent wrong answer.
-    std::ifstream in(model());
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string text = fileText(model());
     const std::string controller = "<PrescribedController";
     const auto at = text.find(controller);
     ASSERT_NE(at, std::string::npos);
@@ -357,11 +361,6 @@ TEST_F(AppCli, StudyFillsTheResultsFolder) {
     EXPECT_EQ(test::CsvTable::read(path("results/study_sim3.csv")).getColumn("time").back(), 10.0);
 }
 
-std::string fileText(const std::string& path) {
-    std::ifstream file(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-}
-
 TEST_F(AppCli, SweepResultsDoNotDependOnThreadsOrShards) {
     const std::string sweep = "sweep " + model() +
                               " --t-end 0.5 --grid biceps.max_isometric_force=60:200:3 "
@@ -443,8 +442,7 @@ TEST_F(AppCli, SweepRefusesBadPlans) {
 /// The study arm with a second flexor: a copy of the biceps named "brachialis" with half its
 /// strength, so the two muscles' columns differ.
 std::string writeTwoMuscleArm(const std::string& to) {
-    std::ifstream in(std::string(MUSCLESIM_MODELS_DIR) + "/study_arm.osim");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string text = fileText(std::string(MUSCLESIM_MODELS_DIR) + "/study_arm.osim");
     const std::string open = "<Millard2012EquilibriumMuscle name=\"biceps\">";
     const std::string close = "</Millard2012EquilibriumMuscle>";
     const auto first = text.find(open);
