@@ -2,8 +2,6 @@
 
 #include "musclesim/physics/NumberText.h"
 
-#include <cerrno>
-#include <cstdlib>
 #include <sstream>
 
 namespace musclesim::io::detail {

@@ -4,9 +4,7 @@
 #include "musclesim/physics/NumberText.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <memory>

@@ -19,18 +19,6 @@ Used by `musclesim sweep` and by anything else that drives sweeps (scripts, clus
 
 namespace musclesim::sweep {
 
-struct SweepOptions {
-    std::string model_path;                ///< the .osim model every run starts from
-    SimulationOptions simulation;          ///< every run's settings (a run's t_end overrides)
-    std::optional<std::string> excitation; ///< every run's excitation unless its row gives one
-    std::optional<ActivationFormulation> activation_formulation; ///< every muscle's, if given
-    int threads = 1;                                             ///< worker threads, >= 1
-    std::string output_directory = "sweep"; ///< run_<n>.csv go here (created if missing)
-    /// Called after each run (from the worker that ran it, under a lock) with the number of runs
-    /// done so far, the total and the run's outcome; may be empty.
-    std::function<void(std::size_t done, std::size_t total, const struct SweepOutcome&)> progress;
-};
-
 /// What one run reports.
 struct SweepOutcome {
     std::size_t run_number = 0;
@@ -40,6 +28,18 @@ struct SweepOutcome {
     ColumnExtremes angle_rad{}; ///< the first joint's angle
     double final_angle_rad = 0.0;
     std::vector<ColumnExtremes> fiber_force_N; ///< one per muscle, model order (empty: no rows)
+};
+
+struct SweepOptions {
+    std::string model_path;                ///< the .osim model every run starts from
+    SimulationOptions simulation;          ///< every run's settings (a run's t_end overrides)
+    std::optional<std::string> excitation; ///< every run's excitation unless its row gives one
+    std::optional<ActivationFormulation> activation_formulation; ///< every muscle's, if given
+    int threads = 1;                                             ///< worker threads, >= 1
+    std::string output_directory = "sweep"; ///< run_<n>.csv go here (created if missing)
+    /// Called after each run (from the worker that ran it, under a lock) with the number of runs
+    /// done so far, the total and the run's outcome; may be empty.
+    std::function<void(std::size_t done, std::size_t total, const SweepOutcome&)> progress;
 };
 
 /// The muscles of the sweep's model, in order, as the summary names them.
