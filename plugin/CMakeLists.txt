@@ -12,6 +12,8 @@ add_library(musclesim_physics
     src/physics/FixedWidthPennation.cpp
     src/physics/MillardConfiguration.cpp
     src/physics/MillardMuscle.cpp
+    src/physics/MillardSolution.cpp
+    src/physics/MillardEquilibrium.cpp
     src/physics/NumberText.cpp
     src/physics/ParameterError.cpp
     src/physics/curves/CurveCorner.cpp
@@ -45,7 +47,9 @@ add_library(musclesim_plugin
     src/model/ArmModels.cpp
     src/model/BuiltModel.cpp
     src/integrators/BogackiShampineIntegrator.cpp
+    src/integrators/StepControl.cpp
     src/integrators/StiffnessSwitchingIntegrator.cpp
+    src/integrators/StiffnessSwitchingPolicy.cpp
     src/integrators/SystemEvaluator.cpp
     src/simulation/Simulation.cpp
     src/simulation/Trajectory.cpp

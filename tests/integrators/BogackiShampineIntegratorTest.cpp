@@ -11,6 +11,7 @@
 #include "support/UnactuatedArm.h"
 
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
+#include "musclesim/integrators/StepControl.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/physics/ParameterError.h"
 #include "musclesim/simulation/Simulation.h"
@@ -115,6 +116,48 @@ double angleAfterOneSecond(const BuiltModel& model, double step_s) {
     }
     EXPECT_EQ(integrator.getNumStepsTaken(), steps);
     return model.getCoordinates().at(1).body.getOneQ(integrator.getState(), 0);
+}
+
+TEST(StepClipping, AClippedStepEndsAtTheStopTimeItself) {
+    // Pairs (t, t_stop) for which t + (t_stop − t) rounds to the double below t_stop.
+    const double pairs[][2] = {{0.2690570045897369, 2.3308445025757263},
+                               {2.3709551613941326, 7.030407620656315},
+                               {1.0243084344448552, 5.209384176131452}};
+    for (const auto& pair : pairs) {
+        const double t_s = pair[0], t_stop_s = pair[1];
+        ASSERT_NE(t_s + (t_stop_s - t_s), t_stop_s); // the rounding this guards against
+        const detail::ClippedStep step = detail::clipStep(t_s, 10.0, t_stop_s);
+        EXPECT_TRUE(step.clipped);
+        EXPECT_TRUE(step.advances);
+        EXPECT_EQ(step.end_time_s, t_stop_s);
+        EXPECT_EQ(step.step_s, t_stop_s - t_s);
+    }
+    // Within kStepStretch of the stop the step is stretched onto it; short of that it is kept.
+    EXPECT_TRUE(detail::clipStep(0.0, 1.0 - 0.5e-3, 1.0).clipped);
+    const detail::ClippedStep kept = detail::clipStep(0.0, 0.99, 1.0);
+    EXPECT_FALSE(kept.clipped);
+    EXPECT_EQ(kept.end_time_s, 0.99);
+    // A step that rounds away does not advance (the integrators then stop with a message).
+    EXPECT_FALSE(detail::clipStep(1.0, 1e-17, 2.0).advances);
+    EXPECT_FALSE(detail::clipStep(1.0, 0.5, 1.0).advances);
+}
+
+TEST(BogackiShampineIntegrator, EndsExactlyAtEveryStopTime) {
+    // The arm hanging at rest: no error, so steps grow ×5 and the step that reaches each stop
+    // often starts below half of it, where t + (t_stop − t) can round away from t_stop.
+    const BuiltModel model(test::unactuatedArm(0.0, 0.0));
+    BogackiShampineIntegrator integrator(model.getSystem());
+    integrator.initialize(model.makeInitialState(false));
+    double t_stop_s = 0.01;
+    for (int k = 1; k <= 100; ++k) {
+        t_stop_s *= 2.3 + 0.9 * std::abs(std::sin(1.7 * k)); // irregular, >2x apart
+        while (integrator.getTime() < t_stop_s) {
+            integrator.step(t_stop_s);
+            // Missing t_stop by an ulp leaves a sliver step of that ulp behind (or passes it).
+            ASSERT_GT(integrator.getLastStepSize(), 1e-9 * t_stop_s) << "stop " << k;
+        }
+        ASSERT_EQ(integrator.getTime(), t_stop_s) << "stop " << k;
+    }
 }
 
 TEST(BogackiShampineIntegrator, ConvergesAtThirdOrder) {

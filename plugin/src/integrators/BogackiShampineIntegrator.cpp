@@ -1,5 +1,6 @@
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
 
+#include "musclesim/integrators/StepControl.h"
 #include "musclesim/physics/ParameterError.h"
 
 #include <algorithm>
@@ -16,9 +17,6 @@ namespace {
 
 /// The embedded estimate is second order: the local error scales as h^3.
 constexpr double kErrorExponent = 1.0 / 3.0;
-/// A step this close (relative to its size) to the stop time is stretched onto it rather than
-/// leaving a sliver step behind.
-constexpr double kStretch = 1e-3;
 
 } // namespace
 
@@ -76,12 +74,9 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
     Real* error = m_error.updContiguousScalarData();
 
     for (;;) {
-        double h = m_next_step_s;
-        const bool clipped = t + h * (1.0 + kStretch) >= t_stop_s;
-        if (clipped) {
-            h = t_stop_s - t;
-        }
-        if (!(t + h > t)) {
+        const detail::ClippedStep clipped_step = detail::clipStep(t, m_next_step_s, t_stop_s);
+        const double h = clipped_step.step_s;
+        if (!clipped_step.advances) {
             m_evaluator.restore(t, m_y); // the last accepted state, for the caller's report
             detail::throwCannotAdvance("Bogacki-Shampine", t, h);
         }
@@ -102,7 +97,7 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
             for (int i = 0; i < n; ++i) {
                 trial[i] = y[i] + h * (2.0 / 9.0 * k1[i] + 1.0 / 3.0 * k2[i] + 4.0 / 9.0 * k3[i]);
             }
-            ok = m_evaluator.evaluate(t + h, m_trial, m_k4);
+            ok = m_evaluator.evaluate(clipped_step.end_time_s, m_trial, m_k4);
         }
         double norm = std::numeric_limits<double>::infinity();
         if (ok) {
@@ -121,7 +116,7 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
                         m_y.updContiguousScalarData());
             std::copy_n(k4, n, m_k1.updContiguousScalarData());
             const double growth = detail::acceptedStepGrowth(norm, m_accuracy, kErrorExponent);
-            if (!clipped && growth >= detail::kMinStepGrowth) {
+            if (!clipped_step.clipped && growth >= detail::kMinStepGrowth) {
                 m_next_step_s = h * growth;
             }
             return getTime();

@@ -1,5 +1,7 @@
 #include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
 
+#include "musclesim/integrators/StepControl.h"
+
 #include "musclesim/physics/ParameterError.h"
 
 #include <algorithm>
@@ -36,23 +38,8 @@ constexpr double kBHat[kStages] = {0.37810903145819369, -0.096042292212423178, 0
                                    0.2179332607542295};
 /// The embedded estimate is second order: the local error scales as h^3.
 constexpr double kErrorExponent = 1.0 / 3.0;
-constexpr double kStretch = 1e-3; // as BogackiShampineIntegrator
-
-// Switching (the class comment says why these values).
-constexpr int kStiffSteps = 15;
-constexpr int kNonStiffRun = 6;
-/// The explicit pair's stable step is about this over the spectral radius (it is stable to ~2.5).
-constexpr double kExplicitStableProduct = 1.5;
-/// Evaluations per step: the explicit pair's (first same as last) and the W-method's before its
-/// n Jacobian columns (four stages, one of them the previous step's end, plus the new end).
-constexpr double kExplicitEvaluationsPerStep = 3.0;
-constexpr double kRosenbrockEvaluationsPerStep = 4.0;
-constexpr int kCostlyRun = 5;
-/// A W stretch that did not pay doubles the explicit steps needed before the next try, up to
-/// this many times kStiffSteps.
-constexpr int kMaxBackoff = 4;
+/// Power iterations for the Jacobian's spectral radius.
 constexpr int kPowerIterations = 30;
-constexpr int kProbeInterval = 10;
 
 } // namespace
 
@@ -91,8 +78,7 @@ void StiffnessSwitchingIntegrator::initialize(const State& state) {
     m_explicit.initialize(state); // refuses what neither method handles
     m_report_state = &m_explicit.getState();
     m_in_w_phase = m_switch_back_pending = m_go_stiff_pending = false;
-    m_stiff_count = m_nonstiff_run = m_costly_run = m_w_steps_this_phase = 0;
-    m_backoff = 1;
+    m_policy.reset();
     m_explicit_steps_done = m_explicit_attempts_done = m_explicit_realizations_done = 0;
     m_w_steps = m_w_attempts = m_jacobians = m_switches = 0;
     const int n = m_explicit.getY().size();
@@ -103,7 +89,6 @@ void StiffnessSwitchingIntegrator::initialize(const State& state) {
     }
     m_probe_direction = 0.0;
     m_probed_radius_per_s = 0.0;
-    m_steps_since_probe = 0;
     m_jacobian.assign(static_cast<std::size_t>(n) * n, 0.0);
     m_lu.assign(static_cast<std::size_t>(n) * n, 0.0);
     m_work.assign(2 * static_cast<std::size_t>(n), 0.0);
@@ -138,17 +123,10 @@ bool StiffnessSwitchingIntegrator::explicitStep(double t_stop_s) {
     if (m_mode != Mode::Switching || m_explicit.getTime() == t_stop) {
         return false;
     }
-    if (m_steps_since_probe++ % kProbeInterval == 0) {
+    if (m_policy.isProbeDue()) {
         probeSpectralRadius();
     }
-    const double product = m_explicit.getLastStepSize() * m_probed_radius_per_s;
-    if (product > kExplicitStableProduct) {
-        ++m_stiff_count;
-        m_nonstiff_run = 0;
-    } else if (++m_nonstiff_run >= kNonStiffRun) {
-        m_stiff_count = 0;
-    }
-    return m_stiff_count >= kStiffSteps * m_backoff;
+    return m_policy.onExplicitStep(m_explicit.getLastStepSize(), m_probed_radius_per_s);
 }
 
 void StiffnessSwitchingIntegrator::probeSpectralRadius() {
@@ -188,7 +166,7 @@ void StiffnessSwitchingIntegrator::enterRosenbrockPhase() {
     m_h_s = m_explicit.getNextStepSize();
     m_in_w_phase = true;
     m_switch_back_pending = m_go_stiff_pending = false;
-    m_costly_run = m_w_steps_this_phase = 0;
+    m_policy.onEnterRosenbrock();
     ++m_switches;
     computeJacobian();
 }
@@ -198,14 +176,10 @@ void StiffnessSwitchingIntegrator::enterExplicitPhase() {
     m_explicit_attempts_done += m_explicit.getNumStepsAttempted();
     m_explicit_realizations_done += m_explicit.getNumRealizations();
     m_evaluator.restore(m_t_s, m_y);
-    // A W stretch of a few steps did not pay: wait longer before the next try.
-    m_backoff = m_w_steps_this_phase <= 2 * kCostlyRun ? std::min(2 * m_backoff, kMaxBackoff) : 1;
-    m_explicit.setInitialStepSize(
-        std::min(m_h_s, kExplicitStableProduct / std::max(m_spectral_radius_per_s, 1e-300)));
+    m_explicit.setInitialStepSize(m_policy.onEnterExplicit(m_h_s, m_spectral_radius_per_s));
     m_explicit.initialize(m_evaluator.getState());
     m_report_state = &m_explicit.getState();
     m_in_w_phase = m_switch_back_pending = false;
-    m_stiff_count = m_nonstiff_run = 0;
     ++m_switches;
 }
 
@@ -315,108 +289,94 @@ void StiffnessSwitchingIntegrator::solveIterationMatrix(double* b) const {
 }
 
 void StiffnessSwitchingIntegrator::rosenbrockStep() {
-    const int n = m_y.size();
-    double* combination = m_work.data(); // Σ_j γ_ij k_j
     // Refreshed here rather than after the last accepted step, so the working state that
     // after_step() sees is that step's end, not a Jacobian column's perturbed point.
     if (m_steps_since_jacobian >= m_jacobian_refresh_steps) {
         computeJacobian();
     }
     for (;;) {
-        double h = m_h_s;
-        const bool clipped = m_t_s + h * (1.0 + kStretch) >= m_final_time_s;
-        if (clipped) {
-            h = m_final_time_s - m_t_s;
-        }
-        if (!(m_t_s + h > m_t_s)) {
+        const detail::ClippedStep step = detail::clipStep(m_t_s, m_h_s, m_final_time_s);
+        if (!step.advances) {
             m_evaluator.restore(m_t_s, m_y);
             m_report_state = &m_evaluator.getState();
-            detail::throwCannotAdvance("Rosenbrock-W", m_t_s, h);
+            detail::throwCannotAdvance("Rosenbrock-W", m_t_s, step.step_s);
         }
         ++m_w_attempts;
-        factorIterationMatrix(h);
-        bool ok = true;
-        for (int s = 0; s < kStages && ok; ++s) {
-            for (int i = 0; i < n; ++i) {
-                double argument = m_y[i], sum = 0.0;
-                for (int j = 0; j < s; ++j) {
-                    argument += kAlpha[s][j] * m_k[j][i];
-                    sum += kGammaBelow[s][j] * m_k[j][i];
-                }
-                m_stage[i] = argument;
-                combination[i] = sum;
-            }
-            if (s == 0) {
-                m_stage_f = m_f;
-            } else {
-                ok = m_evaluator.evaluate(m_t_s + kC[s] * h, m_stage, m_stage_f);
-            }
-            if (!ok) {
-                break;
-            }
-            double* k = m_k[s].updContiguousScalarData();
-            for (int r = 0; r < n; ++r) {
-                double product = 0.0;
-                for (int c = 0; c < n; ++c) {
-                    product += m_jacobian[static_cast<std::size_t>(r) * n + c] * combination[c];
-                }
-                k[r] = h * (m_stage_f[r] + product);
-            }
-            solveIterationMatrix(k);
-        }
-        double norm = std::numeric_limits<double>::infinity();
-        if (ok) {
-            for (int i = 0; i < n; ++i) {
-                double solution = m_y[i], error = 0.0;
-                for (int s = 0; s < kStages; ++s) {
-                    solution += kB[s] * m_k[s][i];
-                    error += (kB[s] - kBHat[s]) * m_k[s][i];
-                }
-                m_trial[i] = solution;
-                m_error[i] = error;
-            }
-            norm = detail::scaledMaxNorm(m_error, m_trial);
-        }
-        const double t_new = clipped ? m_final_time_s : m_t_s + h;
+        const double norm = attemptRosenbrockStep(step.step_s);
         // The derivative at the new point (the next step's first stage and the interpolant's
         // end slope): a throw here rejects the step like any other stage.
         if (std::isfinite(norm) && norm <= m_explicit.getAccuracy() &&
-            m_evaluator.evaluate(t_new, m_trial, m_stage_f)) {
-            m_t_previous_s = m_t_s;
-            m_y_previous = m_y;
-            m_f_previous = m_f;
-            m_t_s = t_new;
-            m_y = m_evaluator.getState().getY(); // prescribed motion may have adjusted y
-            m_f = m_stage_f;
-            ++m_w_steps;
-            const double growth =
-                detail::acceptedStepGrowth(norm, m_explicit.getAccuracy(), kErrorExponent);
-            if (!clipped && growth >= detail::kMinStepGrowth) {
-                m_h_s = h * growth;
-            }
-            ++m_steps_since_jacobian; // refreshed at the next step's start (see there)
-            ++m_w_steps_this_phase;
-            if (m_mode == Mode::Switching) {
-                // Evaluations per second: W at its step h against the explicit pair at its
-                // stable step min(h, 1.5/ρ_J); W pays only if h ρ_J exceeds 1.5 × (4 + n) / 3.
-                const double w_cost = (kRosenbrockEvaluationsPerStep +
-                                       static_cast<double>(n) / m_jacobian_refresh_steps) /
-                                      h;
-                const double explicit_cost =
-                    kExplicitEvaluationsPerStep /
-                    std::min(h, kExplicitStableProduct / std::max(m_spectral_radius_per_s, 1e-300));
-                if (w_cost > explicit_cost) {
-                    m_switch_back_pending = ++m_costly_run >= kCostlyRun;
-                } else {
-                    m_costly_run = 0;
-                }
-            }
+            m_evaluator.evaluate(step.end_time_s, m_trial, m_stage_f)) {
+            acceptRosenbrockStep(step, norm);
             return;
         }
-        m_h_s = h * detail::rejectedStepShrink(norm, m_explicit.getAccuracy(), kErrorExponent);
+        m_h_s = step.step_s *
+                detail::rejectedStepShrink(norm, m_explicit.getAccuracy(), kErrorExponent);
         if (m_steps_since_jacobian > 0) {
             computeJacobian(); // a lagged Jacobian may be why the step failed
         }
+    }
+}
+
+double StiffnessSwitchingIntegrator::attemptRosenbrockStep(double h) {
+    const int n = m_y.size();
+    double* combination = m_work.data(); // Σ_j γ_ij k_j
+    factorIterationMatrix(h);
+    for (int s = 0; s < kStages; ++s) {
+        for (int i = 0; i < n; ++i) {
+            double argument = m_y[i], sum = 0.0;
+            for (int j = 0; j < s; ++j) {
+                argument += kAlpha[s][j] * m_k[j][i];
+                sum += kGammaBelow[s][j] * m_k[j][i];
+            }
+            m_stage[i] = argument;
+            combination[i] = sum;
+        }
+        if (s == 0) {
+            m_stage_f = m_f;
+        } else if (!m_evaluator.evaluate(m_t_s + kC[s] * h, m_stage, m_stage_f)) {
+            return std::numeric_limits<double>::infinity();
+        }
+        double* k = m_k[s].updContiguousScalarData();
+        for (int r = 0; r < n; ++r) {
+            double product = 0.0;
+            for (int c = 0; c < n; ++c) {
+                product += m_jacobian[static_cast<std::size_t>(r) * n + c] * combination[c];
+            }
+            k[r] = h * (m_stage_f[r] + product);
+        }
+        solveIterationMatrix(k);
+    }
+    for (int i = 0; i < n; ++i) {
+        double solution = m_y[i], error = 0.0;
+        for (int s = 0; s < kStages; ++s) {
+            solution += kB[s] * m_k[s][i];
+            error += (kB[s] - kBHat[s]) * m_k[s][i];
+        }
+        m_trial[i] = solution;
+        m_error[i] = error;
+    }
+    return detail::scaledMaxNorm(m_error, m_trial);
+}
+
+void StiffnessSwitchingIntegrator::acceptRosenbrockStep(const detail::ClippedStep& step,
+                                                        double norm) {
+    m_t_previous_s = m_t_s;
+    m_y_previous = m_y;
+    m_f_previous = m_f;
+    m_t_s = step.end_time_s;
+    m_y = m_evaluator.getState().getY(); // prescribed motion may have adjusted y
+    m_f = m_stage_f;
+    ++m_w_steps;
+    const double growth =
+        detail::acceptedStepGrowth(norm, m_explicit.getAccuracy(), kErrorExponent);
+    if (!step.clipped && growth >= detail::kMinStepGrowth) {
+        m_h_s = step.step_s * growth;
+    }
+    ++m_steps_since_jacobian; // refreshed at the next step's start (see there)
+    if (m_mode == Mode::Switching) {
+        m_switch_back_pending = m_policy.onRosenbrockStep(
+            step.step_s, m_y.size(), m_jacobian_refresh_steps, m_spectral_radius_per_s);
     }
 }
 

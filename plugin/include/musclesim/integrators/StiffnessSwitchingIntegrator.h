@@ -1,6 +1,7 @@
 #pragma once
 
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
+#include "musclesim/integrators/StiffnessSwitchingPolicy.h"
 #include "musclesim/integrators/SystemEvaluator.h"
 
 #include <Simbody.h>
@@ -8,6 +9,10 @@
 #include <vector>
 
 namespace musclesim {
+
+namespace detail {
+struct ClippedStep;
+}
 
 /// musclesim's stiffness-switching integrator: the Bogacki–Shampine 3(2) pair
 /// (BogackiShampineIntegrator) while the system is not stiff, and the Rosenbrock-W method
@@ -101,6 +106,11 @@ private:
     /// One accepted W step (retrying rejected ones), not past m_final_time_s; may set
     /// m_switch_back_pending.
     void rosenbrockStep();
+    /// One trial W step of size h from (m_t_s, m_y): stages into m_k, the solution into m_trial;
+    /// returns the error norm (infinity if an evaluation threw).
+    double attemptRosenbrockStep(double h);
+    /// Makes the trial (evaluated at its end into m_stage_f) the current point.
+    void acceptRosenbrockStep(const detail::ClippedStep& step, double norm);
     /// Updates m_probed_radius_per_s with one extra evaluation (see the .cpp).
     void probeSpectralRadius();
     void enterRosenbrockPhase();
@@ -124,9 +134,7 @@ private:
     bool m_switch_back_pending = false; // acted on once no sample lies in the last W step
     bool m_go_stiff_pending = false;    // acted on once the explicit step's sample is reported
     const SimTK::State* m_report_state = nullptr; // what getState() returns
-    // Switching counters (see the class comment).
-    int m_stiff_count = 0, m_nonstiff_run = 0, m_steps_since_probe = 0;
-    int m_costly_run = 0, m_w_steps_this_phase = 0, m_backoff = 1;
+    StiffnessSwitchingPolicy m_policy;
     double m_probed_radius_per_s = 0.0; // the explicit phase's spectral radius estimate [1/s]
     SimTK::Vector m_probe_direction;
 

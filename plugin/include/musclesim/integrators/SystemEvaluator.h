@@ -4,9 +4,8 @@
 
 namespace musclesim::detail {
 
-/// The derivative ẏ = f(t, y) of a Simbody system through one working State, and the pieces of
-/// Simbody's step-size control (MODEL_SPEC §12) that musclesim's integrators share. Not part of
-/// the public API; the integrators' headers need it by value.
+/// The derivative ẏ = f(t, y) of a Simbody system through one working State. Not part of the
+/// public API; the integrators' headers need it by value.
 class SystemEvaluator {
 public:
     /// `system` must outlive the evaluator and have been realized through Topology.
@@ -38,19 +37,5 @@ private:
     SimTK::State m_state;
     int m_realizations = 0;
 };
-
-/// The largest component of `error` scaled by max(1, |y_i|) (infinity norm); 0 for n = 0.
-double scaledMaxNorm(const SimTK::Vector& error, const SimTK::Vector& y);
-
-/// Simbody's controller: the factor by which to grow the step after an accepted step with
-/// error norm `norm` (≤ accuracy), for a local error that scales as h^(1/exponent); below
-/// kMinStepGrowth the step is kept.
-double acceptedStepGrowth(double norm, double accuracy, double exponent);
-/// The factor by which to shrink a rejected step (non-finite norm: the largest shrink).
-double rejectedStepShrink(double norm, double accuracy, double exponent);
-constexpr double kMinStepGrowth = 1.2;
-
-/// Throws the "cannot advance time" error naming the integrator, the time and the step size.
-[[noreturn]] void throwCannotAdvance(const char* integrator, double t_s, double step_s);
 
 } // namespace musclesim::detail

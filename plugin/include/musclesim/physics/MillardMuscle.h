@@ -232,7 +232,6 @@ public:
 
 private:
     MillardMuscle(detail::ResolvedMillardConfiguration&& resolved, const std::string& name);
-    double calcUsedActivation(double activation) const;
 
     std::string m_name;
     MillardMuscleParameters m_parameters;
