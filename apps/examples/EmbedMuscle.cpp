@@ -44,6 +44,7 @@ int main() {
         stepper.stepTo(t);
         const State& s = integrator.getState();
         system.realize(s, Stage::Velocity);
+        biceps.realizeOutputs(s); // the muscle solve; getOutputs() only reads it
         std::printf("t = %.1f s  elbow %.4f rad  activation %.4f  fiber force %.3f N\n", t,
                     forearm.getAngle(s), biceps.getActivation(s),
                     biceps.getOutputs(s).fiber_force_N);

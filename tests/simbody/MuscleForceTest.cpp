@@ -111,6 +111,7 @@ TEST(MuscleForceStates, EquilibrateSolvesTheStaticEquilibrium) {
     ASSERT_EQ(result.status, EquilibriumResult::Status::Converged);
     EXPECT_EQ(biceps.getFiberLength(state), result.fiber_length_m);
     model.getSystem().realize(state, Stage::Velocity);
+    biceps.realizeOutputs(state);
     // At rest (path speed 0) the damped solve finds ṽ ≈ 0 and the residual within 1e-10 F_o.
     const MuscleOutputs& out = biceps.getOutputs(state);
     EXPECT_LE(std::abs(out.equilibrium_residual_N), 1e-10 * 109.0);
@@ -134,6 +135,26 @@ private:
     std::shared_ptr<int> m_count;
 };
 
+TEST(MuscleForceStates, GettersReadTheSolutionAndRefuseBeforeItExists) {
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    const MuscleForce& biceps = model.getMuscles().at(0);
+    const State state = model.makeInitialState(true);
+    model.getSystem().realize(state, Stage::Velocity);
+    try {
+        (void)biceps.getOutputs(state);
+        FAIL() << "outputs read before the muscle was solved";
+    } catch (const std::logic_error& e) {
+        EXPECT_NE(std::string(e.what()).find("biceps: the muscle is not solved at this state; call "
+                                             "realizeOutputs(state)"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(biceps.getPathKinematics(state), std::logic_error);
+    EXPECT_THROW(biceps.getActivationDerivative(state), std::logic_error);
+    model.getSystem().realize(state, Stage::Dynamics); // the force solves the muscle
+    EXPECT_GT(biceps.getOutputs(state).tendon_force_N, 0.0);
+}
+
 TEST(MuscleForceStates, OneMuscleSolutionPerRealizationAndANewOneWhenZChanges) {
     ModelSpec spec = makeArmModel(studyArmParameters());
     const auto count = std::make_shared<int>(0);
@@ -150,8 +171,12 @@ TEST(MuscleForceStates, OneMuscleSolutionPerRealizationAndANewOneWhenZChanges) {
     const double force_at_0_2_N = biceps.getOutputs(state).fiber_force_N;
     EXPECT_EQ(*count, 1);
     // Changing only a z (the fiber length) must invalidate it: a stale solution would keep the
-    // old force.
+    // old force. The getter only reads the cache, so it refuses until the muscle is solved again.
     biceps.setFiberLength(state, 0.21);
+    EXPECT_THROW(biceps.getOutputs(state), std::logic_error);
+    EXPECT_EQ(*count, 1);
+    biceps.realizeOutputs(state);
+    biceps.realizeOutputs(state); // solved once
     const MuscleOutputs& changed = biceps.getOutputs(state);
     EXPECT_EQ(*count, 2);
     EXPECT_EQ(changed.fiber_length_m, 0.21);
@@ -207,6 +232,7 @@ TEST(MusclePathGeometry, LengtheningSpeedIsMinusMomentArmTimesSpeed) {
     const BuiltModel model(makeArmModel(studyArmParameters()));
     const MuscleForce& biceps = model.getMuscles().at(0);
     const State state = stateAt(model, 1.1, -2.5);
+    biceps.realizeOutputs(state);
     EXPECT_NEAR(biceps.getPathKinematics(state).lengthening_speed_mps,
                 -analyticMomentArm(1.1) * -2.5, 1e-15);
 }

@@ -364,65 +364,62 @@ void requireEmptySet(ElementReader r) {
     requireNoDynamicsIn(r, listObjects(r));
 }
 
-ModelSpec readModel(const XMLElement* model_element, const OsimContext& context) {
-    ElementReader r(model_element, context);
-    ModelSpec model;
-    model.name = r.name().empty() ? "model" : r.name();
-    model.gravity_mps2 = r.vec3("gravity", model.gravity_mps2);
-    r.ignore("Ground");
-    r.ignore("defaults");
-    r.ignore("assembly_accuracy");
+/// Where each named body and muscle was read, for readers that refer to them and for messages.
+using ElementsByName = std::map<std::string, const XMLElement*>;
 
-    std::map<std::string, const XMLElement*> bodies;
-    if (const XMLElement* set = r.child("BodySet")) {
-        ElementReader set_reader(set, context);
-        for (const XMLElement* e : listObjects(set_reader)) {
-            if (std::string(e->Name()) != "Body") {
-                r.fail(e, "unsupported body type " + describe(e));
-            }
-            model.bodies.push_back(readBody(ElementReader(e, context)));
-            bodies[model.bodies.back().name] = e;
+/// The members of `set` (a BodySet, JointSet, ...), each passed to `read` after checking that
+/// its type is `type` (refused with `what` and a note on what musclesim reads otherwise).
+template <class Read>
+void readSetOf(const XMLElement* set, const OsimContext& context, const char* type,
+               const std::string& what, const std::string& note, Read&& read) {
+    ElementReader set_reader(set, context);
+    for (const XMLElement* e : listObjects(set_reader)) {
+        if (std::string(e->Name()) != type) {
+            set_reader.fail(e, "unsupported " + what + " " + describe(e) + note);
         }
-        set_reader.finish();
+        read(e);
     }
-    if (const XMLElement* set = r.child("JointSet")) {
-        ElementReader set_reader(set, context);
-        for (const XMLElement* e : listObjects(set_reader)) {
-            if (std::string(e->Name()) != "PinJoint") {
-                r.fail(e, "unsupported joint " + describe(e) + " (musclesim reads PinJoint)");
-            }
-            model.joints.push_back(readPinJoint(ElementReader(e, context), bodies));
-        }
-        set_reader.finish();
-    }
-    std::map<std::string, const XMLElement*> muscle_elements;
-    if (const XMLElement* set = r.child("ForceSet")) {
-        ElementReader set_reader(set, context);
-        for (const XMLElement* e : listObjects(set_reader)) {
-            if (std::string(e->Name()) != "Millard2012EquilibriumMuscle") {
-                r.fail(e, "unsupported force " + describe(e) +
-                              " (musclesim reads Millard2012EquilibriumMuscle)");
-            }
-            model.muscles.push_back(readMuscle(ElementReader(e, context), bodies));
-            muscle_elements[model.muscles.back().name] = e;
-        }
-        set_reader.finish();
-    }
+    set_reader.finish();
+}
+
+void readBodySet(const XMLElement* set, const OsimContext& context, ModelSpec& model,
+                 ElementsByName& bodies) {
+    readSetOf(set, context, "Body", "body type", "", [&](const XMLElement* e) {
+        model.bodies.push_back(readBody(ElementReader(e, context)));
+        bodies[model.bodies.back().name] = e;
+    });
+}
+
+void readJointSet(const XMLElement* set, const OsimContext& context, const ElementsByName& bodies,
+                  ModelSpec& model) {
+    readSetOf(set, context, "PinJoint", "joint", " (musclesim reads PinJoint)",
+              [&](const XMLElement* e) {
+                  model.joints.push_back(readPinJoint(ElementReader(e, context), bodies));
+              });
+}
+
+void readForceSet(const XMLElement* set, const OsimContext& context, const ElementsByName& bodies,
+                  ModelSpec& model, ElementsByName& muscles) {
+    readSetOf(set, context, "Millard2012EquilibriumMuscle", "force",
+              " (musclesim reads Millard2012EquilibriumMuscle)", [&](const XMLElement* e) {
+                  model.muscles.push_back(readMuscle(ElementReader(e, context), bodies));
+                  muscles[model.muscles.back().name] = e;
+              });
+}
+
+/// Each muscle's excitation from the ControllerSet (none: zero, as OpenSim's default control).
+void readControllerSet(const XMLElement* set, const OsimContext& context,
+                       const ElementsByName& muscles, ModelSpec& model) {
     std::map<std::string, std::shared_ptr<const ExcitationSource>> excitations;
-    std::map<std::string, const XMLElement*> first_controller;
-    if (const XMLElement* set = r.child("ControllerSet")) {
-        ElementReader set_reader(set, context);
-        for (const XMLElement* e : listObjects(set_reader)) {
-            if (std::string(e->Name()) != "PrescribedController") {
-                r.fail(e, "unsupported controller " + describe(e) +
-                              " (musclesim reads PrescribedController)");
-            }
-            readController(ElementReader(e, context), excitations, first_controller);
-        }
-        set_reader.finish();
+    ElementsByName first_controller;
+    if (set) {
+        readSetOf(set, context, "PrescribedController", "controller",
+                  " (musclesim reads PrescribedController)", [&](const XMLElement* e) {
+                      readController(ElementReader(e, context), excitations, first_controller);
+                  });
     }
     for (const auto& [name, excitation] : excitations) {
-        if (!muscle_elements.count(name)) {
+        if (!muscles.count(name)) {
             context.fail(first_controller.at(name), "the controller names actuator '" + name +
                                                         "', which is not a muscle of the model");
         }
@@ -432,35 +429,38 @@ ModelSpec readModel(const XMLElement* model_element, const OsimContext& context)
         muscle.excitation =
             it != excitations.end() ? it->second : std::make_shared<ConstantExcitation>(0.0);
     }
-    if (const XMLElement* e = r.child("ConstraintSet")) {
-        ElementReader set_reader(e, context);
-        for (const XMLElement* constraint : listObjects(set_reader)) {
-            set_reader.fail(constraint, "unsupported " + describe(constraint) + " in " +
-                                            describe(e) +
-                                            " (it would change the dynamics, and musclesim does "
-                                            "not model it)");
-        }
-        set_reader.finish();
-    }
-    if (const XMLElement* e = r.child("ComponentSet")) {
-        requireEmptySet(ElementReader(e, context));
-    }
-    if (const XMLElement* e = r.child("components")) { // 4.x components list: reporters only
-        std::vector<const XMLElement*> members;
-        for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-            members.push_back(c);
-        }
-        requireNoDynamicsIn(ElementReader(e, context), members);
-    }
-    r.finish();
+}
 
+/// Constraints would change the dynamics; musclesim models none.
+void refuseConstraintSet(const XMLElement* set, const OsimContext& context) {
+    ElementReader set_reader(set, context);
+    for (const XMLElement* constraint : listObjects(set_reader)) {
+        set_reader.fail(constraint, "unsupported " + describe(constraint) + " in " + describe(set) +
+                                        " (it would change the dynamics, and musclesim does not "
+                                        "model it)");
+    }
+    set_reader.finish();
+}
+
+/// OpenSim 4.x's `components` list: accepted when it holds reporters only.
+void refuseDynamicComponents(const XMLElement* components, const OsimContext& context) {
+    std::vector<const XMLElement*> members;
+    for (const XMLElement* c = components->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        members.push_back(c);
+    }
+    requireNoDynamicsIn(ElementReader(components, context), members);
+}
+
+/// ModelSpec::validate, its message pointed at the muscle's or body's element when it names one.
+void validateModel(const ModelSpec& model, const XMLElement* model_element,
+                   const OsimContext& context, const ElementsByName& bodies,
+                   const ElementsByName& muscles) {
     try {
         model.validate();
     } catch (const InvalidModelError& e) {
-        // Point at the element the message names when we can.
         const XMLElement* at = model_element;
         const std::string what = e.what();
-        for (const auto& [name, element] : muscle_elements) {
+        for (const auto& [name, element] : muscles) {
             if (what.rfind("muscle '" + name + "'", 0) == 0) {
                 at = element;
             }
@@ -472,6 +472,39 @@ ModelSpec readModel(const XMLElement* model_element, const OsimContext& context)
         }
         context.fail(at, what);
     }
+}
+
+ModelSpec readModel(const XMLElement* model_element, const OsimContext& context) {
+    ElementReader r(model_element, context);
+    ModelSpec model;
+    model.name = r.name().empty() ? "model" : r.name();
+    model.gravity_mps2 = r.vec3("gravity", model.gravity_mps2);
+    r.ignore("Ground");
+    r.ignore("defaults");
+    r.ignore("assembly_accuracy");
+
+    ElementsByName bodies, muscles;
+    if (const XMLElement* set = r.child("BodySet")) {
+        readBodySet(set, context, model, bodies);
+    }
+    if (const XMLElement* set = r.child("JointSet")) {
+        readJointSet(set, context, bodies, model);
+    }
+    if (const XMLElement* set = r.child("ForceSet")) {
+        readForceSet(set, context, bodies, model, muscles);
+    }
+    readControllerSet(r.child("ControllerSet"), context, muscles, model);
+    if (const XMLElement* set = r.child("ConstraintSet")) {
+        refuseConstraintSet(set, context);
+    }
+    if (const XMLElement* set = r.child("ComponentSet")) {
+        requireEmptySet(ElementReader(set, context));
+    }
+    if (const XMLElement* components = r.child("components")) {
+        refuseDynamicComponents(components, context);
+    }
+    r.finish();
+    validateModel(model, model_element, context, bodies, muscles);
     return model;
 }
 

@@ -72,7 +72,7 @@ public:
     }
     double fiberLengthState(const State& state) const {
         if (!m_muscle.hasFiberLengthState()) {
-            return getSolution(state).outputs.fiber_length_m;
+            return realizeSolution(state).outputs.fiber_length_m;
         }
         return state.getZ(m_subsystem)[fiberLengthZ()];
     }
@@ -83,7 +83,21 @@ public:
         }
     }
 
-    const MuscleSolution& getSolution(const State& state) const {
+    /// The solution in the cache, which realizeSolution() put there; throws if it is not.
+    const MuscleSolution& getRealizedSolution(const State& state) const {
+        if (!state.isCacheValueRealized(m_subsystem, m_solution_cache)) {
+            throw std::logic_error(m_muscle.getName() +
+                                   ": the muscle is not solved at this state; call "
+                                   "realizeOutputs(state) or realize the system through "
+                                   "Stage::Dynamics first");
+        }
+        return SimTK::Value<MuscleSolution>::downcast(
+                   state.getCacheEntry(m_subsystem, m_solution_cache))
+            .get();
+    }
+
+    /// Solves the muscle unless the cache holds the solution for this state already.
+    const MuscleSolution& realizeSolution(const State& state) const {
         auto& entry = SimTK::Value<MuscleSolution>::updDowncast(
             state.updCacheEntry(m_subsystem, m_solution_cache));
         if (state.isCacheValueRealized(m_subsystem, m_solution_cache)) {
@@ -108,14 +122,14 @@ public:
 
     void calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-        m_path.applyTension(state, getSolution(state).outputs.tendon_force_N, body_forces);
+        m_path.applyTension(state, realizeSolution(state).outputs.tendon_force_N, body_forces);
     }
 
     void realizeDynamics(const State& state) const override {
         if (!m_muscle.hasActivationState() && !m_muscle.hasFiberLengthState()) {
             return;
         }
-        const MuscleSolution& s = getSolution(state);
+        const MuscleSolution& s = realizeSolution(state);
         SimTK::Vector& zdot = state.updZDot(m_subsystem);
         if (m_muscle.hasActivationState()) {
             zdot[activationZ()] = s.activation_derivative_per_s;
@@ -189,17 +203,20 @@ double MuscleForce::getFiberLength(const State& state) const {
 void MuscleForce::setFiberLength(State& state, double fiber_length_m) const {
     getMuscleImpl().setFiberLengthState(state, fiber_length_m);
 }
-double MuscleForce::getExcitation(const State& state) const {
+double MuscleForce::calcExcitation(const State& state) const {
     return getMuscleImpl().excitation().calcValue(state.getTime());
 }
+void MuscleForce::realizeOutputs(const State& state) const {
+    getMuscleImpl().realizeSolution(state);
+}
 const MuscleOutputs& MuscleForce::getOutputs(const State& state) const {
-    return getMuscleImpl().getSolution(state).outputs;
+    return getMuscleImpl().getRealizedSolution(state).outputs;
 }
 const PathKinematics& MuscleForce::getPathKinematics(const State& state) const {
-    return getMuscleImpl().getSolution(state).path;
+    return getMuscleImpl().getRealizedSolution(state).path;
 }
 double MuscleForce::getActivationDerivative(const State& state) const {
-    return getMuscleImpl().getSolution(state).activation_derivative_per_s;
+    return getMuscleImpl().getRealizedSolution(state).activation_derivative_per_s;
 }
 
 double MuscleForce::calcMomentArm(const State& state, const SimTK::MobilizedBody& body,

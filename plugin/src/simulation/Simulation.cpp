@@ -288,6 +288,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     auto checkClamps = [&](const State& state) {
         for (std::size_t k = 0; k < model.getMuscles().size(); ++k) {
             const MuscleForce& muscle = model.getMuscles()[k];
+            muscle.realizeOutputs(state); // solved already when the step realized Dynamics
             if (!clamp_reported[k] && muscle.getOutputs(state).clamped) {
                 clamp_reported[k] = true;
                 result.warnings.push_back(

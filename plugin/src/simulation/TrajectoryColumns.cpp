@@ -21,7 +21,7 @@ struct MuscleColumn {
 // Before the coordinates (the reference data's order).
 const MuscleColumn kLeadingColumns[] = {
     {"excitation", LabelKind::Output, "excitation",
-     [](const MuscleForce& m, const State& s) { return m.getExcitation(s); }},
+     [](const MuscleForce& m, const State& s) { return m.calcExcitation(s); }},
     {"activation", LabelKind::Output, "activation",
      [](const MuscleForce& m, const State& s) { return m.getOutputs(s).activation; }},
 };

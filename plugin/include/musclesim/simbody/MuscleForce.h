@@ -28,8 +28,8 @@ Typical use:
 @endcode
 
 Numerical trouble follows OpenSim (MODEL_SPEC §12-§13): a fiber at its minimum length is clamped
-(getOutputs().clamped); a fiber-velocity solve that fails throws MuscleSolveError, which Simbody's
-integrators treat as a failed trial step.
+(getOutputs(state).clamped); a fiber-velocity solve that fails throws MuscleSolveError, which
+Simbody's integrators treat as a failed trial step.
 */
 
 #include "musclesim/physics/Excitation.h"
@@ -65,12 +65,22 @@ public:
     void setFiberLength(SimTK::State& state, double fiber_length_m) const;
 
     /// u(t) [normalized] at the state's time.
-    double getExcitation(const SimTK::State& state) const;
-    /// Everything the muscle reports at this state (realized to Stage::Velocity at least).
+    double calcExcitation(const SimTK::State& state) const;
+
+    /// Solves the muscle at this state (realized to Stage::Velocity at least) and keeps the
+    /// solution in the state's cache; nothing to do if it holds the solution already. Realizing
+    /// the system through Stage::Dynamics does this too (the force needs it). Throws
+    /// MuscleSolveError if the solve fails.
+    void realizeOutputs(const SimTK::State& state) const;
+    /// The getters below read the solution from the cache and never solve: they require
+    /// realizeOutputs (or the system realized through Dynamics) since the state last changed,
+    /// and throw std::logic_error otherwise.
+    ///
+    /// Everything the muscle reports at this state.
     const MuscleOutputs& getOutputs(const SimTK::State& state) const;
-    /// L and dL/dt of the path at this state (Stage::Velocity).
+    /// L and dL/dt of the path at this state.
     const PathKinematics& getPathKinematics(const SimTK::State& state) const;
-    /// da/dt [1/s] at this state (Stage::Velocity); 0 without an activation state.
+    /// da/dt [1/s] at this state; 0 without an activation state.
     double getActivationDerivative(const SimTK::State& state) const;
     /// The moment arm [m per rad for a pin] about generalized speed `mobility` of `body`'s
     /// mobilizer: r = −∂L/∂q (Stage::Position).
