@@ -38,6 +38,7 @@ required_packages=(
     libcli11-dev     # CLI11: command-line parsing of the musclesim app (header-only)
     libtinyxml2-dev  # tinyxml2: reading OpenSim .osim model files (keeps line numbers)
     gnuplot-nox      # gnuplot: the study's figures (PNG through its cairo terminal)
+    locales          # locale sources: the test that numbers are locale-independent builds one
 )
 
 # Non-interactive sudo (-n): a set-up in CI or a script fails with a message rather than waiting

@@ -7,6 +7,7 @@
 #include "musclesim/io/ResultTable.h"
 #include "musclesim/io/Sto.h"
 #include "musclesim/model/ArmModels.h"
+#include "musclesim/physics/NumberText.h"
 #include "musclesim/simulation/TrajectoryStatistics.h"
 
 #include <array>
@@ -42,6 +43,7 @@ struct RunSummary {
     StepExcitation::Parameters step;
     ColumnExtremes angle_rad, force_N;
     double final_angle_rad;
+    double stopped_at_s; ///< NaN when the run reached 10 s
 };
 
 void printSummary(const RunSummary& s, const SimulationResult& result) {
@@ -74,6 +76,17 @@ void writeMarkdownSummary(const std::vector<RunSummary>& runs, const std::filesy
     out << "| simulation (t0, t1, u0, u1) | min elbow angle | max elbow angle | final angle (10 s) "
            "| max fiber force |\n|---|---|---|---|---|\n";
     for (const RunSummary& r : runs) {
+        if (!std::isnan(r.stopped_at_s)) {
+            std::snprintf(
+                line, sizeof line,
+                "| %d (%g, %g, %g, %g) | stopped at t = %s s (why: study_sim%d.csv.error) "
+                "| | | |\n",
+                r.simulation, r.step.transition_start_time_s, r.step.transition_end_time_s,
+                r.step.start_value, r.step.end_value, formatNumber(r.stopped_at_s).c_str(),
+                r.simulation);
+            out << line;
+            continue;
+        }
         std::snprintf(
             line, sizeof line,
             "| %d (%g, %g, %g, %g) | %.2f° at %.2f s | %.2f° at %.2f s | %.2f° | %.2f N at "
@@ -168,11 +181,16 @@ int runStudy(const StudyOptions& options) {
                          simulation, result.failure_message.c_str(),
                          (directory / (stem + ".csv")).c_str());
             exit_code = 3; // as `run`: a simulation stopped early, its rows are written
+            summaries.push_back({simulation, step, {}, {}, 0.0, result.stopped_at_s});
             continue;
         }
         const Trajectory& t = result.trajectory;
-        RunSummary summary{simulation, step, findExtremes(t, "elbow_angle"),
-                           findExtremes(t, "fiber_force"), t.getColumn("elbow_angle").back()};
+        RunSummary summary{simulation,
+                           step,
+                           findExtremes(t, "elbow_angle"),
+                           findExtremes(t, "fiber_force"),
+                           t.getColumn("elbow_angle").back(),
+                           std::nan("")};
         printSummary(summary, result);
         summaries.push_back(summary);
         trajectories.push_back(t);
@@ -188,9 +206,15 @@ int runStudy(const StudyOptions& options) {
         io::renderPng(combinedFigure(trajectories), (directory / "study_combined.png").string());
     }
     writeMarkdownSummary(summaries, directory / "study_summary.md", options);
-    std::printf("Wrote into %s/: study_sim{1,2,3}.{sto,csv,png}, study_combined.png, "
-                "study_summary.md\n",
-                directory.c_str());
+    if (exit_code == 0) {
+        std::printf("Wrote into %s/: study_sim{1,2,3}.{sto,csv,png}, study_combined.png, "
+                    "study_summary.md\n",
+                    directory.c_str());
+    } else {
+        std::printf("Wrote into %s/: study_sim{1,2,3}.{sto,csv} (a stopped run's rows so far), "
+                    "a figure for each completed run, study_summary.md; no combined figure\n",
+                    directory.c_str());
+    }
     return exit_code;
 }
 

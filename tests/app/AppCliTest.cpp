@@ -100,25 +100,40 @@ TEST_F(AppCli, RunAtAccuracy1e9ReproducesOpenSim) {
 }
 
 TEST_F(AppCli, TheDefaultRunStaysWithinOpenSimsOwnError) {
-    // No integrator or accuracy given: bs23-rosw at 1e-7. Against OpenSim's accuracy-1e-9 run
-    // it must do no worse than OpenSim at its own 1e-5 (the performance issue's figures:
-    // 1.1e-7 rad, 7.7e-3 N, 5.3e-6), which is what makes it a fair default.
+    // No integrator or accuracy given: bs23-rosw at 1e-7. Against OpenSim's accuracy-1e-9 run it
+    // must do no worse than OpenSim at its own forward-tool setting 1e-5, which is what makes it a
+    // fair default. That budget is OpenSim's 1e-5 run (its own .sto) against its 1e-9 run.
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
+    const io::StoTable opensim_1e5 = io::readSto(test::dataPath("sto/paper_sim1_outputs.sto"));
+    ASSERT_EQ(opensim_1e5.rows.size(), reference.getNumRows()); // both every 10 ms over 10 s
+    const double budget_angle =
+        test::worstDifference(opensim_1e5.getColumn("/jointset/elbow/elbow_coord_0|value"),
+                              reference.getColumn("elbow_angle"));
+    const double budget_force = test::worstDifference(
+        opensim_1e5.getColumn("/forceset/biceps|fiber_force"), reference.getColumn("fiber_force"));
+    const double budget_activation = test::worstDifference(
+        opensim_1e5.getColumn("/forceset/biceps|activation"), reference.getColumn("activation"));
+
     const Invocation r = run("run " + model() + " --out " + path("out.csv"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto ours = test::CsvTable::read(path("out.csv"));
-    const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
     ASSERT_EQ(ours.getNumRows(), reference.getNumRows());
     auto worst = [&](const char* column) {
         return test::worstDifference(ours.getColumn(column), reference.getColumn(column));
     };
     const double angle = worst("elbow_angle"), force = worst("fiber_force"),
                  activation = worst("activation");
-    std::cout << "[ measured ] default run vs OpenSim at 1e-9: " << angle << " rad, " << force
-              << " N, " << activation << "\n";
-    // Measured 5.9e-8 rad, 7.5e-5 N, 4.0e-7.
-    EXPECT_LT(angle, 1.1e-7);
-    EXPECT_LT(force, 7.7e-3);
-    EXPECT_LT(activation, 5.3e-6);
+    std::cout << "[ measured ] vs OpenSim at 1e-9: default run " << angle << " rad, " << force
+              << " N, " << activation << "; OpenSim at 1e-5 " << budget_angle << " rad, "
+              << budget_force << " N, " << budget_activation << "\n";
+    EXPECT_LT(angle, budget_angle);
+    EXPECT_LT(force, budget_force);
+    EXPECT_LT(activation, budget_activation);
+    // Measured 5.9e-8 rad, 7.5e-5 N, 4.0e-7; bounds ~10x, so a loss of the default's accuracy
+    // shows long before it reaches OpenSim's budget (1.1e-7 rad, 7.7e-3 N, 5.3e-6 measured).
+    EXPECT_LT(angle, 6e-7);
+    EXPECT_LT(force, 7.5e-4);
+    EXPECT_LT(activation, 4e-6);
 }
 
 TEST_F(AppCli, RunWritesStoWithOpenSimLabels) {
@@ -359,6 +374,31 @@ TEST_F(AppCli, StudyFillsTheResultsFolder) {
     EXPECT_TRUE(contains(text, "What the study reports")) << text;
     // Every run's last row is at 10 s.
     EXPECT_EQ(test::CsvTable::read(path("results/study_sim3.csv")).getColumn("time").back(), 10.0);
+}
+
+TEST_F(AppCli, AStudyWhoseRunStopsSaysSoAndExitsAsRunDoes) {
+    // A forearm of 1e-300 kg: the first accelerations overflow and no run can advance.
+    std::string text = fileText(model());
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{
+                                       "<mass>1.3200000000000001</mass>", "<mass>1e-300</mass>"},
+                                   {"<inertia>0.018700000000000001 0.018700000000000001 "
+                                    "0.018700000000000001 0 0 0</inertia>",
+                                    "<inertia>1e-300 1e-300 1e-300 0 0 0</inertia>"}}) {
+        const auto at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.replace(at, from.size(), to);
+    }
+    std::ofstream(path("feather.osim")) << text;
+    const Invocation r =
+        run("study --model " + path("feather.osim") + " --out-dir " + path("results"));
+    EXPECT_EQ(r.exit_code, 3) << r.output; // as `run` reports a stopped simulation
+    EXPECT_TRUE(contains(r.output, "musclesim: simulation 1 failed: integration stopped at t = "))
+        << r.output;
+    EXPECT_TRUE(contains(r.output, "no combined figure")) << r.output;
+    EXPECT_FALSE(fs::exists(path("results/study_combined.png")));
+    EXPECT_TRUE(fs::exists(path("results/study_sim1.csv.error")));
+    const std::string summary = fileText(path("results/study_summary.md"));
+    EXPECT_TRUE(contains(summary, "| 1 (0.5, 3, 0.3, 1) | stopped at t = ")) << summary;
 }
 
 TEST_F(AppCli, SweepResultsDoNotDependOnThreadsOrShards) {

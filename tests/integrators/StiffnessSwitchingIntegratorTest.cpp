@@ -63,11 +63,12 @@ TEST(StiffnessSwitchingIntegrator, MatchesOpenSimWithinItsOwnErrorAtFewerEvaluat
               << " rad, force " << e.force_N << " N, activation " << e.activation << "; "
               << evaluations << " evaluations (bs23: " << bs23.statistics.derivative_evaluations
               << ")\n";
-    // OpenSim's own errors at its 1e-5 (the figures): 1.1e-7 rad, 7.7e-3 N, 5.3e-6.
     // Measured 5.9e-8 rad, 7.5e-5 N, 4.0e-7 (bs23 alone at 1e-7: 7.1e-8 rad, 6.9e-5 N, 5.0e-7).
-    EXPECT_LT(e.angle_rad, 1.1e-7);
-    EXPECT_LT(e.force_N, 7.7e-3);
-    EXPECT_LT(e.activation, 5.3e-6);
+    // Bounds ~10x; the angle's is OpenSim's own error at its 1e-5 (1.06e-7 rad, computed from
+    // data/ in AppCli.TheDefaultRunStaysWithinOpenSimsOwnError), which is tighter.
+    EXPECT_LT(e.angle_rad, 1.06e-7);
+    EXPECT_LT(e.force_N, 7.5e-4);
+    EXPECT_LT(e.activation, 4e-6);
     // Measured 5149 vs 7600: the settled arm from ~3 s on costs bs23 half its evaluations.
     EXPECT_LT(evaluations, 0.8 * bs23.statistics.derivative_evaluations);
 }

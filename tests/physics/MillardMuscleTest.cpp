@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -205,6 +208,128 @@ TEST(MillardFormulations, PennatedFiberKeepsItsHeight) {
                 (pennation.calcPennationAngle(l + h) - pennation.calcPennationAngle(l - h)) /
                     (2 * h),
                 1e-7);
+}
+
+// ---- Solve failures (MuscleSolveError: an integrator rejects the trial step) --------------------
+
+/// The message of the MuscleSolveError `inputs` raise, or "" if none.
+std::string solveErrorAt(const MillardMuscle& muscle, const MuscleInputs& inputs) {
+    try {
+        muscle.calcOutputs(inputs);
+    } catch (const MuscleSolveError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(MillardSolveErrors, ANonFiniteStateStopsTheDampedNewtonWithItsResidual) {
+    // A trial stage that diverged hands the muscle a non-finite fiber length. (A search of 2e6
+    // random finite states, damping 0.001-0.5 and pennation 0-0.6, found none where the Newton
+    // misses its tolerance in 20 iterations: its slope is at least F_o β cos φ.)
+    const MillardMuscle muscle("biceps", studyBiceps());
+    const std::string message = solveErrorAt(muscle, {0.5, std::nan(""), 0.338, 0.0});
+    EXPECT_EQ(message, "biceps: fiber-velocity Newton cannot start from this state (residual nan "
+                       "N, activation 0.5, fiber length nan m)");
+    EXPECT_EQ(solveErrorAt(muscle, {0.5, 0.21, 0.338, 0.0}), ""); // the same muscle, a real state
+}
+
+TEST(MillardSolveErrors, TheUndampedVelocityIsUndefinedAtANonFiniteState) {
+    MillardMuscleParameters p = studyBiceps();
+    p.fiber_damping = 0.0;
+    const MillardMuscle muscle("biceps", p);
+    const std::string message = solveErrorAt(muscle, {0.5, std::nan(""), 0.338, 0.0});
+    EXPECT_EQ(message, "biceps: the undamped fiber velocity is undefined (cos pennation 1, "
+                       "activation 0.5, active force-length nan)");
+    EXPECT_EQ(solveErrorAt(muscle, {0.5, 0.21, 0.338, 0.0}), "");
+}
+
+// ---- Stiffnesses and powers against differences -------------------------------------------------
+
+TEST(MillardStiffness, FiberStiffnessIsTheForceLengthSlopeAtRest) {
+    // A rigid tendon at rest (path speed 0): ṽ = 0 and f_V = 1, so the fiber's stiffness is the
+    // slope of its force in its length, and along the tendon the slope of F cos φ in l cos φ.
+    MillardMuscleParameters p = studyBiceps();
+    p.ignore_tendon_compliance = true;
+    p.pennation_angle_at_optimal = 0.3;
+    const MillardMuscle muscle("biceps", p);
+    const double h = 1e-6; // central difference: rounding ~ε F / h, ~1e-9 relative
+    // Normalized fiber lengths 0.86, 1.09, 1.20: on both sides of l̃ = 1, not at it, where f_L
+    // peaks and the stiffness nearly vanishes (a relative comparison there measures rounding).
+    for (double L : {0.40, 0.48, 0.52}) {
+        const MuscleOutputs at = muscle.calcOutputs({0.6, 0.0, L, 0.0});
+        const MuscleOutputs longer = muscle.calcOutputs({0.6, 0.0, L + h, 0.0});
+        const MuscleOutputs shorter = muscle.calcOutputs({0.6, 0.0, L - h, 0.0});
+        const double k_fiber = (longer.fiber_force_N - shorter.fiber_force_N) /
+                               (longer.fiber_length_m - shorter.fiber_length_m);
+        const double k_along =
+            (longer.fiber_force_along_tendon_N - shorter.fiber_force_along_tendon_N) /
+            (longer.fiber_length_along_tendon_m - shorter.fiber_length_along_tendon_m);
+        std::cout << "[ measured ] L " << L << ": fiber " << at.fiber_stiffness_Npm / k_fiber - 1
+                  << ", along tendon " << at.fiber_stiffness_along_tendon_Npm / k_along - 1 << "\n";
+        // Measured within 1.6e-9 relative; bound ~10x (a missing pennation term is ~10%).
+        EXPECT_NEAR(at.fiber_stiffness_Npm, k_fiber, 2e-8 * std::abs(k_fiber)) << L;
+        EXPECT_NEAR(at.fiber_stiffness_along_tendon_Npm, k_along, 2e-8 * std::abs(k_along)) << L;
+        EXPECT_EQ(at.muscle_stiffness_Npm, at.fiber_stiffness_along_tendon_Npm);
+    }
+}
+
+TEST(MillardStiffness, TendonStiffnessIsTheTendonForceSlopeAndMuscleStiffnessTheirSeriesSum) {
+    const MillardMuscle muscle("biceps", studyBiceps());
+    const double a = 0.6, h = 1e-7;
+    for (double L : {0.33, 0.34, 0.36}) {
+        // The tendon alone: the fiber state held, the path stretched.
+        const double l = muscle.calcInitialEquilibrium(a, L).fiber_length_m;
+        const MuscleOutputs at = muscle.calcOutputs({a, l, L, 0.0});
+        const double k_tendon = (muscle.calcOutputs({a, l, L + h, 0.0}).tendon_force_N -
+                                 muscle.calcOutputs({a, l, L - h, 0.0}).tendon_force_N) /
+                                (2 * h);
+        // Fiber and tendon together, kept in static equilibrium as the path stretches: the
+        // tendon force's slope in the path length is the series stiffness k_F k_T / (k_F + k_T).
+        const double k_muscle = (muscle.calcInitialEquilibrium(a, L + h).tendon_force_N -
+                                 muscle.calcInitialEquilibrium(a, L - h).tendon_force_N) /
+                                (2 * h);
+        std::cout << "[ measured ] L " << L << ": tendon " << at.tendon_stiffness_Npm / k_tendon - 1
+                  << ", muscle " << at.muscle_stiffness_Npm / k_muscle - 1 << "\n";
+        // Measured within 1.2e-9 (tendon) and 5.2e-8 (muscle, through two equilibrium solves at
+        // 1e-8 F_o) relative; bounds ~10x.
+        EXPECT_NEAR(at.tendon_stiffness_Npm, k_tendon, 1e-8 * k_tendon) << L;
+        EXPECT_NEAR(at.muscle_stiffness_Npm, k_muscle, 5e-7 * k_muscle) << L;
+        EXPECT_LT(at.muscle_stiffness_Npm,
+                  std::min(at.tendon_stiffness_Npm, at.fiber_stiffness_along_tendon_Npm));
+    }
+}
+
+TEST(MillardPower, ThePowersBalanceAndTheElasticOnesDrainTheStoredEnergy) {
+    MillardMuscleParameters p = studyBiceps();
+    p.pennation_angle_at_optimal = 0.2;
+    const MillardMuscle muscle("biceps", p);
+    // Beyond optimal length (passive force ~2 N) with the fiber 1 mm longer than in static
+    // equilibrium: the tendon is taut and the fiber shortens, so every term is at work.
+    const double L = 0.5;
+    const double l = muscle.calcInitialEquilibrium(0.5, L).fiber_length_m + 0.001;
+    for (double speed : {-0.3, 0.0, 0.25}) {
+        const MuscleOutputs out = muscle.calcOutputs({0.5, l, L, speed});
+        // The path's power into the muscle is what the fiber (active and damping, passive) and
+        // the tendon absorb: −T L̇ = −(F_act + F_d) v − F_PE v − T v_T, to the velocity solve.
+        const double absorbed =
+            out.fiber_active_power_W + out.fiber_passive_power_W + out.tendon_power_W;
+        // The elastic powers are minus the rate of the stored energy along (l̇, L̇).
+        const double dt = 1e-7;
+        const double dE_dt =
+            (muscle.calcPotentialEnergy(l + dt * out.fiber_velocity_mps, L + dt * speed) -
+             muscle.calcPotentialEnergy(l - dt * out.fiber_velocity_mps, L - dt * speed)) /
+            (2 * dt);
+        std::cout << "[ measured ] speed " << speed << ": balance " << out.muscle_power_W - absorbed
+                  << " W, elastic " << out.fiber_passive_power_W + out.tendon_power_W + dE_dt
+                  << " W\n";
+        // The balance holds to the velocity solve's force tolerance (1e-10 F_o) times the fiber
+        // speed along the tendon (measured 4e-11 W).
+        EXPECT_NEAR(out.muscle_power_W, absorbed,
+                    1e-10 * 109.0 * std::abs(out.fiber_velocity_along_tendon_mps))
+            << speed;
+        // Measured within 4.7e-9 W of ~10 W; bound ~10x.
+        EXPECT_NEAR(out.fiber_passive_power_W + out.tendon_power_W, -dE_dt, 5e-8) << speed;
+    }
 }
 
 // ---- Initial equilibrium and energy -------------------------------------------------------------

@@ -420,6 +420,38 @@ TEST(SimulationTrouble, FiberAtMinimumLengthIsReportedOnceAndTheRunGoesOn) {
     EXPECT_LT(result.trajectory.getColumn("elbow_angle")[20], 2.8);
 }
 
+TEST(SimulationTrouble, InitialWarningsComeFirstInMuscleOrderThenTheRunsInTimeOrder) {
+    // Two undamped muscles (active force-length floor 0.1) whose tendons are slacker than their
+    // paths are long: neither can equilibrate (the fiber out-pulls a slack tendon even at its
+    // minimum length), both start there and are clamped from the first sample on.
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    spec.muscles[0].parameters.tendon_slack_length = 0.5;
+    spec.muscles[0].parameters.fiber_damping = 0.0;
+    MuscleSpec second = spec.muscles[0];
+    second.name = "brachialis";
+    spec.muscles.push_back(second);
+    const BuiltModel model(spec);
+    SimulationOptions options;
+    options.t_end_s = 0.1;
+    const SimulationResult result = simulate(model, options);
+    ASSERT_TRUE(result.completed) << result.failure_message;
+    ASSERT_EQ(result.warnings.size(), 4u);
+    EXPECT_EQ(
+        result.warnings[0].message.rfind("biceps: the initial equilibrium did not converge", 0), 0u)
+        << result.warnings[0].message;
+    EXPECT_EQ(
+        result.warnings[1].message.rfind("brachialis: the initial equilibrium did not converge", 0),
+        0u)
+        << result.warnings[1].message;
+    EXPECT_EQ(result.warnings[2].message.rfind("biceps: fiber at its minimum length", 0), 0u)
+        << result.warnings[2].message;
+    EXPECT_EQ(result.warnings[3].message.rfind("brachialis: fiber at its minimum length", 0), 0u)
+        << result.warnings[3].message;
+    for (std::size_t k = 1; k < result.warnings.size(); ++k) {
+        EXPECT_LE(result.warnings[k - 1].time_s, result.warnings[k].time_s);
+    }
+}
+
 TEST(SimulationTrouble, ARunThatCannotGoOnStopsWithTimeAndStateAndKeepsItsRows) {
     ModelSpec spec = makeArmModel(studyArmParameters());
     spec.muscles[0].excitation = std::make_shared<test::FailingExcitation>(0.5);

@@ -17,6 +17,8 @@ struct RandomCase {
     double fiber_damping;
     double activation_time_constant_s;
     double deactivation_time_constant_s;
+    bool rigid_tendon = false;           ///< not drawn: a variant the caller chooses
+    bool no_activation_dynamics = false; ///< not drawn: a variant the caller chooses
 };
 
 /// Case `index` of the sweep seeded with `seed`.
@@ -68,7 +70,10 @@ inline ModelSpec modelOf(const RandomCase& c) {
 struct CaseOutcome {
     bool completed = false;
     bool finite = true;
-    std::string failure; // the reported failure (time and state) when !completed
+    std::string failure;     // the reported failure (time and state) when !completed
+    double stopped_at_s = 0; // when !completed
+    double last_row_time_s = -1;
+    std::size_t rows = 0;
 };
 
 /// Runs one case with `integrator` at `accuracy` (default: OpenSim's settings).
@@ -85,7 +90,12 @@ inline CaseOutcome runCase(const RandomCase& c, double t_end_s,
     const SimulationResult result = simulate(model, options);
     outcome.completed = result.completed;
     outcome.failure = result.failure_message;
+    outcome.stopped_at_s = result.stopped_at_s;
     const Trajectory& t = result.trajectory;
+    outcome.rows = t.getNumRows();
+    if (t.getNumRows() > 0) {
+        outcome.last_row_time_s = t.get(t.getNumRows() - 1, 0);
+    }
     for (std::size_t r = 0; r < t.getNumRows(); ++r) {
         for (std::size_t k = 0; k < t.getNumColumns(); ++k) {
             outcome.finite = outcome.finite && std::isfinite(t.get(r, k));

@@ -139,9 +139,11 @@ FiberVelocitySolution solveDampedFiberVelocity(const MillardMuscle& muscle,
         }
     }
     if (!(std::abs(residual_N) <= tolerance_N)) {
-        throw MuscleSolveError(muscle.getName() +
-                               ": fiber-velocity Newton did not converge in 20 iterations "
-                               "(residual " +
+        // A non-finite residual (a non-finite state, e.g. a diverging trial stage) ends the loop
+        // at once; say so rather than blame the iteration count.
+        const std::string why = std::isfinite(residual_N) ? "did not converge in 20 iterations"
+                                                          : "cannot start from this state";
+        throw MuscleSolveError(muscle.getName() + ": fiber-velocity Newton " + why + " (residual " +
                                formatNumber(residual_N) + " N, activation " + formatNumber(a) +
                                ", fiber length " + formatNumber(position.geometry.fiber_length_m) +
                                " m)");
