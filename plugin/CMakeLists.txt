@@ -8,6 +8,10 @@
 # Exported for find_package(musclesim) and add_subdirectory alike.
 add_library(musclesim_physics
     src/physics/Excitation.cpp
+    src/physics/functions/FunctionData.cpp
+    src/physics/functions/PiecewiseFunctions.cpp
+    src/physics/functions/SimmSpline.cpp
+    src/physics/functions/ClosedFormFunctions.cpp
     src/physics/ActivationDynamics.cpp
     src/physics/FixedWidthPennation.cpp
     src/physics/MillardConfiguration.cpp
@@ -41,6 +45,7 @@ musclesim_set_warnings(musclesim_physics)
 
 add_library(musclesim_plugin
     src/support/Log.cpp
+    src/simbody/GcvSpline.cpp
     src/simbody/MuscleForce.cpp
     src/simbody/MusclePath.cpp
     src/model/ModelSpec.cpp
@@ -90,6 +95,7 @@ add_library(musclesim_io
     src/io/Sto.cpp
     src/io/Plot.cpp
     src/io/OsimElement.cpp
+    src/io/OsimFunctions.cpp
     src/io/OsimReader.cpp
     src/io/OsimSettings.cpp
     src/io/ExcitationText.cpp

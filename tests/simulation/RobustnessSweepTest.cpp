@@ -67,7 +67,7 @@ INSTANTIATE_TEST_SUITE_P(
         Variant{"RigidTendon", IntegratorKind::BogackiShampineRosenbrock, 1e-7, true, false},
         Variant{"NoActivationDynamics", IntegratorKind::BogackiShampineRosenbrock, 1e-7, false,
                 true}),
-    [](const ::testing::TestParamInfo<Variant>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<Variant>& variant) { return std::string(variant.param.name); });
 
 } // namespace
 } // namespace musclesim

@@ -147,14 +147,12 @@ std::optional<std::string> ElementReader::text(const char* tag) {
     return trimmed(c->GetText());
 }
 
-std::vector<double> ElementReader::numbers(const char* tag, std::size_t count,
-                                           const std::vector<double>& default_value) {
+std::vector<double> ElementReader::numberList(const char* tag) {
     const XMLElement* c = child(tag);
     if (!c) {
-        return default_value;
+        return {};
     }
-    const std::string text = trimmed(c->GetText());
-    std::istringstream stream(text);
+    std::istringstream stream(trimmed(c->GetText()));
     std::vector<double> values;
     std::string token;
     while (stream >> token) {
@@ -165,10 +163,20 @@ std::vector<double> ElementReader::numbers(const char* tag, std::size_t count,
         }
         values.push_back(value);
     }
+    return values;
+}
+
+std::vector<double> ElementReader::numbers(const char* tag, std::size_t count,
+                                           const std::vector<double>& default_value) {
+    const XMLElement* c = child(tag);
+    if (!c) {
+        return default_value;
+    }
+    const std::vector<double> values = numberList(tag);
     if (values.size() != count) {
         fail(c, "<" + std::string(tag) + "> of " + describe(m_element) + " has " +
-                    std::to_string(values.size()) + " numbers ('" + text + "'); expected " +
-                    std::to_string(count) + ", space-separated");
+                    std::to_string(values.size()) + " numbers ('" + trimmed(c->GetText()) +
+                    "'); expected " + std::to_string(count) + ", space-separated");
     }
     return values;
 }

@@ -54,6 +54,8 @@ public:
     Vec3d vec3(const char* tag, const Vec3d& default_value);
     std::vector<double> numbers(const char* tag, std::size_t count,
                                 const std::vector<double>& default_value);
+    /// Space-separated numbers, as many as there are (none if the child is absent).
+    std::vector<double> numberList(const char* tag);
 
     /// Throws naming the first child that was neither read nor ignorable.
     void finish() const;

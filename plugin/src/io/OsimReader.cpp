@@ -1,6 +1,7 @@
 #include "musclesim/io/OsimReader.h"
 
 #include "OsimElement.h"
+#include "OsimFunctions.h"
 #include "OsimSettings.h"
 
 #include <cstdlib>
@@ -268,30 +269,6 @@ MuscleSpec readMuscle(ElementReader r, const std::map<std::string, const XMLElem
     return m;
 }
 
-std::shared_ptr<const ExcitationSource> readFunction(ElementReader r) {
-    const std::string type = r.element()->Name();
-    std::shared_ptr<const ExcitationSource> result;
-    if (type == "StepFunction") {
-        StepExcitation::Parameters p;
-        p.transition_start_time_s = r.number("transition_start_time", p.transition_start_time_s);
-        p.transition_end_time_s = r.number("transition_end_time", p.transition_end_time_s);
-        p.start_value = r.number("start_value", p.start_value);
-        p.end_value = r.number("end_value", p.end_value);
-        try {
-            result = std::make_shared<StepExcitation>(p);
-        } catch (const std::exception& e) {
-            r.fail(r.element(), e.what());
-        }
-    } else if (type == "Constant") {
-        result = std::make_shared<ConstantExcitation>(r.number("value", 0.0));
-    } else {
-        r.fail(r.element(), "unsupported control function " + describe(r.element()) +
-                                " (musclesim reads StepFunction and Constant)");
-    }
-    r.finish();
-    return result;
-}
-
 /// Muscle name -> its excitation, from one PrescribedController.
 void readController(ElementReader r,
                     std::map<std::string, std::shared_ptr<const ExcitationSource>>& excitations,
@@ -316,13 +293,13 @@ void readController(ElementReader r,
         r.fail(r.element()->FirstChildElement("controls_file"),
                describe(r.element()) + " takes its controls from controls_file '" + *controls_file +
                    "', which musclesim does not read yet; give each actuator a function in its "
-                   "FunctionSet (StepFunction or Constant) instead");
+                   "FunctionSet instead");
     }
     std::vector<std::shared_ptr<const ExcitationSource>> functions;
     if (const XMLElement* set = r.child("FunctionSet")) {
         ElementReader set_reader(set, r.context());
         for (const XMLElement* f : listObjects(set_reader)) {
-            functions.push_back(readFunction(ElementReader(f, r.context())));
+            functions.push_back(readOsimFunction(ElementReader(f, r.context())));
         }
         set_reader.finish();
     }
@@ -510,9 +487,11 @@ ModelSpec readModel(const XMLElement* model_element, const OsimContext& context)
 
 } // namespace
 
-ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
-                        const std::vector<PropertySetting>& settings) {
-    tinyxml2::XMLDocument document;
+namespace {
+
+/// Parses `xml` into `document` and returns its <OpenSimDocument> root (version 4 or later).
+XMLElement* parseOpenSimDocument(tinyxml2::XMLDocument& document, const std::string& xml,
+                                 const std::string& source_name) {
     if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
         // tinyxml2's text is "Error=... ErrorID=... Line number=N: <detail>"; keep the detail.
         std::string detail = document.ErrorStr();
@@ -521,7 +500,6 @@ ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
         throw OsimError(source_name + ":" + std::to_string(document.ErrorLineNum()) +
                         ": malformed XML (" + document.ErrorName() + "): " + detail);
     }
-    OsimContext context{source_name, {}};
     XMLElement* root = document.RootElement();
     if (!root || std::string(root->Name()) != "OpenSimDocument") {
         throw OsimError(source_name + ":" + std::to_string(root ? root->GetLineNum() : 1) +
@@ -536,6 +514,43 @@ ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
                         "\"); musclesim reads the OpenSim 4 format: open and save the model in "
                         "OpenSim 4");
     }
+    return root;
+}
+
+std::string readWholeFile(const std::string& path, const char* what) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        throw OsimError(path + ": cannot open the " + what);
+    }
+    std::ostringstream text;
+    text << file.rdbuf();
+    return text.str();
+}
+
+} // namespace
+
+std::shared_ptr<const ExcitationSource> parseOsimFunctionText(const std::string& xml,
+                                                              const std::string& source_name) {
+    tinyxml2::XMLDocument document;
+    XMLElement* root = parseOpenSimDocument(document, xml, source_name);
+    const XMLElement* function = root->FirstChildElement();
+    if (!function) {
+        throw OsimError(source_name + ":" + std::to_string(root->GetLineNum()) +
+                        ": <OpenSimDocument> holds no function");
+    }
+    OsimContext context{source_name, {}};
+    return detail::readOsimFunction(ElementReader(function, context));
+}
+
+std::shared_ptr<const ExcitationSource> readOsimFunctionFile(const std::string& path) {
+    return parseOsimFunctionText(readWholeFile(path, "function file"), path);
+}
+
+ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
+                        const std::vector<PropertySetting>& settings) {
+    tinyxml2::XMLDocument document;
+    XMLElement* root = parseOpenSimDocument(document, xml, source_name);
+    OsimContext context{source_name, {}};
     XMLElement* model = root->FirstChildElement("Model");
     if (!model) {
         throw OsimError(source_name + ":" + std::to_string(root->GetLineNum()) +
@@ -548,13 +563,7 @@ ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
 }
 
 ModelSpec readOsimFile(const std::string& path, const std::vector<PropertySetting>& settings) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        throw OsimError(path + ": cannot open the model file");
-    }
-    std::ostringstream text;
-    text << file.rdbuf();
-    return parseOsimText(text.str(), path, settings);
+    return parseOsimText(readWholeFile(path, "model file"), path, settings);
 }
 
 } // namespace musclesim::io

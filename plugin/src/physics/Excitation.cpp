@@ -4,8 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace musclesim {
+
+double ExcitationSource::calcDerivative(double) const {
+    return std::numeric_limits<double>::quiet_NaN();
+}
 
 ConstantExcitation::ConstantExcitation(double value) : m_value(value) {
     requireParameter(std::isfinite(value), "Constant", "value", value, "a finite value");
@@ -68,9 +73,11 @@ double StepExcitation::calcDerivative(double time_s) const {
         (time_s - p.transition_end_time_s) * direction >= 0.0) {
         return 0.0;
     }
-    const double xi = (time_s - p.transition_start_time_s) * m_inverse_duration_per_s;
-    return (p.end_value - p.start_value) * m_inverse_duration_per_s * 30.0 * xi * xi * (xi - 1.0) *
-           (xi - 1.0);
+    // Simbody's stepAny derivative in its operation order: (r 30 w²) Δy with w = ξ (ξ − 1).
+    const double xi = std::min(
+        1.0, std::max(0.0, (time_s - p.transition_start_time_s) * m_inverse_duration_per_s));
+    const double w = xi * (xi - 1.0);
+    return (m_inverse_duration_per_s * 30.0 * w * w) * (p.end_value - p.start_value);
 }
 
 std::string StepExcitation::describe() const {

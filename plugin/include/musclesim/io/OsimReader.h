@@ -6,9 +6,11 @@ describes musclesim's class of model.
 Read: `Model` (gravity), `BodySet/Body` (mass, mass_center, inertia), `JointSet/PinJoint` (its
 offset frames and coordinate: default value and speed, locked),
 `ForceSet/Millard2012EquilibriumMuscle` (all its properties, its four curve objects, the
-`GeometryPath` path points), and `ControllerSet/PrescribedController` with a `StepFunction` or
-`Constant` per actuator, naming its actuators by `<socket_actuators>` (4.x) or `<actuator_list>`
-(older files). A property absent from the file takes OpenSim 4.5.2's default.
+`GeometryPath` path points), and `ControllerSet/PrescribedController` with a function per actuator
+(StepFunction, Constant, LinearFunction, PolynomialFunction, Sine, MultiplierFunction,
+PiecewiseConstantFunction, PiecewiseLinearFunction, SimmSpline, GCVSpline), naming its actuators by
+`<socket_actuators>` (4.x) or `<actuator_list>` (older files). A property absent from the file takes
+OpenSim 4.5.2's default.
 
 Ignored (no effect on the dynamics): geometry, appearance, markers, contact geometry without forces,
 probes, credits, units, a coordinate's range and `clamped` flag. Anything else is refused with an
@@ -22,6 +24,9 @@ know is refused like an unknown element.
 */
 
 #include "musclesim/model/ModelSpec.h"
+#include "musclesim/physics/Excitation.h"
+
+#include <memory>
 
 #include <stdexcept>
 #include <string>
@@ -53,5 +58,12 @@ ModelSpec readOsimFile(const std::string& path, const std::vector<PropertySettin
 /// The same from XML text; `source_name` stands for the file in messages.
 ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
                         const std::vector<PropertySetting>& settings = {});
+
+/// The function an OpenSim document holds as its one element (e.g. a `<GCVSpline>` written by
+/// OpenSim's Function::print), as an excitation source: every Function type the model reader
+/// takes in a PrescribedController. Throws OsimError with the line for what it cannot read.
+std::shared_ptr<const ExcitationSource> parseOsimFunctionText(const std::string& xml,
+                                                              const std::string& source_name);
+std::shared_ptr<const ExcitationSource> readOsimFunctionFile(const std::string& path);
 
 } // namespace musclesim::io

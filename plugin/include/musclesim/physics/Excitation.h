@@ -23,6 +23,11 @@ public:
     virtual std::unique_ptr<ExcitationSource> clone() const = 0;
     /// One line for logs and reports, e.g. "step 0.3 -> 1 over [0.5, 3] s".
     virtual std::string describe() const = 0;
+    /// du/dt [1/s] at time t [s]; NaN when the source does not provide it (the default).
+    virtual double calcDerivative(double time_s) const;
+    /// Times [s] at which u jumps (e.g. a piecewise-constant function's knots), ascending. A
+    /// simulation ends an integrator step at each so no step straddles a jump. Empty by default.
+    virtual std::vector<double> getDiscontinuityTimes() const { return {}; }
     /// What is valid but probably not meant (e.g. a reversed step), one message each, for the
     /// caller to report (the physics core logs nothing; MuscleForce logs these when the source
     /// joins a system). Empty by default.
@@ -36,6 +41,7 @@ public:
     /// end and poison every output).
     explicit ConstantExcitation(double value);
     double calcValue(double) const override { return m_value; }
+    double calcDerivative(double) const override { return 0.0; }
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<ConstantExcitation>(*this);
     }
@@ -64,8 +70,7 @@ public:
     explicit StepExcitation(const Parameters& parameters);
 
     double calcValue(double time_s) const override;
-    /// du/dt [1/s].
-    double calcDerivative(double time_s) const;
+    double calcDerivative(double time_s) const override;
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<StepExcitation>(*this);
     }
