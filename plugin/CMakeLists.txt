@@ -57,6 +57,7 @@ add_library(musclesim_plugin
     src/integrators/StiffnessSwitchingPolicy.cpp
     src/integrators/SystemEvaluator.cpp
     src/simulation/Simulation.cpp
+    src/simulation/Stepper.cpp
     src/simulation/Trajectory.cpp
     src/simulation/TrajectoryColumns.cpp
     src/simulation/TrajectoryStatistics.cpp

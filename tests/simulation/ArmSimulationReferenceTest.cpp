@@ -1,6 +1,8 @@
-// Whole simulations against OpenSim 4.5.2: the README arm and the study's three simulations,
-// 10 s each at integrator accuracy 1e-9 (Runge-Kutta-Merson), compared at every row kept in
-// data/simulations/ (every 10 ms).
+// Whole simulations against OpenSim 4.5.2: the README arm and the study's three simulations, and
+// the study's arm under five other excitation functions (PiecewiseLinearFunction,
+// PiecewiseConstantFunction, SimmSpline, a cubic GCVSpline, Sine), 10 s each at integrator
+// accuracy 1e-9 (Runge-Kutta-Merson), compared at every row kept in data/simulations/ and
+// data/simulations_t2/ (every 10 ms).
 
 #include "support/CsvTable.h"
 
@@ -19,7 +21,9 @@ namespace {
 struct SimulationCase {
     std::string file;
     ArmParameters arm;
-    bool from_osim; // read data/osim/<file>.osim (as OpenSim wrote it) instead of building inline
+    bool from_osim; // read <osim folder>/<file>.osim (as OpenSim wrote it) instead of inline
+    std::string osim_folder = "osim";             // under data/
+    std::string reference_folder = "simulations"; // under data/
 };
 
 std::ostream& operator<<(std::ostream& out, const SimulationCase& c) {
@@ -36,6 +40,16 @@ std::vector<SimulationCase> cases(bool from_osim) {
             {"paper_sim3", sim3, from_osim}};
 }
 
+/// The study's arm as OpenSim wrote it with each function in its PrescribedController.
+std::vector<SimulationCase> functionCases() {
+    std::vector<SimulationCase> result;
+    for (const char* file :
+         {"piecewise_linear", "piecewise_constant", "simm_spline", "gcv_cubic", "sine"}) {
+        result.push_back({file, studyArmParameters(), true, "simulations_t2", "simulations_t2"});
+    }
+    return result;
+}
+
 struct Tolerance {
     const char* column;
     double asked;   // the bound
@@ -46,6 +60,8 @@ struct Tolerance {
 // 5.4e-10 m, fiber and tendon force 1.5e-6 N, fiber velocity 1.4e-7 m/s (all on the README arm) --
 // the size of OpenSim's own reproducibility (5.5e-9 rad, 2.3e-8, 1.4e-9 m, 3.6e-6 N:
 // shared/reference/README.md). The bounds are ~10x the measured errors, well inside the issue's.
+// The five excitation-function runs stay inside them (worst: SimmSpline, 2.9e-9 rad, activation
+// 1.9e-8, 3.0e-10 m, 1.1e-6 N, around its fastest rise at ~3 s; excitations equal to the bit).
 constexpr Tolerance kTolerances[] = {
     {"elbow_angle", 1e-5, 2e-8},      {"activation", 3e-7, 5e-8},   {"fiber_length", 1e-7, 6e-9},
     {"fiber_force", 1e-4, 2e-5},      {"tendon_force", 1e-4, 2e-5}, {"elbow_speed", 1e-4, 1e-7},
@@ -67,10 +83,11 @@ class ArmSimulationReference : public ::testing::TestWithParam<SimulationCase> {
 
 TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
     const SimulationCase& c = GetParam();
-    const auto reference = test::CsvTable::read(test::dataPath("simulations/" + c.file + ".csv"));
-    const BuiltModel model(c.from_osim
-                               ? io::readOsimFile(test::dataPath("osim/" + c.file + ".osim"))
-                               : makeArmModel(c.arm));
+    const auto reference =
+        test::CsvTable::read(test::dataPath(c.reference_folder + "/" + c.file + ".csv"));
+    const BuiltModel model(
+        c.from_osim ? io::readOsimFile(test::dataPath(c.osim_folder + "/" + c.file + ".osim"))
+                    : makeArmModel(c.arm));
     SimulationOptions options;
     options.t_end_s = 10.0;
     options.output_interval_s = 0.01; // the rows kept in data/
@@ -117,6 +134,8 @@ INSTANTIATE_TEST_SUITE_P(BuiltInline, ArmSimulationReference, ::testing::ValuesI
 // The .osim files OpenSim itself wrote for the same runs, read by musclesim's reader.
 INSTANTIATE_TEST_SUITE_P(ReadFromOsim, ArmSimulationReference, ::testing::ValuesIn(cases(true)),
                          caseName);
+INSTANTIATE_TEST_SUITE_P(ExcitationFunctions, ArmSimulationReference,
+                         ::testing::ValuesIn(functionCases()), caseName);
 
 } // namespace
 } // namespace musclesim

@@ -1,7 +1,6 @@
 #include "musclesim/simulation/Simulation.h"
 
-#include "musclesim/integrators/BogackiShampineIntegrator.h"
-#include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
+#include "Stepper.h"
 
 #include "musclesim/simulation/TrajectoryColumns.h"
 
@@ -20,143 +19,6 @@ namespace musclesim {
 using namespace SimTK;
 
 namespace {
-
-/// One integrator behind the sampling loop: Simbody's (through its Integrator interface) or
-/// musclesim's own Bogacki-Shampine pair.
-class Stepper {
-public:
-    virtual ~Stepper() = default;
-    virtual void initialize(const State& state) = 0;
-    /// Steps until `t_report_s` is reached, calling `after_step` with every accepted state.
-    virtual void advanceTo(double t_report_s,
-                           const std::function<void(const State&)>& after_step) = 0;
-    virtual const State& getState() const = 0;
-    virtual IntegratorStatistics getStatistics() const = 0;
-};
-
-class SimbodyStepper final : public Stepper {
-public:
-    SimbodyStepper(IntegratorKind kind, const System& system, const SimulationOptions& options)
-        : m_integrator(make(kind, system)) {
-        m_integrator->setAccuracy(options.accuracy);
-        // Simbody 3.7's CPodes without interpolation stops one sample short of the final time
-        // and reports it reached (EndOfSimulation at t_end - interval): it always interpolates.
-        m_integrator->setAllowInterpolation(options.interpolate_outputs ||
-                                            kind == IntegratorKind::CPodes);
-        m_integrator->setReturnEveryInternalStep(true);
-        m_integrator->setFinalTime(options.t_end_s);
-    }
-    void initialize(const State& state) override { m_integrator->initialize(state); }
-    void advanceTo(double t_report_s,
-                   const std::function<void(const State&)>& after_step) override {
-        for (;;) {
-            const Integrator::SuccessfulStepStatus status = m_integrator->stepTo(t_report_s);
-            after_step(m_integrator->getState());
-            if (status == Integrator::ReachedReportTime || status == Integrator::EndOfSimulation ||
-                m_integrator->getTime() >= t_report_s) {
-                break;
-            }
-        }
-        if (m_integrator->isSimulationOver() &&
-            m_integrator->getTerminationReason() != Integrator::ReachedFinalTime) {
-            throw std::runtime_error(
-                Integrator::getTerminationReasonString(m_integrator->getTerminationReason()));
-        }
-        if (m_integrator->getTime() < t_report_s) {
-            throw std::runtime_error("the integrator ended before the report time " +
-                                     formatNumber(t_report_s) + " s");
-        }
-    }
-    const State& getState() const override { return m_integrator->getState(); }
-    IntegratorStatistics getStatistics() const override {
-        IntegratorStatistics s;
-        s.steps_taken = m_integrator->getNumStepsTaken();
-        s.steps_attempted = m_integrator->getNumStepsAttempted();
-        s.derivative_evaluations = m_integrator->getNumRealizations();
-        return s;
-    }
-
-private:
-    static std::unique_ptr<Integrator> make(IntegratorKind kind, const System& system) {
-        switch (kind) {
-        case IntegratorKind::RungeKuttaMerson:
-            return std::make_unique<RungeKuttaMersonIntegrator>(system);
-        case IntegratorKind::RungeKuttaFeldberg:
-            return std::make_unique<RungeKuttaFeldbergIntegrator>(system);
-        case IntegratorKind::RungeKutta3:
-            return std::make_unique<RungeKutta3Integrator>(system);
-        case IntegratorKind::CPodes:
-            return std::make_unique<CPodesIntegrator>(system);
-        case IntegratorKind::BogackiShampine:
-        case IntegratorKind::BogackiShampineRosenbrock:
-            break;
-        }
-        throw std::invalid_argument("not one of Simbody's integrators");
-    }
-    std::unique_ptr<Integrator> m_integrator;
-};
-
-/// The step and evaluation counts of one of musclesim's own integrators.
-template <class OwnIntegrator> IntegratorStatistics countsOf(const OwnIntegrator& integrator) {
-    IntegratorStatistics s;
-    s.steps_taken = integrator.getNumStepsTaken();
-    s.steps_attempted = integrator.getNumStepsAttempted();
-    s.derivative_evaluations = integrator.getNumRealizations();
-    return s;
-}
-
-class BogackiShampineStepper final : public Stepper {
-public:
-    BogackiShampineStepper(const System& system, const SimulationOptions& options)
-        : m_integrator(system) {
-        m_integrator.setAccuracy(options.accuracy);
-        // A BuiltModel's only prescribed motion is Motion::Steady on its locked coordinates.
-        m_integrator.setPrescribedMotionIsSteady(true);
-    }
-    void initialize(const State& state) override { m_integrator.initialize(state); }
-    void advanceTo(double t_report_s,
-                   const std::function<void(const State&)>& after_step) override {
-        while (m_integrator.getTime() < t_report_s) {
-            m_integrator.step(t_report_s);
-            after_step(m_integrator.getState());
-        }
-    }
-    const State& getState() const override { return m_integrator.getState(); }
-    IntegratorStatistics getStatistics() const override { return countsOf(m_integrator); }
-
-private:
-    BogackiShampineIntegrator m_integrator;
-};
-
-class StiffnessSwitchingStepper final : public Stepper {
-public:
-    StiffnessSwitchingStepper(const System& system, const SimulationOptions& options)
-        : m_integrator(system) {
-        m_integrator.setAccuracy(options.accuracy);
-        m_integrator.setPrescribedMotionIsSteady(true); // as BogackiShampineStepper
-        m_integrator.setFinalTime(options.t_end_s);
-    }
-    void initialize(const State& state) override { m_integrator.initialize(state); }
-    void advanceTo(double t_report_s,
-                   const std::function<void(const State&)>& after_step) override {
-        m_integrator.advanceTo(t_report_s, after_step);
-    }
-    const State& getState() const override { return m_integrator.getState(); }
-    IntegratorStatistics getStatistics() const override { return countsOf(m_integrator); }
-
-private:
-    StiffnessSwitchingIntegrator m_integrator;
-};
-
-std::unique_ptr<Stepper> makeStepper(const System& system, const SimulationOptions& options) {
-    if (options.integrator == IntegratorKind::BogackiShampine) {
-        return std::make_unique<BogackiShampineStepper>(system, options);
-    }
-    if (options.integrator == IntegratorKind::BogackiShampineRosenbrock) {
-        return std::make_unique<StiffnessSwitchingStepper>(system, options);
-    }
-    return std::make_unique<SimbodyStepper>(options.integrator, system, options);
-}
 
 /// "t = 1.25 s; elbow_coord_0 = 1.3 rad, ...; biceps.activation = 0.4, biceps.fiber_length = ..."
 std::string describeState(const BuiltModel& model, const State& state) {
@@ -194,6 +56,21 @@ std::string oneLine(const std::string& text) {
         out += c;
     }
     return out;
+}
+
+/// The times in (t0, t_end) at which some muscle's excitation jumps, ascending, each once.
+std::vector<double> collectJumpTimes(const BuiltModel& model, double t0, double t_end) {
+    std::vector<double> jumps;
+    for (const MuscleForce& muscle : model.getMuscles()) {
+        for (double t : muscle.getExcitationSource().getDiscontinuityTimes()) {
+            if (t > t0 && t < t_end) {
+                jumps.push_back(t);
+            }
+        }
+    }
+    std::sort(jumps.begin(), jumps.end());
+    jumps.erase(std::unique(jumps.begin(), jumps.end()), jumps.end());
+    return jumps;
 }
 
 void validateOptions(const SimulationOptions& o) {
@@ -282,7 +159,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     SimulationResult result;
     result.trajectory = makeTrajectory(model);
 
-    std::unique_ptr<Stepper> stepper = makeStepper(system, options);
+    std::unique_ptr<detail::Stepper> stepper = detail::makeStepper(system, options);
 
     std::vector<bool> clamp_reported(model.getMuscles().size(), false);
     auto checkClamps = [&](const State& state) {
@@ -315,20 +192,39 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     }
     const auto num_intervals =
         static_cast<long>(std::ceil((t_end - t0) / options.output_interval_s - 1e-9));
+    // Where an excitation jumps, a segment of the integration ends and the next starts an ulp
+    // later (Stepper): its value exactly at the jump is OpenSim's (the sample there shows it),
+    // and no step uses it for time after the jump.
+    const std::vector<double> jumps = collectJumpTimes(model, t0, t_end);
+    std::size_t next_jump = 0;
+    auto segmentEnd = [&] { return next_jump < jumps.size() ? jumps[next_jump] : t_end; };
+    auto restartAfterJump = [&] {
+        State after = stepper->getState();
+        after.updTime() = std::nextafter(jumps[next_jump], SimTK::Infinity);
+        ++next_jump;
+        stepper->restart(after, segmentEnd());
+    };
     try {
-        stepper->initialize(initial_state);
+        stepper->start(initial_state, segmentEnd());
         system.realize(stepper->getState(), Stage::Acceleration);
         result.trajectory.appendRow(sampleRow(model, stepper->getState()));
         checkClamps(stepper->getState());
         for (long k = 1; k <= num_intervals; ++k) {
             const double t_report =
                 std::min(t_end, t0 + static_cast<double>(k) * options.output_interval_s);
+            while (next_jump < jumps.size() && jumps[next_jump] < t_report) {
+                stepper->advanceTo(jumps[next_jump], after_step);
+                restartAfterJump();
+            }
             stepper->advanceTo(t_report, after_step);
             const State& state = stepper->getState();
             system.realize(state, Stage::Acceleration);
             result.trajectory.appendRow(sampleRow(model, state));
             if (options.progress) {
                 options.progress(state.getTime(), t_end);
+            }
+            if (next_jump < jumps.size() && jumps[next_jump] == t_report && t_report < t_end) {
+                restartAfterJump();
             }
         }
         result.completed = true;

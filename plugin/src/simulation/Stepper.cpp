@@ -1,0 +1,170 @@
+#include "Stepper.h"
+
+#include "musclesim/integrators/BogackiShampineIntegrator.h"
+#include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
+#include "musclesim/physics/NumberText.h"
+
+#include <stdexcept>
+
+namespace musclesim::detail {
+
+using namespace SimTK;
+
+void Stepper::restart(const State& state, double t_stop_s) {
+    const IntegratorStatistics segment = getSegmentStatistics();
+    m_earlier_segments.steps_taken += segment.steps_taken;
+    m_earlier_segments.steps_attempted += segment.steps_attempted;
+    m_earlier_segments.derivative_evaluations += segment.derivative_evaluations;
+    initialize(state, t_stop_s);
+}
+
+IntegratorStatistics Stepper::getStatistics() const {
+    IntegratorStatistics s = getSegmentStatistics();
+    s.steps_taken += m_earlier_segments.steps_taken;
+    s.steps_attempted += m_earlier_segments.steps_attempted;
+    s.derivative_evaluations += m_earlier_segments.derivative_evaluations;
+    return s;
+}
+
+namespace {
+
+class SimbodyStepper final : public Stepper {
+public:
+    SimbodyStepper(IntegratorKind kind, const System& system, const SimulationOptions& options)
+        : m_integrator(make(kind, system)) {
+        m_integrator->setAccuracy(options.accuracy);
+        // Simbody 3.7's CPodes without interpolation stops one sample short of the final time
+        // and reports it reached (EndOfSimulation at t_end - interval): it always interpolates.
+        m_integrator->setAllowInterpolation(options.interpolate_outputs ||
+                                            kind == IntegratorKind::CPodes);
+        m_integrator->setReturnEveryInternalStep(true);
+    }
+    void advanceTo(double t_report_s,
+                   const std::function<void(const State&)>& after_step) override {
+        for (;;) {
+            const Integrator::SuccessfulStepStatus status = m_integrator->stepTo(t_report_s);
+            after_step(m_integrator->getState());
+            if (status == Integrator::ReachedReportTime || status == Integrator::EndOfSimulation ||
+                m_integrator->getTime() >= t_report_s) {
+                break;
+            }
+        }
+        if (m_integrator->isSimulationOver() &&
+            m_integrator->getTerminationReason() != Integrator::ReachedFinalTime) {
+            throw std::runtime_error(
+                Integrator::getTerminationReasonString(m_integrator->getTerminationReason()));
+        }
+        if (m_integrator->getTime() < t_report_s) {
+            throw std::runtime_error("the integrator ended before the report time " +
+                                     formatNumber(t_report_s) + " s");
+        }
+    }
+    const State& getState() const override { return m_integrator->getState(); }
+
+protected:
+    void initialize(const State& state, double t_stop_s) override {
+        m_integrator->setFinalTime(t_stop_s);
+        // Simbody keeps some counts across initialize(); each segment reports its own.
+        m_integrator->resetAllStatistics();
+        m_integrator->initialize(state);
+    }
+    IntegratorStatistics getSegmentStatistics() const override {
+        IntegratorStatistics s;
+        s.steps_taken = m_integrator->getNumStepsTaken();
+        s.steps_attempted = m_integrator->getNumStepsAttempted();
+        s.derivative_evaluations = m_integrator->getNumRealizations();
+        return s;
+    }
+
+private:
+    static std::unique_ptr<Integrator> make(IntegratorKind kind, const System& system) {
+        switch (kind) {
+        case IntegratorKind::RungeKuttaMerson:
+            return std::make_unique<RungeKuttaMersonIntegrator>(system);
+        case IntegratorKind::RungeKuttaFeldberg:
+            return std::make_unique<RungeKuttaFeldbergIntegrator>(system);
+        case IntegratorKind::RungeKutta3:
+            return std::make_unique<RungeKutta3Integrator>(system);
+        case IntegratorKind::CPodes:
+            return std::make_unique<CPodesIntegrator>(system);
+        case IntegratorKind::BogackiShampine:
+        case IntegratorKind::BogackiShampineRosenbrock:
+            break;
+        }
+        throw std::invalid_argument("not one of Simbody's integrators");
+    }
+    std::unique_ptr<Integrator> m_integrator;
+};
+
+/// The step and evaluation counts of one of musclesim's own integrators.
+template <class OwnIntegrator> IntegratorStatistics countsOf(const OwnIntegrator& integrator) {
+    IntegratorStatistics s;
+    s.steps_taken = integrator.getNumStepsTaken();
+    s.steps_attempted = integrator.getNumStepsAttempted();
+    s.derivative_evaluations = integrator.getNumRealizations();
+    return s;
+}
+
+class BogackiShampineStepper final : public Stepper {
+public:
+    BogackiShampineStepper(const System& system, const SimulationOptions& options)
+        : m_integrator(system) {
+        m_integrator.setAccuracy(options.accuracy);
+        // A BuiltModel's only prescribed motion is Motion::Steady on its locked coordinates.
+        m_integrator.setPrescribedMotionIsSteady(true);
+    }
+    void advanceTo(double t_report_s,
+                   const std::function<void(const State&)>& after_step) override {
+        while (m_integrator.getTime() < t_report_s) {
+            m_integrator.step(t_report_s);
+            after_step(m_integrator.getState());
+        }
+    }
+    const State& getState() const override { return m_integrator.getState(); }
+
+protected:
+    // Its steps never pass the report time, so a stop time adds nothing.
+    void initialize(const State& state, double) override { m_integrator.initialize(state); }
+    IntegratorStatistics getSegmentStatistics() const override { return countsOf(m_integrator); }
+
+private:
+    BogackiShampineIntegrator m_integrator;
+};
+
+class StiffnessSwitchingStepper final : public Stepper {
+public:
+    StiffnessSwitchingStepper(const System& system, const SimulationOptions& options)
+        : m_integrator(system) {
+        m_integrator.setAccuracy(options.accuracy);
+        m_integrator.setPrescribedMotionIsSteady(true); // as BogackiShampineStepper
+    }
+    void advanceTo(double t_report_s,
+                   const std::function<void(const State&)>& after_step) override {
+        m_integrator.advanceTo(t_report_s, after_step);
+    }
+    const State& getState() const override { return m_integrator.getState(); }
+
+protected:
+    void initialize(const State& state, double t_stop_s) override {
+        m_integrator.setFinalTime(t_stop_s); // W steps run freely, but not past a jump
+        m_integrator.initialize(state);
+    }
+    IntegratorStatistics getSegmentStatistics() const override { return countsOf(m_integrator); }
+
+private:
+    StiffnessSwitchingIntegrator m_integrator;
+};
+
+} // namespace
+
+std::unique_ptr<Stepper> makeStepper(const System& system, const SimulationOptions& options) {
+    if (options.integrator == IntegratorKind::BogackiShampine) {
+        return std::make_unique<BogackiShampineStepper>(system, options);
+    }
+    if (options.integrator == IntegratorKind::BogackiShampineRosenbrock) {
+        return std::make_unique<StiffnessSwitchingStepper>(system, options);
+    }
+    return std::make_unique<SimbodyStepper>(options.integrator, system, options);
+}
+
+} // namespace musclesim::detail

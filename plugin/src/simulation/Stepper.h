@@ -1,0 +1,43 @@
+#pragma once
+// The integrators behind the sampling loop, behind one interface: Simbody's (through its
+// Integrator) and musclesim's own. Internal to the simulation library.
+
+#include "musclesim/simulation/Simulation.h"
+
+#include <Simbody.h>
+
+#include <functional>
+#include <memory>
+
+namespace musclesim::detail {
+
+/// One integration, possibly in segments: an input that jumps (a piecewise-constant excitation)
+/// ends a segment, and the next starts afresh just after the jump so that no step's stages
+/// straddle it (an explicit method's first stage would otherwise use the value before the jump
+/// for a step that lies after it).
+class Stepper {
+public:
+    virtual ~Stepper() = default;
+    /// Starts from `state`; no step passes t_stop_s (the run's end, or the next jump).
+    void start(const SimTK::State& state, double t_stop_s) { initialize(state, t_stop_s); }
+    /// Starts a new segment from `state` (the current one, at a jump), keeping the counts so far.
+    void restart(const SimTK::State& state, double t_stop_s);
+    /// Steps until `t_report_s` is reached, calling `after_step` with every accepted state.
+    virtual void advanceTo(double t_report_s,
+                           const std::function<void(const SimTK::State&)>& after_step) = 0;
+    virtual const SimTK::State& getState() const = 0;
+    /// Steps, attempts and evaluations over all segments.
+    IntegratorStatistics getStatistics() const;
+
+protected:
+    virtual void initialize(const SimTK::State& state, double t_stop_s) = 0;
+    /// The counts of the current segment.
+    virtual IntegratorStatistics getSegmentStatistics() const = 0;
+
+private:
+    IntegratorStatistics m_earlier_segments;
+};
+
+std::unique_ptr<Stepper> makeStepper(const SimTK::System& system, const SimulationOptions& options);
+
+} // namespace musclesim::detail
