@@ -11,6 +11,7 @@ add_library(musclesim_physics
     src/physics/functions/FunctionData.cpp
     src/physics/functions/PiecewiseFunctions.cpp
     src/physics/functions/SimmSpline.cpp
+    src/physics/functions/ControlLinear.cpp
     src/physics/functions/ClosedFormFunctions.cpp
     src/physics/ActivationDynamics.cpp
     src/physics/FixedWidthPennation.cpp
@@ -97,6 +98,8 @@ add_library(musclesim_io
     src/io/Plot.cpp
     src/io/OsimElement.cpp
     src/io/OsimFunctions.cpp
+    src/io/OsimControllers.cpp
+    src/io/ControlsFile.cpp
     src/io/OsimReader.cpp
     src/io/OsimSettings.cpp
     src/io/ExcitationText.cpp

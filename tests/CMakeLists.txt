@@ -30,7 +30,7 @@ endfunction()
 
 foreach(test ActivationDynamicsTest ExcitationTest CurveReferenceTest CurveInvariantsTest
         CurveParameterValidationTest SegmentedQuinticBezierCurveTest MillardMuscleReferenceTest
-        MillardMuscleTest EquilibriumGridTest)
+        MillardMuscleTest EquilibriumGridTest FunctionsTest)
     musclesim_add_physics_test(${test})
 endforeach()
 # Every public physics header compiles on its own against musclesim::physics alone.

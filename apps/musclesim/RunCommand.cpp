@@ -20,8 +20,8 @@ int runModel(const RunOptions& options) {
         settings.push_back(io::parsePropertySetting(text));
     }
     ModelSpec spec = io::readOsimFile(options.model_path, settings);
-    if (options.excitation) {
-        spec.setEveryExcitation(io::parseExcitationText(*options.excitation, "--excitation"));
+    for (const std::string& excitation : options.excitations) {
+        io::applyExcitationText(spec, excitation, "--excitation", options.model_path);
     }
     if (options.activation_formulation) {
         spec.setEveryActivationFormulation(*options.activation_formulation);
@@ -34,6 +34,10 @@ int runModel(const RunOptions& options) {
         io::requireOutputFolder(*options.plot_path, "--plot");
     }
     const BuiltModel model(spec);
+    for (const MuscleSpec& muscle : spec.muscles) { // what drives each muscle, and from where
+        std::printf("musclesim: %s excitation: %s\n", muscle.name.c_str(),
+                    muscle.excitation ? muscle.excitation->describe().c_str() : "constant 0");
+    }
 
     SimulationOptions simulation = options.simulation;
     const bool terminal = isatty(fileno(stderr)) != 0;

@@ -12,7 +12,7 @@ namespace musclesim::app {
 struct RunOptions {
     std::string model_path;
     SimulationOptions simulation;           // t_end, output interval, accuracy, integrator, ...
-    std::optional<std::string> excitation;  // "step:T0,T1,U0,U1" or "constant:U"
+    std::vector<std::string> excitations;   // "[MUSCLE=]FORM" (io/ExcitationText.h), in order
     std::vector<std::string> settings;      // "COMPONENT.PROPERTY=VALUE"
     std::optional<std::string> output_path; // .sto or .csv
     std::optional<std::string> plot_path;   // .png

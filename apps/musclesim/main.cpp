@@ -88,9 +88,17 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulat
                "time; --integrator rk-merson --accuracy 1e-5 uses OpenSim's method and settings");
     cmd->add_option("MODEL", run.model_path, "The .osim model file")->required();
     addSimulationOptions(*cmd, run.simulation, shared, "Simulated time [s]");
-    cmd->add_option("--excitation", run.excitation,
-                    "Replace every muscle's control: step:T0,T1,U0,U1 (OpenSim StepFunction) or "
-                    "constant:U");
+    cmd->add_option("--excitation", run.excitations,
+                    "Replace a control, repeatable, in order: [MUSCLE=]FORM (without MUSCLE, "
+                    "every muscle's), FORM one of step:T0,T1,U0,U1 (StepFunction), constant:U, "
+                    "linear:T,U;T,U;... (PiecewiseLinearFunction), piecewise-constant:T,U;... "
+                    "(PiecewiseConstantFunction), spline:T,U;... (SimmSpline), "
+                    "sine:AMPLITUDE,OMEGA,PHASE,OFFSET (Sine, OMEGA in rad/s), "
+                    "file:CONTROLS.sto[:METHOD] (a column per muscle, read as OpenSim's "
+                    "PrescribedController reads it: METHOD 0 piecewise constant, 1 linear "
+                    "(default), 3 cubic, 5 quintic); quote forms with ';'")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     cmd->add_option(
         "--set", run.settings,
         "COMPONENT.PROPERTY=VALUE, repeatable: COMPONENT a name or path, PROPERTY an "
@@ -131,7 +139,7 @@ void addSweepCommand(CLI::App& app, musclesim::app::SweepCommandOptions& options
                          "Simulated time [s] (a t_end column overrides)");
     cmd->add_option(
         "--excitation", sweep.excitation,
-        "Every run's excitation unless its row gives one: step:T0,T1,U0,U1 or constant:U");
+        "Every run's excitation unless its row gives one: [MUSCLE=]FORM as run's --excitation");
 }
 
 /// Applies the shared options that are not SimulationOptions fields.

@@ -278,10 +278,10 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
 
     r = run("run " + model() + " --excitation step:1,2");
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--excitation step:1,2: expected step:T0,T1,U0,U1")) << r.output;
+    EXPECT_TRUE(contains(r.output, "--excitation step:1,2: allowed: step:T0,T1,U0,U1")) << r.output;
 }
 
-TEST_F(AppCli, AControlsFileIsRefusedNotIgnored) {
+TEST_F(AppCli, AMissingControlsFileIsRefusedWithItsLine) {
     // OpenSim would take the excitation from the file; running with zero excitation instead
     // (exit 0) would be a silent wrong answer.
     std::string text = fileText(model());
@@ -293,8 +293,8 @@ TEST_F(AppCli, AControlsFileIsRefusedNotIgnored) {
     std::ofstream(path("controls.osim")) << text;
     const Invocation r = run("run " + path("controls.osim") + " --t-end 0.1");
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "takes its controls from controls_file 'excitations.sto', "
-                                   "which musclesim does not read yet"))
+    EXPECT_TRUE(contains(r.output, "controls file 'excitations.sto' is neither in the working "
+                                   "folder"))
         << r.output;
     EXPECT_TRUE(contains(r.output, path("controls.osim") + ":")) << r.output; // with the line
 }
@@ -521,6 +521,89 @@ TEST_F(AppCli, TwoMusclesRunPlotAndSweep) {
     const auto sweep_table = test::CsvTable::read(path("sweep/run_1.csv"));
     const auto angle = sweep_table.getColumn("elbow_angle");
     EXPECT_TRUE(contains(summary, formatNumber(angle.back(), 17))) << summary;
+}
+
+/// The excitation column of a 1 s run with `options`, sampled every 10 ms.
+std::vector<double> excitationColumnOf(const Invocation& r, const std::string& csv,
+                                       const std::string& column = "excitation") {
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r.exit_code == 0 ? test::CsvTable::read(csv).getColumn(column) : std::vector<double>{};
+}
+
+TEST_F(AppCli, EveryExcitationFormDrivesTheRun) {
+    auto excitation = [&](const std::string& form) {
+        const Invocation r =
+            run("run " + model() + " --t-end 1 --excitation '" + form + "' --out " + path("e.csv"));
+        EXPECT_TRUE(contains(r.output, "musclesim: biceps excitation: ")) << r.output;
+        return excitationColumnOf(r, path("e.csv"));
+    };
+    // Rows every 10 ms: row 25 is t = 0.25 s, row 70 t = 0.7 s.
+    const auto linear = excitation("linear:0,0.2;0.5,1;1,0.4");
+    ASSERT_EQ(linear.size(), 101u);
+    EXPECT_DOUBLE_EQ(linear[25], 0.6);
+    EXPECT_DOUBLE_EQ(linear[70], 0.76);
+    const auto held = excitation("piecewise-constant:0,0.2;0.5,1;1,0.4");
+    EXPECT_EQ(held[25], 0.2);
+    EXPECT_EQ(held[70], 1.0);
+    const auto spline = excitation("spline:0,0.2;0.5,1;1,0.4");
+    EXPECT_EQ(spline[50], 1.0); // through its points
+    const auto sine = excitation("sine:0.2,6.283185307179586,0,0.5");
+    EXPECT_DOUBLE_EQ(sine[25], 0.7);
+    std::ofstream(path("c.sto")) << "c\nendheader\ntime\tbiceps\n0\t0.2\n0.5\t0.6\n1\t0.4\n";
+    const auto file = excitation("file:" + path("c.sto"));
+    EXPECT_DOUBLE_EQ(file[25], 0.4); // linear (interpolation_method 1)
+    const auto file_held = excitation("file:" + path("c.sto") + ":0");
+    EXPECT_EQ(file_held[70], 0.6);
+}
+
+TEST_F(AppCli, EachMuscleCanHaveItsOwnExcitation) {
+    const std::string arm = writeTwoMuscleArm(path("two.osim"));
+    const Invocation r = run("run " + arm +
+                             " --t-end 1 --excitation constant:0.3 --excitation "
+                             "'brachialis=linear:0,0;1,1' --out " +
+                             path("two.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto table = test::CsvTable::read(path("two.csv"));
+    EXPECT_EQ(table.getColumn("biceps.excitation")[50], 0.3);
+    EXPECT_DOUBLE_EQ(table.getColumn("brachialis.excitation")[50], 0.5);
+    EXPECT_TRUE(contains(r.output, "musclesim: brachialis excitation: piecewise linear"))
+        << r.output;
+}
+
+TEST_F(AppCli, BadExcitationsExitOneAndWriteNothing) {
+    std::ofstream(path("c.sto")) << "c\nendheader\ntime\ttriceps\n0\t0.2\n1\t0.4\n";
+    const std::pair<std::string, std::string> cases[] = {
+        {"linear:0,0.2;1,1;0.5,0", "PiecewiseLinearFunction: x[2] = 0.5 is out of range"},
+        {"spline:0,0.2", "SimmSpline: 1 points; it needs at least 2"},
+        {"triceps=constant:0.5", "the model has no muscle 'triceps' (its muscles: biceps)"},
+        {"file:" + path("none.sto"), "controls file " + path("none.sto") + " does not exist"},
+        {"file:" + path("c.sto"), "has a column 'triceps', which is not a muscle of the model"},
+        {"file:" + path("c.sto") + ":9", "interpolation_method = 9 is out of range"},
+        {"sine:1,2,3", "allowed: step:T0,T1,U0,U1, constant:U, linear:T,U;T,U;..."},
+    };
+    for (const auto& [form, message] : cases) {
+        const Invocation r = run("run " + model() + " --t-end 0.1 --excitation '" + form +
+                                 "' --out " + path("bad.csv"));
+        EXPECT_EQ(r.exit_code, 1) << form << ": " << r.output;
+        EXPECT_TRUE(contains(r.output, message)) << form << ": " << r.output;
+        EXPECT_FALSE(fs::exists(path("bad.csv"))) << form;
+    }
+}
+
+TEST_F(AppCli, SweepRowsTakeEveryExcitationForm) {
+    std::ofstream(path("runs.csv")) << "excitation\n\"linear:0,0.2;1,0.8\"\n\"sine:0.1,3,0,0.5\"\n";
+    const Invocation r = run("sweep " + model() + " --runs " + path("runs.csv") +
+                             " --t-end 1 --out-dir " + path("o"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto first = test::CsvTable::read(path("o/run_0.csv")).getColumn("excitation");
+    EXPECT_DOUBLE_EQ(first[50], 0.5);
+    const auto second = test::CsvTable::read(path("o/run_1.csv")).getColumn("excitation");
+    EXPECT_DOUBLE_EQ(second[50], 0.1 * std::sin(1.5) + 0.5);
+    // A controls file the sweep cannot use is refused before any run.
+    const Invocation bad = run("sweep " + model() + " --excitation file:" + path("none.sto") +
+                               " --t-end 1 --out-dir " + path("o2"));
+    EXPECT_EQ(bad.exit_code, 1) << bad.output;
+    EXPECT_FALSE(fs::exists(path("o2/run_0.csv")));
 }
 
 } // namespace

@@ -2,12 +2,15 @@
 // file leaves out, --set settings, and every refusal names the file, the line and the element.
 
 #include "support/CsvTable.h"
+#include "support/TempFolder.h"
 
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/model/ArmModels.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -286,6 +289,164 @@ TEST(OsimRefusals, ControllerMismatches) {
               "arm.osim:" + std::to_string(lineOf(text, "<socket_actuators>")) +
                   ": PrescribedController 'prescribedcontroller' names 2 actuator(s) "
                   "but has 1 control function(s); it needs one per actuator");
+}
+
+// ---- Excitation functions and controls files ---------------------------------------------------
+
+/// The study file with its StepFunction replaced by `function` (one XML element).
+std::string studyOsimDrivenBy(const std::string& function) {
+    std::string text = studyOsimText();
+    const auto begin = text.find("<StepFunction>");
+    const auto end = text.find("</StepFunction>") + std::string("</StepFunction>").size();
+    return text.replace(begin, end - begin, function);
+}
+
+std::shared_ptr<const ExcitationSource> excitationOf(const std::string& text) {
+    return io::parseOsimText(text, "arm.osim").muscles.at(0).excitation;
+}
+
+TEST(OsimFunctions, EachFunctionTypeDrivesTheMuscle) {
+    const auto sine = excitationOf(studyOsimDrivenBy(
+        "<Sine><amplitude>0.2</amplitude><omega>3</omega><offset>0.5</offset></Sine>"));
+    EXPECT_EQ(sine->calcValue(0.7), 0.2 * std::sin(3 * 0.7 + 0.0) + 0.5); // phase default 0
+    const auto linear =
+        excitationOf(studyOsimDrivenBy("<PiecewiseLinearFunction><x> 0 1 2</x><y> 0.1 0.9 0.5</y>"
+                                       "</PiecewiseLinearFunction>"));
+    EXPECT_DOUBLE_EQ(linear->calcValue(1.5), 0.7);
+    EXPECT_DOUBLE_EQ(linear->calcValue(3.0), 0.1); // extrapolated with the last slope
+    const auto old_name = excitationOf(studyOsimDrivenBy(
+        "<NaturalCubicSpline><x> 0 1 2</x><y> 0.1 0.9 0.5</y></NaturalCubicSpline>"));
+    EXPECT_DOUBLE_EQ(old_name->calcValue(1.0), 0.9); // read as SimmSpline, as OpenSim renames it
+    const auto scaled = excitationOf(studyOsimDrivenBy(
+        "<MultiplierFunction><function><Constant><value>0.4</value></Constant></function>"
+        "<scale>0.5</scale></MultiplierFunction>"));
+    EXPECT_EQ(scaled->calcValue(2.0), 0.2);
+    const auto polynomial =
+        excitationOf(studyOsimDrivenBy("<PolynomialFunction><coefficients> 0.1 0.2</coefficients>"
+                                       "</PolynomialFunction>"));
+    EXPECT_DOUBLE_EQ(polynomial->calcValue(2.0), 0.4);
+}
+
+TEST(OsimFunctions, BadFunctionDataIsRefusedWithTheLineAndProperty) {
+    auto refusal = [](const std::string& function) {
+        const std::string text = studyOsimDrivenBy(function);
+        const std::string error = errorOf(text);
+        const std::string where = "arm.osim:" + std::to_string(lineOf(text, function)) + ": ";
+        EXPECT_EQ(error.rfind(where, 0), 0u) << error;
+        return error.substr(std::min(error.size(), where.size()));
+    };
+    EXPECT_EQ(refusal("<PiecewiseLinearFunction><x> 0 2 1</x><y> 0 1 0</y>"
+                      "</PiecewiseLinearFunction>"),
+              "PiecewiseLinearFunction: x[2] = 1 is out of range; allowed: x strictly "
+              "increasing: greater than x[1] = 2");
+    EXPECT_EQ(refusal("<SimmSpline><x> 0 1 1</x><y> 0 1 0</y></SimmSpline>"),
+              "SimmSpline: x[2] = 1 is out of range; allowed: x strictly increasing: greater "
+              "than x[1] = 1");
+    EXPECT_EQ(refusal("<PiecewiseConstantFunction><x> 0 1 2</x><y> 0 1</y>"
+                      "</PiecewiseConstantFunction>"),
+              "PiecewiseConstantFunction: x has 3 values and y has 2; they must have the same "
+              "number");
+    EXPECT_EQ(refusal("<GCVSpline><half_order>3</half_order><x> 0 1 2 3 4</x>"
+                      "<y> 0 1 0 1 0</y></GCVSpline>"),
+              "GCVSpline: 5 points; it needs at least 6 (a degree-5 spline needs 2 x 3 points)");
+    EXPECT_EQ(refusal("<PiecewiseLinearFunction><x> 0 1</x><y> 0 nan</y>"
+                      "</PiecewiseLinearFunction>"),
+              "PiecewiseLinearFunction: y[1] = nan is out of range; allowed: a finite value");
+    EXPECT_EQ(refusal("<GCVSpline><x> 0 1 2 3</x><y> 0 1 0 1</y></GCVSpline>"),
+              "<GCVSpline>: half_order = 0 (OpenSim's default when absent) is out of range; "
+              "allowed: 1 (linear), 2 (cubic), 3 (quintic), 4 (heptic)");
+    EXPECT_EQ(refusal("<GCVSpline><half_order>1</half_order><x> 0 1</x><y> 0 1</y>"
+                      "<weights> 1 2</weights></GCVSpline>"),
+              "<GCVSpline> has weight 2; OpenSim fits GCV splines with unit weights whatever "
+              "this says, so musclesim takes only 1s here");
+    EXPECT_EQ(refusal("<LinearFunction><coefficients> 1 2 3</coefficients></LinearFunction>"),
+              "LinearFunction: coefficients has 3 values ('1 2 3'); it takes exactly two, slope "
+              "and intercept");
+    const std::string unknown = refusal("<ExpressionBasedFunction/>");
+    EXPECT_EQ(unknown.rfind("unsupported control function <ExpressionBasedFunction> (musclesim "
+                            "reads Constant, GCVSpline, LinearFunction",
+                            0),
+              0u)
+        << unknown;
+}
+
+/// The study file with its controller reading `controls` (a controls file name) instead.
+std::string studyOsimWithControlsFile(const std::string& controls, const std::string& extra = "") {
+    std::string text = studyOsimText();
+    const auto begin = text.find("<PrescribedController");
+    const auto end =
+        text.find("</PrescribedController>") + std::string("</PrescribedController>").size();
+    return text.replace(begin, end - begin,
+                        "<PrescribedController name=\"pc\"><controls_file>" + controls +
+                            "</controls_file>" + extra + "</PrescribedController>");
+}
+
+TEST(OsimControls, AControlsFileDrivesTheMuscleAsOpenSimReadsIt) {
+    const test::TempFolder folder("musclesim-controls");
+    const std::string sto = (folder.getPath() / "c.sto").string();
+    std::ofstream(sto) << "c\nendheader\ntime\tbiceps\n0\t0.2\n1\t0.6\n2\t0.4\n3\t0.8\n";
+    // interpolation_method 1 (the default): linear inside, the end values held outside.
+    const auto linear = excitationOf(studyOsimWithControlsFile(sto));
+    EXPECT_DOUBLE_EQ(linear->calcValue(0.5), 0.4);
+    EXPECT_DOUBLE_EQ(linear->calcValue(5.0), 0.8);
+    EXPECT_DOUBLE_EQ(linear->calcValue(-1.0), 0.2);
+    EXPECT_NE(linear->describe().find("column 'biceps' of " + sto), std::string::npos)
+        << linear->describe();
+    // 0: the left row's value held.
+    const auto held = excitationOf(
+        studyOsimWithControlsFile(sto, "<interpolation_method>0</interpolation_method>"));
+    EXPECT_EQ(held->calcValue(1.5), 0.6);
+    // A ControlSetController extrapolates linearly beyond the last row.
+    std::string text = studyOsimText();
+    const auto begin = text.find("<PrescribedController");
+    const auto end =
+        text.find("</PrescribedController>") + std::string("</PrescribedController>").size();
+    text.replace(begin, end - begin,
+                 "<ControlSetController><controls_file>" + sto +
+                     "</controls_file></ControlSetController>");
+    const auto extrapolated = excitationOf(text);
+    EXPECT_DOUBLE_EQ(extrapolated->calcValue(4.0), 1.2);
+}
+
+TEST(OsimControls, BadControlsFilesAreRefusedWithTheFileAndLine) {
+    const test::TempFolder folder("musclesim-controls");
+    auto refusal = [&](const std::string& table, const std::string& extra = "") {
+        const std::string sto = (folder.getPath() / "c.sto").string();
+        std::ofstream(sto) << table;
+        const std::string text = studyOsimWithControlsFile(sto, extra);
+        const std::string error = errorOf(text);
+        const std::string where =
+            "arm.osim:" + std::to_string(lineOf(text, "<controls_file>")) + ": ";
+        EXPECT_EQ(error.rfind(where, 0), 0u) << error;
+        return error.substr(std::min(error.size(), where.size()));
+    };
+    const std::string sto = (folder.getPath() / "c.sto").string();
+    EXPECT_EQ(refusal("c\nendheader\nseconds\tbiceps\n0\t0.2\n1\t0.3\n"),
+              "controls file " + sto + ":3: the first column label is 'seconds', expected 'time'");
+    EXPECT_EQ(refusal("c\nendheader\ntime\tbiceps\n0\t0.2\n1\tnan\n"),
+              sto + ": column 'biceps' (x = time, y = its values): GCVSpline: y[1] = nan is out "
+                    "of range; allowed: a finite value");
+    EXPECT_EQ(refusal("c\nendheader\ntime\tbiceps\n0\t0.2\n1\t0.3\n1\t0.4\n"),
+              sto + ": column 'biceps' (x = time, y = its values): GCVSpline: x[2] = 1 is out "
+                    "of range; allowed: x strictly increasing: greater than x[1] = 1");
+    EXPECT_EQ(refusal("c\nendheader\ntime\tbiceps\n0\t0.2\n1\t0.3\n2\t0.2\n",
+                      "<interpolation_method>5</interpolation_method>"),
+              sto + ": column 'biceps' (x = time, y = its values): GCVSpline: 3 points; it "
+                    "needs at least 6 (a degree-5 spline needs 2 x 3 points)");
+    EXPECT_EQ(refusal("c\nendheader\ntime\tbiceps\n0\t0.2\n1\t0.3\n",
+                      "<interpolation_method>-1</interpolation_method>"),
+              sto + ": interpolation_method = -1 is out of range; allowed: 0 (piecewise "
+                    "constant), 1 (linear, OpenSim's default), 3 (cubic), 5 (quintic) (2, 4, 6, "
+                    "7: splines of half order (method + 1) / 2)");
+    // A column for an actuator the model does not have.
+    EXPECT_EQ(refusal("c\nendheader\ntime\ttriceps\n0\t0.2\n1\t0.3\n"),
+              "the controller names actuator 'triceps' (a column of " + sto +
+                  "), which is not a muscle of the model");
+    // A file that is not there: both places named.
+    const std::string text = studyOsimWithControlsFile("missing.sto");
+    EXPECT_NE(errorOf(text).find("controls file 'missing.sto' is neither in the working folder"),
+              std::string::npos)
+        << errorOf(text);
 }
 
 TEST(OsimReader, TheModelsFolderFilesLoad) {

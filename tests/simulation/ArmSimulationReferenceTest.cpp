@@ -1,8 +1,8 @@
 // Whole simulations against OpenSim 4.5.2: the README arm and the study's three simulations, and
 // the study's arm under five other excitation functions (PiecewiseLinearFunction,
-// PiecewiseConstantFunction, SimmSpline, a cubic GCVSpline, Sine), 10 s each at integrator
-// accuracy 1e-9 (Runge-Kutta-Merson), compared at every row kept in data/simulations/ and
-// data/simulations_t2/ (every 10 ms).
+// PiecewiseConstantFunction, SimmSpline, a cubic GCVSpline, Sine) and a controls file, 10 s each at
+// integrator accuracy 1e-9 (Runge-Kutta-Merson), compared at every row kept in data/simulations/
+// and data/simulations_t2/ (every 10 ms).
 
 #include "support/CsvTable.h"
 
@@ -40,11 +40,12 @@ std::vector<SimulationCase> cases(bool from_osim) {
             {"paper_sim3", sim3, from_osim}};
 }
 
-/// The study's arm as OpenSim wrote it with each function in its PrescribedController.
+/// The study's arm as OpenSim wrote it with each function in its PrescribedController, and with
+/// a controls file (controls.sto beside the model, read with the default interpolation_method 1).
 std::vector<SimulationCase> functionCases() {
     std::vector<SimulationCase> result;
-    for (const char* file :
-         {"piecewise_linear", "piecewise_constant", "simm_spline", "gcv_cubic", "sine"}) {
+    for (const char* file : {"piecewise_linear", "piecewise_constant", "simm_spline", "gcv_cubic",
+                             "sine", "controls_file_linear"}) {
         result.push_back({file, studyArmParameters(), true, "simulations_t2", "simulations_t2"});
     }
     return result;

@@ -1,39 +1,212 @@
 #include "musclesim/io/ExcitationText.h"
 
+#include "musclesim/io/ControlsFile.h"
 #include "musclesim/physics/NumberText.h"
+#include "musclesim/physics/ParameterError.h"
+#include "musclesim/physics/functions/ClosedFormFunctions.h"
+#include "musclesim/physics/functions/PiecewiseFunctions.h"
+#include "musclesim/physics/functions/SimmSpline.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 namespace musclesim::io {
 
-std::shared_ptr<const ExcitationSource> parseExcitationText(const std::string& text,
-                                                            const std::string& where) {
-    const std::string form = "expected step:T0,T1,U0,U1 (OpenSim's StepFunction: transition start "
-                             "and end times in s, start and end values) or constant:U";
-    const auto colon = text.find(':');
-    const std::string kind = text.substr(0, colon);
-    std::vector<double> values;
-    if (colon != std::string::npos) {
-        std::stringstream stream(text.substr(colon + 1));
-        for (std::string field; std::getline(stream, field, ',');) {
-            const std::optional<double> value = parseNumber(field);
-            if (!value) {
-                throw std::invalid_argument(where + " " + text + ": '" + field +
-                                            "' is not a number; " + form);
-            }
-            values.push_back(*value);
-        }
+namespace {
+
+const char* const kForms =
+    "allowed: step:T0,T1,U0,U1, constant:U, linear:T,U;T,U;..., piecewise-constant:T,U;..., "
+    "spline:T,U;..., sine:AMPLITUDE,OMEGA,PHASE,OFFSET, file:CONTROLS.sto[:METHOD], each "
+    "optionally prefixed MUSCLE=";
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts;
+    std::stringstream stream(text);
+    for (std::string part; std::getline(stream, part, separator);) {
+        parts.push_back(part);
     }
-    if (kind == "step" && values.size() == 4) {
+    return parts;
+}
+
+struct ExcitationForm {
+    std::string muscle; ///< "" for every muscle
+    std::string kind;   ///< "step", "linear", ..., "file"
+    std::string body;   ///< what follows the kind's colon
+};
+
+ExcitationForm splitForm(const std::string& text) {
+    ExcitationForm form;
+    const auto colon = text.find(':');
+    const auto equals = text.find('=');
+    std::string rest = text;
+    if (equals != std::string::npos && (colon == std::string::npos || equals < colon)) {
+        form.muscle = text.substr(0, equals);
+        rest = text.substr(equals + 1);
+    }
+    const auto kind_end = rest.find(':');
+    form.kind = rest.substr(0, kind_end);
+    form.body = kind_end == std::string::npos ? "" : rest.substr(kind_end + 1);
+    return form;
+}
+
+std::vector<double> parseNumbers(const std::string& text, const std::string& context) {
+    std::vector<double> values;
+    for (const std::string& field : split(text, ',')) {
+        const std::optional<double> value = parseNumber(field);
+        if (!value) {
+            throw std::invalid_argument(context + ": '" + field + "' is not a number; " + kForms);
+        }
+        values.push_back(*value);
+    }
+    return values;
+}
+
+/// "T,U;T,U;..." into times and values.
+void parsePoints(const std::string& body, const std::string& context, std::vector<double>& t,
+                 std::vector<double>& u) {
+    for (const std::string& point : split(body, ';')) {
+        const std::vector<double> pair = parseNumbers(point, context);
+        if (pair.size() != 2) {
+            throw std::invalid_argument(context + ": point '" + point +
+                                        "' is not T,U (a time in s and a value)");
+        }
+        t.push_back(pair[0]);
+        u.push_back(pair[1]);
+    }
+}
+
+struct ControlsFileForm {
+    std::string path;
+    int method = 1; // PrescribedController's default
+};
+
+ControlsFileForm parseFileForm(const std::string& body, const std::string& context,
+                               const std::string& model_path) {
+    ControlsFileForm form;
+    std::string name = body;
+    const auto colon = body.rfind(':');
+    if (colon != std::string::npos) {
+        const auto method = parseNumber(body.substr(colon + 1));
+        if (!method || *method != static_cast<int>(*method)) {
+            throw std::invalid_argument(context + ": METHOD '" + body.substr(colon + 1) +
+                                        "' is not an integer (0, 1, 3 or 5)");
+        }
+        form.method = static_cast<int>(*method);
+        name = body.substr(0, colon);
+    }
+    if (name.empty()) {
+        throw std::invalid_argument(context + ": no file named; " + kForms);
+    }
+    form.path = resolveControlsFile(name, model_path);
+    return form;
+}
+
+} // namespace
+
+namespace {
+
+std::shared_ptr<const ExcitationSource> parseFunctionForm(const std::string& text,
+                                                          const std::string& where) {
+    const ExcitationForm form = splitForm(text);
+    const std::string context = where + " " + text;
+    if (form.kind == "linear" || form.kind == "piecewise-constant" || form.kind == "spline") {
+        std::vector<double> t, u;
+        parsePoints(form.body, context, t, u);
+        if (form.kind == "linear") {
+            return std::make_shared<PiecewiseLinearFunction>(t, u);
+        }
+        if (form.kind == "piecewise-constant") {
+            return std::make_shared<PiecewiseConstantFunction>(t, u);
+        }
+        return std::make_shared<SimmSpline>(t, u);
+    }
+    const std::vector<double> values =
+        form.body.empty() ? std::vector<double>{} : parseNumbers(form.body, context);
+    if (form.kind == "step" && values.size() == 4) {
         return std::make_shared<StepExcitation>(
             StepExcitation::Parameters{values[0], values[1], values[2], values[3]});
     }
-    if (kind == "constant" && values.size() == 1) {
+    if (form.kind == "constant" && values.size() == 1) {
         return std::make_shared<ConstantExcitation>(values[0]);
     }
-    throw std::invalid_argument(where + " " + text + ": " + form);
+    if (form.kind == "sine" && values.size() == 4) {
+        return std::make_shared<SineFunction>(
+            SineFunction::Parameters{values[0], values[1], values[2], values[3]});
+    }
+    throw std::invalid_argument(context + ": " + kForms);
+}
+
+} // namespace
+
+std::shared_ptr<const ExcitationSource> parseExcitationText(const std::string& text,
+                                                            const std::string& where) {
+    try {
+        return parseFunctionForm(text, where);
+    } catch (const InvalidParameterError& e) {
+        // The function names its property; say which option or row gave it.
+        throw InvalidParameterError(where + " " + text + ": " + e.what());
+    }
+}
+
+void applyExcitationText(ModelSpec& spec, const std::string& text, const std::string& where,
+                         const std::string& model_path) {
+    const ExcitationForm form = splitForm(text);
+    const std::string context = where + " " + text;
+    std::vector<MuscleSpec*> targets;
+    for (MuscleSpec& muscle : spec.muscles) {
+        if (form.muscle.empty() || muscle.name == form.muscle) {
+            targets.push_back(&muscle);
+        }
+    }
+    if (targets.empty()) {
+        std::string names;
+        for (const MuscleSpec& muscle : spec.muscles) {
+            names += (names.empty() ? "" : ", ") + muscle.name;
+        }
+        throw std::invalid_argument(context + ": the model has no muscle '" + form.muscle +
+                                    "' (its muscles: " + names + ")");
+    }
+    if (form.kind != "file") {
+        const auto excitation = parseExcitationText(
+            form.muscle.empty() ? text : text.substr(form.muscle.size() + 1), where);
+        for (MuscleSpec* muscle : targets) {
+            muscle->excitation = excitation;
+        }
+        return;
+    }
+    const ControlsFileForm file = parseFileForm(form.body, context, model_path);
+    const ControlsByActuator columns = readPrescribedControls(file.path, file.method);
+    for (const auto& [column, function] : columns) {
+        const bool known = std::any_of(spec.muscles.begin(), spec.muscles.end(),
+                                       [&](const MuscleSpec& m) { return m.name == column; });
+        if (!known && form.muscle.empty()) {
+            throw std::invalid_argument(context + ": " + file.path + " has a column '" + column +
+                                        "', which is not a muscle of the model");
+        }
+    }
+    for (MuscleSpec* muscle : targets) {
+        const auto it = columns.find(muscle->name);
+        if (it == columns.end()) {
+            throw std::invalid_argument(context + ": " + file.path + " has no column for muscle '" +
+                                        muscle->name + "'");
+        }
+        muscle->excitation = std::make_shared<DescribedExcitation>(
+            it->second, it->second->describe() + ", column '" + muscle->name + "' of " + file.path +
+                            " (interpolation_method " + std::to_string(file.method) + ")");
+    }
+}
+
+void checkExcitationText(const std::string& text, const std::string& where) {
+    const ExcitationForm form = splitForm(text);
+    if (form.kind == "file") {
+        if (form.body.empty() || form.body.front() == ':') {
+            throw std::invalid_argument(where + " " + text + ": no file named; " + kForms);
+        }
+        return;
+    }
+    parseExcitationText(form.muscle.empty() ? text : text.substr(form.muscle.size() + 1), where);
 }
 
 } // namespace musclesim::io

@@ -1,5 +1,6 @@
 #include "musclesim/io/OsimReader.h"
 
+#include "OsimControllers.h"
 #include "OsimElement.h"
 #include "OsimFunctions.h"
 #include "OsimSettings.h"
@@ -269,60 +270,6 @@ MuscleSpec readMuscle(ElementReader r, const std::map<std::string, const XMLElem
     return m;
 }
 
-/// Muscle name -> its excitation, from one PrescribedController.
-void readController(ElementReader r,
-                    std::map<std::string, std::shared_ptr<const ExcitationSource>>& excitations,
-                    std::map<std::string, const XMLElement*>& first_controller) {
-    if (!r.flag("enabled", true) || r.flag("isDisabled", false)) {
-        r.finish();
-        return; // a disabled controller adds nothing
-    }
-    std::vector<std::string> actuators;
-    const XMLElement* naming = r.element()->FirstChildElement("socket_actuators");
-    const auto names = r.text("socket_actuators");
-    const auto old_names = r.text("actuator_list");
-    naming = naming ? naming : r.element()->FirstChildElement("actuator_list");
-    std::istringstream stream(names ? *names : old_names.value_or(""));
-    for (std::string name; stream >> name;) {
-        actuators.push_back(lastPathComponent(name));
-    }
-    // A controls file replaces the controller's functions in OpenSim: reading it changes the
-    // dynamics, so until musclesim reads controls files it refuses one instead of ignoring it.
-    if (const auto controls_file = r.text("controls_file");
-        controls_file && !controls_file->empty()) {
-        r.fail(r.element()->FirstChildElement("controls_file"),
-               describe(r.element()) + " takes its controls from controls_file '" + *controls_file +
-                   "', which musclesim does not read yet; give each actuator a function in its "
-                   "FunctionSet instead");
-    }
-    std::vector<std::shared_ptr<const ExcitationSource>> functions;
-    if (const XMLElement* set = r.child("FunctionSet")) {
-        ElementReader set_reader(set, r.context());
-        for (const XMLElement* f : listObjects(set_reader)) {
-            functions.push_back(readOsimFunction(ElementReader(f, r.context())));
-        }
-        set_reader.finish();
-    }
-    if (functions.size() != actuators.size()) {
-        r.fail(naming ? naming : r.element(),
-               describe(r.element()) + " names " + std::to_string(actuators.size()) +
-                   " actuator(s) but has " + std::to_string(functions.size()) +
-                   " control function(s); it needs one per actuator");
-    }
-    r.ignore("interpolation_method"); // only used with a controls_file
-    r.finish();
-    for (std::size_t k = 0; k < actuators.size(); ++k) {
-        if (first_controller.count(actuators[k])) {
-            r.fail(r.element(),
-                   "actuator '" + actuators[k] + "' is controlled twice (also at line " +
-                       std::to_string(first_controller.at(actuators[k])->GetLineNum()) +
-                       "); musclesim takes one control function per muscle");
-        }
-        first_controller[actuators[k]] = r.element();
-        excitations[actuators[k]] = functions[k];
-    }
-}
-
 /// A set that may hold only what does not change the dynamics: reporters (which only record).
 void requireNoDynamicsIn(ElementReader r, const std::vector<const XMLElement*>& members) {
     for (const XMLElement* e : members) {
@@ -382,30 +329,6 @@ void readForceSet(const XMLElement* set, const OsimContext& context, const Eleme
                   model.muscles.push_back(readMuscle(ElementReader(e, context), bodies));
                   muscles[model.muscles.back().name] = e;
               });
-}
-
-/// Each muscle's excitation from the ControllerSet (none: zero, as OpenSim's default control).
-void readControllerSet(const XMLElement* set, const OsimContext& context,
-                       const ElementsByName& muscles, ModelSpec& model) {
-    std::map<std::string, std::shared_ptr<const ExcitationSource>> excitations;
-    ElementsByName first_controller;
-    if (set) {
-        readSetOf(set, context, "PrescribedController", "controller",
-                  " (musclesim reads PrescribedController)", [&](const XMLElement* e) {
-                      readController(ElementReader(e, context), excitations, first_controller);
-                  });
-    }
-    for (const auto& [name, excitation] : excitations) {
-        if (!muscles.count(name)) {
-            context.fail(first_controller.at(name), "the controller names actuator '" + name +
-                                                        "', which is not a muscle of the model");
-        }
-    }
-    for (MuscleSpec& muscle : model.muscles) {
-        const auto it = excitations.find(muscle.name);
-        muscle.excitation =
-            it != excitations.end() ? it->second : std::make_shared<ConstantExcitation>(0.0);
-    }
 }
 
 /// Constraints would change the dynamics; musclesim models none.
@@ -470,7 +393,7 @@ ModelSpec readModel(const XMLElement* model_element, const OsimContext& context)
     if (const XMLElement* set = r.child("ForceSet")) {
         readForceSet(set, context, bodies, model, muscles);
     }
-    readControllerSet(r.child("ControllerSet"), context, muscles, model);
+    detail::readControllerSet(r.child("ControllerSet"), context, muscles, model);
     if (const XMLElement* set = r.child("ConstraintSet")) {
         refuseConstraintSet(set, context);
     }

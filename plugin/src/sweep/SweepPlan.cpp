@@ -71,7 +71,7 @@ std::vector<SweepRun> readSweepRunsFile(const std::string& path) {
         for (std::size_t c = 0; c < header.size(); ++c) {
             if (header[c] == "excitation") {
                 run.excitation = fields[c];
-                io::parseExcitationText(fields[c], where + ": excitation");
+                io::checkExcitationText(fields[c], where + ": excitation");
             } else if (header[c] == "t_end") {
                 run.t_end_s = parseFiniteNumber(fields[c], where + " (t_end)");
             } else {

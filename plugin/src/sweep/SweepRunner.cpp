@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -41,7 +42,7 @@ SweepOutcome runOne(const SweepRun& run, const std::string& model_text, const Sw
         ModelSpec spec = io::parseOsimText(model_text, options.model_path, settings);
         const auto excitation = run.excitation ? run.excitation : options.excitation;
         if (excitation) {
-            spec.setEveryExcitation(io::parseExcitationText(*excitation, "excitation"));
+            io::applyExcitationText(spec, *excitation, "excitation", options.model_path);
         }
         if (options.activation_formulation) {
             spec.setEveryActivationFormulation(*options.activation_formulation);
@@ -91,7 +92,22 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const Swee
                                     " is not allowed; it must be >= 1");
     }
     const std::string model_text = readModelText(options.model_path);
-    io::parseOsimText(model_text, options.model_path); // refuse a bad model before starting
+    // Refuse a bad model, or an excitation it cannot take (an unknown muscle, a controls file
+    // missing or without a column a muscle needs), before starting.
+    const ModelSpec probe = io::parseOsimText(model_text, options.model_path);
+    std::set<std::string> excitations;
+    if (options.excitation) {
+        excitations.insert(*options.excitation);
+    }
+    for (const SweepRun& run : runs) {
+        if (run.excitation) {
+            excitations.insert(*run.excitation);
+        }
+    }
+    for (const std::string& excitation : excitations) {
+        ModelSpec spec = probe;
+        io::applyExcitationText(spec, excitation, "excitation", options.model_path);
+    }
     const std::filesystem::path directory(options.output_directory);
     std::filesystem::create_directories(directory);
 

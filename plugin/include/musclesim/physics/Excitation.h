@@ -34,6 +34,28 @@ public:
     virtual std::vector<std::string> getWarnings() const { return {}; }
 };
 
+/// Another source under a description of where it came from (e.g. "..., column 'biceps' of
+/// controls.sto"), for logs and reports; it evaluates exactly as the source.
+class DescribedExcitation final : public ExcitationSource {
+public:
+    DescribedExcitation(std::shared_ptr<const ExcitationSource> source, std::string description)
+        : m_source(std::move(source)), m_description(std::move(description)) {}
+    double calcValue(double time_s) const override { return m_source->calcValue(time_s); }
+    double calcDerivative(double time_s) const override { return m_source->calcDerivative(time_s); }
+    std::vector<double> getDiscontinuityTimes() const override {
+        return m_source->getDiscontinuityTimes();
+    }
+    std::unique_ptr<ExcitationSource> clone() const override {
+        return std::make_unique<DescribedExcitation>(*this);
+    }
+    std::string describe() const override { return m_description; }
+    std::vector<std::string> getWarnings() const override { return m_source->getWarnings(); }
+
+private:
+    std::shared_ptr<const ExcitationSource> m_source; // immutable, so copies may share it
+    std::string m_description;
+};
+
 /// A constant excitation (OpenSim's Constant).
 class ConstantExcitation final : public ExcitationSource {
 public:

@@ -1,0 +1,206 @@
+#include "OsimControllers.h"
+
+#include "OsimFunctions.h"
+
+#include "musclesim/io/ControlsFile.h"
+#include "musclesim/physics/NumberText.h"
+#include "musclesim/support/Log.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace musclesim::io::detail {
+
+using tinyxml2::XMLElement;
+
+namespace {
+
+/// Actuator name -> its excitation, and the controller element that set it (for messages).
+struct Controls {
+    std::map<std::string, std::shared_ptr<const ExcitationSource>> excitations;
+    std::map<std::string, const XMLElement*> source;
+    std::map<std::string, std::string> file; // the controls file a control came from, if any
+};
+
+std::string lastPathComponent(const std::string& path) {
+    const auto slash = path.rfind('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+void addControl(ElementReader& r, Controls& controls, const std::string& actuator,
+                std::shared_ptr<const ExcitationSource> excitation, const std::string& file = "") {
+    if (controls.source.count(actuator)) {
+        r.fail(r.element(), "actuator '" + actuator + "' is controlled twice (also at line " +
+                                std::to_string(controls.source.at(actuator)->GetLineNum()) +
+                                "); musclesim takes one control per muscle");
+    }
+    controls.source[actuator] = r.element();
+    controls.excitations[actuator] = std::move(excitation);
+    if (!file.empty()) {
+        controls.file[actuator] = file;
+    }
+}
+
+/// The controls file a controller names, resolved as OpenSim does (working folder, then beside
+/// the model), or "" if it names none.
+std::string resolveNamedControlsFile(ElementReader& r) {
+    const auto name = r.text("controls_file");
+    if (!name || name->empty()) {
+        return "";
+    }
+    try {
+        return resolveControlsFile(*name, r.context().source_name);
+    } catch (const ControlsFileError& e) {
+        r.fail(r.element()->FirstChildElement("controls_file"), e.what());
+    }
+}
+
+void readPrescribedController(ElementReader r, Controls& controls) {
+    if (!r.flag("enabled", true) || r.flag("isDisabled", false)) {
+        r.finish();
+        return; // a disabled controller adds nothing
+    }
+    std::vector<std::string> actuators;
+    const XMLElement* naming = r.element()->FirstChildElement("socket_actuators");
+    const auto names = r.text("socket_actuators");
+    const auto old_names = r.text("actuator_list");
+    naming = naming ? naming : r.element()->FirstChildElement("actuator_list");
+    std::istringstream stream(names ? *names : old_names.value_or(""));
+    for (std::string name; stream >> name;) {
+        actuators.push_back(lastPathComponent(name));
+    }
+    std::vector<std::shared_ptr<const ExcitationSource>> functions;
+    if (const XMLElement* set = r.child("FunctionSet")) {
+        ElementReader set_reader(set, r.context());
+        for (const XMLElement* f : listObjects(set_reader)) {
+            functions.push_back(readOsimFunction(ElementReader(f, r.context())));
+        }
+        set_reader.finish();
+    }
+    if (functions.size() != actuators.size()) {
+        r.fail(naming ? naming : r.element(),
+               describe(r.element()) + " names " + std::to_string(actuators.size()) +
+                   " actuator(s) but has " + std::to_string(functions.size()) +
+                   " control function(s); it needs one per actuator");
+    }
+    // A controls file adds a function per column (OpenSim's rules: a column for an actuator
+    // that already has a function is ignored; any other actuator joins the controller).
+    const std::size_t named = actuators.size(); // the rest come from the controls file
+    const std::string file = resolveNamedControlsFile(r);
+    const XMLElement* method_element = r.element()->FirstChildElement("interpolation_method");
+    const double method = r.number("interpolation_method", 1.0);
+    if (!file.empty()) {
+        if (method != std::floor(method)) {
+            r.fail(method_element, describe(r.element()) + ": interpolation_method = " +
+                                       formatNumber(method) + " is not an integer");
+        }
+        ControlsByActuator columns;
+        try {
+            columns = readPrescribedControls(file, static_cast<int>(method));
+        } catch (const ControlsFileError& e) {
+            r.fail(r.element()->FirstChildElement("controls_file"), e.what());
+        }
+        logMessage(LogLevel::Info, describe(r.element()) + ": controls from " + file +
+                                       " (interpolation_method " +
+                                       std::to_string(static_cast<int>(method)) + ")");
+        for (auto& [actuator, function] : columns) {
+            if (std::find(actuators.begin(), actuators.end(), actuator) == actuators.end()) {
+                actuators.push_back(actuator);
+                functions.push_back(std::make_shared<DescribedExcitation>(
+                    function, function->describe() + ", column '" + actuator + "' of " + file +
+                                  " (interpolation_method " +
+                                  std::to_string(static_cast<int>(method)) + ")"));
+            }
+        }
+    }
+    r.finish();
+    for (std::size_t k = 0; k < actuators.size(); ++k) {
+        addControl(r, controls, actuators[k], functions[k], k >= named ? file : "");
+    }
+}
+
+void readControlSetController(ElementReader r, Controls& controls) {
+    if (!r.flag("enabled", true) || r.flag("isDisabled", false)) {
+        r.finish();
+        return;
+    }
+    const auto name = r.text("controls_file");
+    if (r.child("ControlSet")) {
+        r.fail(r.element(),
+               describe(r.element()) +
+                   " holds an inline ControlSet; musclesim reads a ControlSetController "
+                   "from a .sto controls_file");
+    }
+    if (!name || name->empty()) {
+        // OpenSim disables such a controller with a warning; so does musclesim.
+        logMessage(LogLevel::Warning, r.context().where(r.element()) + describe(r.element()) +
+                                          " names no controls_file: it controls nothing");
+        r.finish();
+        return;
+    }
+    if (name->find(".sto") == std::string::npos) {
+        r.fail(r.element()->FirstChildElement("controls_file"),
+               describe(r.element()) + ": controls_file '" + *name +
+                   "' is not a .sto; musclesim reads a ControlSetController's controls from a "
+                   ".sto table (OpenSim also takes an XML ControlSet file)");
+    }
+    const std::string file = resolveNamedControlsFile(r);
+    ControlsByActuator columns;
+    try {
+        columns = readControlSetControls(file);
+    } catch (const ControlsFileError& e) {
+        r.fail(r.element()->FirstChildElement("controls_file"), e.what());
+    }
+    logMessage(LogLevel::Info, describe(r.element()) + ": controls from " + file +
+                                   " (linear, extrapolated beyond its times)");
+    r.finish();
+    for (auto& [actuator, function] : columns) {
+        addControl(r, controls, actuator,
+                   std::make_shared<DescribedExcitation>(
+                       function, function->describe() + ", column '" + actuator + "' of " + file +
+                                     " (ControlSetController: linear, extrapolated)"),
+                   file);
+    }
+}
+
+} // namespace
+
+void readControllerSet(const XMLElement* set, const OsimContext& context,
+                       const std::map<std::string, const XMLElement*>& muscles, ModelSpec& model) {
+    Controls controls;
+    if (set) {
+        ElementReader set_reader(set, context);
+        for (const XMLElement* e : listObjects(set_reader)) {
+            const std::string type = e->Name();
+            if (type == "PrescribedController") {
+                readPrescribedController(ElementReader(e, context), controls);
+            } else if (type == "ControlSetController") {
+                readControlSetController(ElementReader(e, context), controls);
+            } else {
+                set_reader.fail(e, "unsupported controller " + describe(e) +
+                                       " (musclesim reads PrescribedController and "
+                                       "ControlSetController)");
+            }
+        }
+        set_reader.finish();
+    }
+    for (const auto& [name, excitation] : controls.excitations) {
+        if (!muscles.count(name)) {
+            const auto file = controls.file.find(name);
+            context.fail(controls.source.at(name),
+                         "the controller names actuator '" + name + "'" +
+                             (file != controls.file.end() ? " (a column of " + file->second + ")"
+                                                          : std::string()) +
+                             ", which is not a muscle of the model");
+        }
+    }
+    for (MuscleSpec& muscle : model.muscles) {
+        const auto it = controls.excitations.find(muscle.name);
+        muscle.excitation = it != controls.excitations.end()
+                                ? it->second
+                                : std::make_shared<ConstantExcitation>(0.0);
+    }
+}
+
+} // namespace musclesim::io::detail
