@@ -291,8 +291,10 @@ TEST_F(AppCli, AMissingControlsFileIsRefusedWithItsLine) {
     const auto open_end = text.find('>', at);
     text.insert(open_end + 1, "\n<controls_file>excitations.sto</controls_file>");
     std::ofstream(path("controls.osim")) << text;
-    const Invocation r = run("run " + path("controls.osim") + " --t-end 0.1");
+    const Invocation r =
+        run("run " + path("controls.osim") + " --t-end 0.1 --out " + path("c.csv"));
     EXPECT_EQ(r.exit_code, 1);
+    EXPECT_FALSE(fs::exists(path("c.csv")));
     EXPECT_TRUE(contains(r.output, "controls file 'excitations.sto' is neither in the working "
                                    "folder"))
         << r.output;
