@@ -7,6 +7,7 @@
 # - musclesim::io — file formats (below), so embedders need not link them.
 # Exported for find_package(musclesim) and add_subdirectory alike.
 add_library(musclesim_physics
+    src/physics/CoordinateLimit.cpp
     src/physics/Excitation.cpp
     src/physics/functions/FunctionData.cpp
     src/physics/functions/PiecewiseFunctions.cpp
@@ -46,6 +47,7 @@ musclesim_set_warnings(musclesim_physics)
 
 add_library(musclesim_plugin
     src/support/Log.cpp
+    src/simbody/CoordinateLimitForce.cpp
     src/simbody/GcvSpline.cpp
     src/simbody/MuscleForce.cpp
     src/simbody/MusclePath.cpp

@@ -30,7 +30,7 @@ endfunction()
 
 foreach(test ActivationDynamicsTest ExcitationTest CurveReferenceTest CurveInvariantsTest
         CurveParameterValidationTest SegmentedQuinticBezierCurveTest MillardMuscleReferenceTest
-        MillardMuscleTest EquilibriumGridTest FunctionsTest)
+        MillardMuscleTest EquilibriumGridTest FunctionsTest CoordinateLimitTest)
     musclesim_add_physics_test(${test})
 endforeach()
 # Every public physics header compiles on its own against musclesim::physics alone.
@@ -47,6 +47,7 @@ add_library(musclesim_physics_headers_check OBJECT ${physics_header_sources})
 target_link_libraries(musclesim_physics_headers_check PRIVATE musclesim::physics)
 
 musclesim_add_test(simbody MuscleForceTest)
+musclesim_add_test(simbody CoordinateLimitForceTest)
 musclesim_add_test(model ModelSpecTest)
 musclesim_add_test(integrators BogackiShampineIntegratorTest)
 musclesim_add_test(integrators IntegratorChoiceTest)

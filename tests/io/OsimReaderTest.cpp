@@ -206,12 +206,19 @@ TEST(OsimRefusals, UnsupportedElementsAreNamedWithTheirLine) {
                   ": unsupported joint WeldJoint 'elbow' (musclesim reads PinJoint)");
 
     text = studyOsimWith("<ForceSet name=\"forceset\">\n\t\t\t<objects>",
+                         "<ForceSet name=\"forceset\">\n\t\t\t<objects><PathSpring "
+                         "name=\"spring\"/>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<PathSpring")) +
+                                 ": unsupported force PathSpring 'spring' (musclesim reads "
+                                 "Millard2012EquilibriumMuscle and CoordinateLimitForce)");
+    // A CoordinateLimitForce is read, every property required.
+    text = studyOsimWith("<ForceSet name=\"forceset\">\n\t\t\t<objects>",
                          "<ForceSet name=\"forceset\">\n\t\t\t<objects><CoordinateLimitForce "
-                         "name=\"limit\"/>");
-    EXPECT_EQ(errorOf(text),
-              "arm.osim:" + std::to_string(lineOf(text, "<CoordinateLimitForce")) +
-                  ": unsupported force CoordinateLimitForce 'limit' (musclesim reads "
-                  "Millard2012EquilibriumMuscle)");
+                         "name=\"limit\"><coordinate>elbow_coord_0</coordinate>"
+                         "<upper_limit>105</upper_limit></CoordinateLimitForce>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<CoordinateLimitForce")) +
+                                 ": CoordinateLimitForce 'limit' has no <upper_stiffness>; "
+                                 "musclesim needs every CoordinateLimitForce property given");
 
     text = studyOsimWith(
         "<max_isometric_force>109</max_isometric_force>",

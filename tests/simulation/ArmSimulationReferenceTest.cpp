@@ -41,11 +41,12 @@ std::vector<SimulationCase> cases(bool from_osim) {
 }
 
 /// The study's arm as OpenSim wrote it with each function in its PrescribedController, and with
-/// a controls file (controls.sto beside the model, read with the default interpolation_method 1).
-std::vector<SimulationCase> functionCases() {
+/// a controls file (controls.sto beside the model, read with the default interpolation_method 1),
+/// and with a CoordinateLimitForce on the elbow (limits 70 and 105 degrees) it runs into.
+std::vector<SimulationCase> functionsControlsAndLimitsCases() {
     std::vector<SimulationCase> result;
     for (const char* file : {"piecewise_linear", "piecewise_constant", "simm_spline", "gcv_cubic",
-                             "sine", "controls_file_linear"}) {
+                             "sine", "controls_file_linear", "coordinate_limit"}) {
         result.push_back({file, studyArmParameters(), true, "simulations_t2", "simulations_t2"});
     }
     return result;
@@ -135,8 +136,8 @@ INSTANTIATE_TEST_SUITE_P(BuiltInline, ArmSimulationReference, ::testing::ValuesI
 // The .osim files OpenSim itself wrote for the same runs, read by musclesim's reader.
 INSTANTIATE_TEST_SUITE_P(ReadFromOsim, ArmSimulationReference, ::testing::ValuesIn(cases(true)),
                          caseName);
-INSTANTIATE_TEST_SUITE_P(ExcitationFunctions, ArmSimulationReference,
-                         ::testing::ValuesIn(functionCases()), caseName);
+INSTANTIATE_TEST_SUITE_P(FunctionsControlsAndLimits, ArmSimulationReference,
+                         ::testing::ValuesIn(functionsControlsAndLimitsCases()), caseName);
 
 } // namespace
 } // namespace musclesim

@@ -5,6 +5,8 @@
 #include "OsimFunctions.h"
 #include "OsimSettings.h"
 
+#include "musclesim/physics/ParameterError.h"
+
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -322,13 +324,63 @@ void readJointSet(const XMLElement* set, const OsimContext& context, const Eleme
               });
 }
 
+/// OpenSim's CoordinateLimitForce. OpenSim's defaults for its properties are not in musclesim's
+/// reference data, so every one must be given (OpenSim writes them when they differ from its
+/// defaults; a file that leaves one out is refused with its name).
+CoordinateLimitSpec readCoordinateLimit(ElementReader r) {
+    CoordinateLimitSpec limit;
+    limit.name = r.name();
+    const auto coordinate = r.text("coordinate");
+    if (!coordinate || coordinate->empty()) {
+        r.fail(r.element(), describe(r.element()) + " names no <coordinate>");
+    }
+    limit.coordinate = lastPathComponent(*coordinate);
+    CoordinateLimitParameters& p = limit.parameters;
+    for (auto [tag, value] : std::initializer_list<std::pair<const char*, double*>>{
+             {"upper_stiffness", &p.upper_stiffness},
+             {"upper_limit", &p.upper_limit},
+             {"lower_stiffness", &p.lower_stiffness},
+             {"lower_limit", &p.lower_limit},
+             {"damping", &p.damping},
+             {"transition", &p.transition}}) {
+        const auto number = r.number(tag);
+        if (!number) {
+            r.fail(r.element(), describe(r.element()) + " has no <" + tag +
+                                    ">; musclesim needs every CoordinateLimitForce property given");
+        }
+        *value = *number;
+    }
+    if (r.flag("compute_dissipation_energy", false)) {
+        r.fail(r.element()->FirstChildElement("compute_dissipation_energy"),
+               describe(r.element()) +
+                   ": compute_dissipation_energy adds a state musclesim does not model");
+    }
+    try {
+        CoordinateLimit check(limit.name, limit.parameters);
+    } catch (const InvalidParameterError& e) {
+        r.fail(r.element(), e.what());
+    }
+    r.finish();
+    return limit;
+}
+
 void readForceSet(const XMLElement* set, const OsimContext& context, const ElementsByName& bodies,
                   ModelSpec& model, ElementsByName& muscles) {
-    readSetOf(set, context, "Millard2012EquilibriumMuscle", "force",
-              " (musclesim reads Millard2012EquilibriumMuscle)", [&](const XMLElement* e) {
-                  model.muscles.push_back(readMuscle(ElementReader(e, context), bodies));
-                  muscles[model.muscles.back().name] = e;
-              });
+    ElementReader set_reader(set, context);
+    for (const XMLElement* e : listObjects(set_reader)) {
+        const std::string type = e->Name();
+        if (type == "Millard2012EquilibriumMuscle") {
+            model.muscles.push_back(readMuscle(ElementReader(e, context), bodies));
+            muscles[model.muscles.back().name] = e;
+        } else if (type == "CoordinateLimitForce") {
+            model.coordinate_limits.push_back(readCoordinateLimit(ElementReader(e, context)));
+        } else {
+            set_reader.fail(e, "unsupported force " + describe(e) +
+                                   " (musclesim reads Millard2012EquilibriumMuscle and "
+                                   "CoordinateLimitForce)");
+        }
+    }
+    set_reader.finish();
 }
 
 /// Constraints would change the dynamics; musclesim models none.

@@ -80,6 +80,14 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
         m_muscles.emplace_back(m_forces, MillardMuscle(spec_muscle.name, spec_muscle.parameters),
                                MusclePath(spec_muscle.name + "/path", points), excitation);
     }
+    for (const CoordinateLimitSpec& limit : m_spec.coordinate_limits) {
+        for (const BuiltCoordinate& coordinate : m_coordinates) {
+            if (coordinate.coordinate_name == limit.coordinate) {
+                m_coordinate_limits.emplace_back(m_forces, coordinate.body,
+                                                 CoordinateLimit(limit.name, limit.parameters));
+            }
+        }
+    }
     m_system.realizeTopology();
 }
 

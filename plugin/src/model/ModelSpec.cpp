@@ -2,6 +2,7 @@
 
 #include "musclesim/physics/ParameterError.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -130,6 +131,21 @@ void ModelSpec::validate() const {
         }
         try {
             MillardMuscle check(m.name, m.parameters); // validates and resolves the parameters
+        } catch (const InvalidParameterError& e) {
+            fail(element, e.what());
+        }
+    }
+    for (const CoordinateLimitSpec& limit : coordinate_limits) {
+        const std::string element = "coordinate limit '" + limit.name + "'";
+        const bool known = std::any_of(joints.begin(), joints.end(), [&](const PinJointSpec& j) {
+            return j.coordinate_name == limit.coordinate;
+        });
+        if (!known) {
+            fail(element, "its coordinate '" + limit.coordinate +
+                              "' is not the coordinate of any pin joint");
+        }
+        try {
+            CoordinateLimit check(limit.name, limit.parameters);
         } catch (const InvalidParameterError& e) {
             fail(element, e.what());
         }

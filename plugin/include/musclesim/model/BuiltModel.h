@@ -6,6 +6,7 @@ cheaper than a constraint), gravity, and one MuscleForce per muscle.
 */
 
 #include "musclesim/model/ModelSpec.h"
+#include "musclesim/simbody/CoordinateLimitForce.h"
 #include "musclesim/simbody/MuscleForce.h"
 
 #include <Simbody.h>
@@ -41,6 +42,9 @@ public:
     const SimTK::SimbodyMatterSubsystem& getMatter() const { return m_matter; }
     const std::vector<BuiltCoordinate>& getCoordinates() const { return m_coordinates; }
     const std::vector<MuscleForce>& getMuscles() const { return m_muscles; }
+    const std::vector<CoordinateLimitForce>& getCoordinateLimits() const {
+        return m_coordinate_limits;
+    }
     /// The mobilized body of `name` ("ground" included); throws std::out_of_range if absent.
     const SimTK::MobilizedBody& getBody(const std::string& name) const;
 
@@ -59,6 +63,7 @@ private:
     std::map<std::string, SimTK::MobilizedBody> m_bodies;
     std::vector<BuiltCoordinate> m_coordinates;
     std::vector<MuscleForce> m_muscles;
+    std::vector<CoordinateLimitForce> m_coordinate_limits;
 };
 
 } // namespace musclesim

@@ -13,6 +13,7 @@ validate() checks the description as a whole (names unique and resolvable, a tre
 ground, parameters in range) and throws InvalidModelError naming the element and field.
 */
 
+#include "musclesim/physics/CoordinateLimit.h"
 #include "musclesim/physics/Excitation.h"
 #include "musclesim/physics/MillardMuscle.h"
 
@@ -71,12 +72,20 @@ struct MuscleSpec {
     std::shared_ptr<const ExcitationSource> excitation; ///< null: constant 0 (OpenSim's default)
 };
 
+/// OpenSim's CoordinateLimitForce on one pin coordinate (physics/CoordinateLimit.h).
+struct CoordinateLimitSpec {
+    std::string name;       ///< e.g. "elbow_limit"
+    std::string coordinate; ///< a pin joint's coordinate_name, e.g. "elbow_coord_0"
+    CoordinateLimitParameters parameters;
+};
+
 struct ModelSpec {
     std::string name = "model";
     Vec3d gravity_mps2{0.0, -9.80665, 0.0};
     std::vector<BodySpec> bodies;
     std::vector<PinJointSpec> joints;
     std::vector<MuscleSpec> muscles;
+    std::vector<CoordinateLimitSpec> coordinate_limits;
 
     /// Throws InvalidModelError naming the element and field at the first problem.
     void validate() const;
