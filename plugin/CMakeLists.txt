@@ -99,6 +99,7 @@ add_library(musclesim_io
     src/io/Sto.cpp
     src/io/Plot.cpp
     src/io/OsimElement.cpp
+    src/io/Motion.cpp
     src/io/OsimFunctions.cpp
     src/io/OsimControllers.cpp
     src/io/ControlsFile.cpp

@@ -3,6 +3,7 @@
 #include "Outputs.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/ExcitationText.h"
+#include "musclesim/io/Motion.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/Plot.h"
 #include "musclesim/io/ResultTable.h"
@@ -33,6 +34,9 @@ int runModel(const RunOptions& options) {
     if (options.plot_path) {
         io::requireOutputFolder(*options.plot_path, "--plot");
     }
+    if (options.motion_path) {
+        io::requireOutputFolder(*options.motion_path, "--motion");
+    }
     const BuiltModel model(spec);
     for (const MuscleSpec& muscle : spec.muscles) { // what drives each muscle, and from where
         std::printf("musclesim: %s excitation: %s\n", muscle.name.c_str(),
@@ -61,6 +65,10 @@ int runModel(const RunOptions& options) {
         io::renderPng(makeRunFigure(result.trajectory, spec.name + " (" + options.model_path + ")"),
                       *options.plot_path);
         std::printf("wrote %s\n", options.plot_path->c_str());
+    }
+    if (options.motion_path) {
+        io::writeMotion(result.trajectory, *options.motion_path, spec.name);
+        std::printf("wrote %s\n", options.motion_path->c_str());
     }
     std::printf("musclesim: %s\n", describeStatistics(result).c_str());
     if (!result.completed) {

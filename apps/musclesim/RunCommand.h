@@ -16,6 +16,7 @@ struct RunOptions {
     std::vector<std::string> settings;      // "COMPONENT.PROPERTY=VALUE"
     std::optional<std::string> output_path; // .sto or .csv
     std::optional<std::string> plot_path;   // .png
+    std::optional<std::string> motion_path; // .mot (joint angles in degrees, for OpenSim's GUI)
     std::optional<ActivationFormulation> activation_formulation; // every muscle's, if given
 };
 

@@ -110,6 +110,9 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulat
                     "Write the outputs: .sto (OpenSim labels) or .csv (short names)");
     cmd->add_option("--plot", run.plot_path,
                     "Write a figure (excitation, joint angle, fiber force) as PNG");
+    cmd->add_option("--motion", run.motion_path,
+                    "Write the joint angles as an OpenSim motion file (.mot, degrees) that "
+                    "OpenSim's GUI plays on the same model (File > Load Motion)");
     cmd->add_flag("--no-equilibrate", no_equilibrate,
                   "Start from the file's default_fiber_length instead of the static equilibrium");
 }

@@ -608,5 +608,25 @@ TEST_F(AppCli, SweepRowsTakeEveryExcitationForm) {
     EXPECT_FALSE(fs::exists(path("o2/run_0.csv")));
 }
 
+TEST_F(AppCli, MotionFilesHoldTheJointAnglesInDegreesForOpenSimsGui) {
+    const Invocation r = run("run " + model() + " --t-end 0.5 --out " + path("m.csv") +
+                             " --motion " + path("arm.mot"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const io::StoTable motion = io::readSto(path("arm.mot"));
+    EXPECT_EQ(motion.getMetadata("inDegrees"), "yes");
+    EXPECT_EQ(motion.labels, (std::vector<std::string>{"time", "elbow_coord_0"}));
+    const auto angle_rad = test::CsvTable::read(path("m.csv")).getColumn("elbow_angle");
+    const auto angle_deg = motion.getColumn("elbow_coord_0");
+    ASSERT_EQ(angle_deg.size(), angle_rad.size());
+    EXPECT_EQ(angle_deg.front(), 90.0);
+    for (std::size_t i = 0; i < angle_deg.size(); ++i) {
+        EXPECT_NEAR(angle_deg[i], angle_rad[i] * 180.0 / M_PI, 1e-12) << i;
+    }
+    // A folder that is not there is refused before the run.
+    const Invocation missing =
+        run("run " + model() + " --t-end 0.5 --motion " + path("nowhere/arm.mot"));
+    EXPECT_EQ(missing.exit_code, 1) << missing.output;
+}
+
 } // namespace
 } // namespace musclesim

@@ -6,6 +6,7 @@
 
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
 #include "musclesim/model/BuiltModel.h"
+#include "musclesim/physics/CoordinateLimit.h"
 
 #include <gtest/gtest.h>
 
@@ -73,6 +74,44 @@ TEST(CoordinateLimitForce, WithoutDampingTheLimitsSpringsConserveEnergy) {
     // ~10x. An energy that omitted the springs, or a spring torque that was not its slope, would
     // drift by a good part of a joule.
     EXPECT_LT(s.worst_energy_drift_J, 2e-7);
+}
+
+TEST(CoordinateLimitForce, WhatDampingDissipatesIsWhatTheArmLoses) {
+    // Energy balance: E(0) − E(t) = ∫ P_d dt, the damping's power P_d = −τ_d q̇ integrated by the
+    // trapezoid rule over 0.25 ms samples.
+    const ModelSpec spec = swingingIntoLimits(0.05);
+    const CoordinateLimit law(spec.coordinate_limits[0].name, spec.coordinate_limits[0].parameters);
+    const BuiltModel model(spec);
+    const auto& system = model.getSystem();
+    const SimTK::MobilizedBody& elbow = model.getCoordinates()[1].body;
+    BogackiShampineIntegrator integrator(system);
+    integrator.setAccuracy(1e-10);
+    integrator.initialize(model.makeInitialState(false));
+    auto dampingPower = [&](const SimTK::State& state) {
+        const double q = elbow.getOneQ(state, 0), qdot = elbow.getOneU(state, 0);
+        return -(law.calcTorque(q, qdot) - law.calcTorque(q, 0.0)) * qdot;
+    };
+    const double energy0 = system.calcEnergy(integrator.getState());
+    double dissipated = 0.0, previous_power = dampingPower(integrator.getState());
+    double worst_imbalance = 0.0;
+    const double dt = 0.00025;
+    for (int k = 1; k <= 12000; ++k) {
+        while (integrator.getTime() < dt * k) {
+            integrator.step(dt * k);
+        }
+        const double power = dampingPower(integrator.getState());
+        dissipated += 0.5 * (power + previous_power) * dt;
+        previous_power = power;
+        const double lost = energy0 - system.calcEnergy(integrator.getState());
+        worst_imbalance = std::max(worst_imbalance, std::abs(lost - dissipated));
+    }
+    std::cout << "[ measured ] damped: dissipated " << dissipated << " J, worst imbalance "
+              << worst_imbalance << " J\n";
+    EXPECT_GT(dissipated, 1.0);
+    // Measured 1.1e-4 J of 2.6 J (the trapezoid rule's error over the impacts; 1.7e-3 J with
+    // 1 ms samples, so second order as it should be); bound ~10x. Damping that were not phased
+    // in by the steps would mis-state the loss by a good fraction of a joule.
+    EXPECT_LT(worst_imbalance, 1e-3);
 }
 
 TEST(CoordinateLimitForce, DampingOnlyRemovesEnergy) {
