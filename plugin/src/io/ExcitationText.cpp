@@ -178,7 +178,8 @@ void applyExcitationText(ModelSpec& spec, const std::string& text, const std::st
     }
     const ControlsFileForm file = parseFileForm(form.body, context, model_path);
     const ControlsByActuator columns = readPrescribedControls(file.path, file.method);
-    for (const auto& [column, function] : columns) {
+    for (const auto& entry : columns) {
+        const std::string& column = entry.first; // not a structured binding: the lambda uses it
         const bool known = std::any_of(spec.muscles.begin(), spec.muscles.end(),
                                        [&](const MuscleSpec& m) { return m.name == column; });
         if (!known && form.muscle.empty()) {
