@@ -81,7 +81,9 @@ struct SimulationResult {
 
 /// Runs the simulation. Throws InvalidParameterError for options out of range and
 /// MuscleCannotEquilibrateError if the initial equilibrium fails; failures during integration
-/// are reported in the result, not thrown.
+/// are reported in the result, not thrown. Where a muscle's excitation jumps
+/// (ExcitationSource::getDiscontinuityTimes), the integration ends a segment and restarts an ulp
+/// later, so no step straddles the jump (docs/EXCITATIONS.md).
 SimulationResult simulate(const BuiltModel& model, const SimulationOptions& options);
 
 /// The same from a given initial state (already equilibrated or not, as the caller chose), at
