@@ -5,11 +5,13 @@ add_executable(musclesim
     musclesim/main.cpp
     musclesim/DemoCommand.cpp
     musclesim/Outputs.cpp
+    musclesim/Provenance.cpp
     musclesim/RunCommand.cpp
     musclesim/StudyCommand.cpp
     musclesim/SweepCommand.cpp)
 target_compile_definitions(musclesim PRIVATE
-    MUSCLESIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+    MUSCLESIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    MUSCLESIM_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
 target_link_libraries(musclesim PRIVATE musclesim::sweep CLI11::CLI11 Threads::Threads)
 musclesim_set_warnings(musclesim)

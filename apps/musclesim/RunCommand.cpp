@@ -1,6 +1,7 @@
 #include "RunCommand.h"
 
 #include "Outputs.h"
+#include "Provenance.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/ExcitationText.h"
 #include "musclesim/io/Motion.h"
@@ -57,7 +58,8 @@ int runModel(const RunOptions& options) {
     }
 
     if (options.output_path) {
-        io::writeResultTable(result, *options.output_path, spec.name);
+        io::writeResultTable(result, *options.output_path, spec.name,
+                             describeProvenance(options.model_path));
         std::printf("wrote %s (%zu rows)\n", options.output_path->c_str(),
                     result.trajectory.getNumRows());
     }

@@ -1,6 +1,7 @@
 #include "StudyCommand.h"
 
 #include "Outputs.h"
+#include "Provenance.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/Plot.h"
@@ -174,7 +175,8 @@ int runStudy(const StudyOptions& options) {
         simulation_options.output_interval_s = options.output_interval_s;
         const SimulationResult result = simulate(model, simulation_options);
         const std::string stem = "study_sim" + std::to_string(simulation);
-        io::writeResultTable(result, (directory / (stem + ".sto")).string(), stem);
+        io::writeResultTable(result, (directory / (stem + ".sto")).string(), stem,
+                             describeProvenance(options.model_path));
         io::writeResultTable(result, (directory / (stem + ".csv")).string(), stem);
         if (!result.completed) {
             std::fprintf(stderr, "musclesim: simulation %d failed: %s (rows so far in %s)\n",

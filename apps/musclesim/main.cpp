@@ -5,6 +5,7 @@
 // file or line); 3 a simulation stopped early (its rows so far are written).
 
 #include "DemoCommand.h"
+#include "Provenance.h"
 #include "RunCommand.h"
 #include "StudyCommand.h"
 #include "SweepCommand.h"
@@ -157,6 +158,7 @@ activationFormulationOf(const SharedSimulationOptions& shared) {
 } // namespace
 
 int main(int argc, char** argv) {
+    musclesim::app::recordCommandLine(argc, argv);
     CLI::App app{"musclesim: Millard 2012 equilibrium muscles with first-order activation "
                  "dynamics on Simbody, matching OpenSim 4.5.2. Exit codes: 0 success, 1 bad "
                  "input, 3 a simulation stopped early (the rows so far are written)"};

@@ -628,5 +628,29 @@ TEST_F(AppCli, MotionFilesHoldTheJointAnglesInDegreesForOpenSimsGui) {
     EXPECT_EQ(missing.exit_code, 1) << missing.output;
 }
 
+TEST_F(AppCli, AStoSaysWhatProducedItAndItsCommandReproducesIt) {
+    const std::string copy = path("arm.osim");
+    std::ofstream(copy) << fileText(model());
+    const Invocation r = run(
+        "run " + copy + " --t-end 0.3 --excitation 'linear:0,0.2;0.3,0.8' --out " + path("p.sto"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const io::StoTable first = io::readSto(path("p.sto"));
+    EXPECT_EQ(first.getMetadata("musclesim_model"), copy);
+    const std::string hash = first.getMetadata("musclesim_model_fnv1a64");
+    EXPECT_EQ(hash.size(), 16u) << hash;
+    EXPECT_EQ(hash.find_first_not_of("0123456789abcdef"), std::string::npos) << hash;
+    EXPECT_FALSE(first.getMetadata("musclesim_version").empty());
+    const std::string command = first.getMetadata("musclesim_command");
+    EXPECT_TRUE(contains(command, "--excitation 'linear:0,0.2;0.3,0.8'")) << command;
+    // The recorded command, run again through the shell, writes the same rows.
+    std::filesystem::remove(path("p.sto"));
+    ASSERT_EQ(std::system((command + " > /dev/null 2>&1").c_str()), 0) << command;
+    EXPECT_EQ(io::readSto(path("p.sto")).rows, first.rows);
+    // The hash follows the file's bytes.
+    std::ofstream(copy, std::ios::app) << "\n<!-- edited -->\n";
+    ASSERT_EQ(run("run " + copy + " --t-end 0.1 --out " + path("q.sto")).exit_code, 0);
+    EXPECT_NE(io::readSto(path("q.sto")).getMetadata("musclesim_model_fnv1a64"), hash);
+}
+
 } // namespace
 } // namespace musclesim

@@ -28,7 +28,8 @@ void requireWritableTablePath(const std::string& path, const std::string& option
 }
 
 void writeResultTable(const SimulationResult& result, const std::string& path,
-                      const std::string& name) {
+                      const std::string& name,
+                      const std::vector<std::pair<std::string, std::string>>& provenance) {
     requireTableExtension(path, "output");
     const std::string marker = result.completed
                                    ? ""
@@ -36,7 +37,7 @@ void writeResultTable(const SimulationResult& result, const std::string& path,
                                          " s: " + result.failure_message;
     const std::string sidecar = path + ".error";
     if (endsWith(path, ".sto")) {
-        std::vector<std::pair<std::string, std::string>> metadata;
+        std::vector<std::pair<std::string, std::string>> metadata = provenance;
         if (!result.completed) {
             metadata.emplace_back("musclesim_incomplete", marker);
         }

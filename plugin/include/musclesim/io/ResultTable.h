@@ -9,6 +9,8 @@ complete run removes a stale sidecar.
 #include "musclesim/simulation/Simulation.h"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace musclesim::io {
 
@@ -18,8 +20,10 @@ namespace musclesim::io {
 void requireWritableTablePath(const std::string& path, const std::string& option);
 
 /// Writes `result.trajectory` to `path` (.sto or .csv; any other extension throws
-/// std::invalid_argument). `name` is the .sto's first header line.
+/// std::invalid_argument). `name` is the .sto's first header line; `provenance` goes into the
+/// .sto's header as key=value lines (what produced it).
 void writeResultTable(const SimulationResult& result, const std::string& path,
-                      const std::string& name);
+                      const std::string& name,
+                      const std::vector<std::pair<std::string, std::string>>& provenance = {});
 
 } // namespace musclesim::io
