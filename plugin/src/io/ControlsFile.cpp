@@ -1,5 +1,7 @@
 #include "musclesim/io/ControlsFile.h"
 
+#include "OsimElement.h"
+
 #include "musclesim/io/Sto.h"
 #include "musclesim/physics/ParameterError.h"
 #include "musclesim/physics/functions/ControlLinear.h"
@@ -15,12 +17,6 @@ namespace {
 
 using ColumnFunction = std::function<std::shared_ptr<const ExcitationSource>(
     std::vector<double> time, std::vector<double> values)>;
-
-/// The actuator a column label names: "biceps", "/forceset/biceps" -> "biceps".
-std::string actuatorOf(const std::string& label) {
-    const auto slash = label.find_last_of('/');
-    return slash == std::string::npos ? label : label.substr(slash + 1);
-}
 
 /// Reads `path` and builds a function of each non-time column with `make`.
 ControlsByActuator readColumns(const std::string& path, const ColumnFunction& make,
@@ -98,7 +94,7 @@ ControlsByActuator readPrescribedControls(const std::string& path, int interpola
         return std::make_shared<GcvSpline>((interpolation_method + 1) / 2, std::move(time),
                                            std::move(values), 0.0);
     };
-    return readColumns(path, make, actuatorOf);
+    return readColumns(path, make, detail::lastPathComponent);
 }
 
 ControlsByActuator readControlSetControls(const std::string& path) {
@@ -110,7 +106,7 @@ ControlsByActuator readControlSetControls(const std::string& path) {
     };
     const auto actuator = [](const std::string& label) {
         const std::string suffix = ".excitation";
-        std::string name = actuatorOf(label);
+        std::string name = detail::lastPathComponent(label);
         if (name.size() > suffix.size() &&
             name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
             name.erase(name.size() - suffix.size());

@@ -23,11 +23,6 @@ struct Controls {
     std::map<std::string, std::string> file; // the controls file a control came from, if any
 };
 
-std::string lastPathComponent(const std::string& path) {
-    const auto slash = path.rfind('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 void addControl(ElementReader& r, Controls& controls, const std::string& actuator,
                 std::shared_ptr<const ExcitationSource> excitation, const std::string& file = "") {
     if (controls.source.count(actuator)) {

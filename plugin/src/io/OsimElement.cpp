@@ -49,6 +49,11 @@ bool isIgnorableTag(const std::string& tag) {
     return kIgnorable.count(tag) > 0;
 }
 
+std::string lastPathComponent(const std::string& path) {
+    const auto slash = path.rfind('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
 std::string describe(const XMLElement* element) {
     const char* name = element->Attribute("name");
     if (name) {

@@ -29,6 +29,9 @@ struct OsimContext {
 /// Tags that never affect the dynamics; skipped wherever they appear.
 bool isIgnorableTag(const std::string& tag);
 
+/// The last component of an OpenSim path: "/bodyset/humerus" -> "humerus" (a name stays itself).
+std::string lastPathComponent(const std::string& path);
+
 /// "Millard2012EquilibriumMuscle 'biceps'" or "<mass>".
 std::string describe(const tinyxml2::XMLElement* element);
 

@@ -20,14 +20,9 @@ namespace {
 
 using detail::describe;
 using detail::ElementReader;
+using detail::lastPathComponent;
 using detail::listObjects;
 using detail::OsimContext;
-
-/// The last component of an OpenSim socket path: "/bodyset/humerus" -> "humerus".
-std::string lastPathComponent(const std::string& path) {
-    const auto slash = path.rfind('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
-}
 
 /// A frame a joint refers to: a body (or ground) and the offset of the frame on it.
 struct ResolvedFrame {
