@@ -4,6 +4,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_executable(musclesim
     musclesim/main.cpp
     musclesim/DemoCommand.cpp
+    musclesim/ModelCommand.cpp
     musclesim/Outputs.cpp
     musclesim/Provenance.cpp
     musclesim/RunCommand.cpp
@@ -22,6 +23,7 @@ endif()
 include(GNUInstallDirs)
 install(TARGETS musclesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/models/readme_arm.osim ${PROJECT_SOURCE_DIR}/models/study_arm.osim
+        ${PROJECT_SOURCE_DIR}/models/flexor_extensor_arm.osim
         DESTINATION ${CMAKE_INSTALL_DATADIR}/musclesim/models)
 
 # The embedding example (docs/EMBEDDING.md): the library used from a plain Simbody program.

@@ -98,12 +98,20 @@ add_library(musclesim_io
     src/io/CsvWriter.cpp
     src/io/Sto.cpp
     src/io/Plot.cpp
+    src/io/Gnuplot.cpp
+    src/io/AnimatedGif.cpp
+    src/io/ArmScene.cpp
     src/io/OsimElement.cpp
     src/io/Motion.cpp
     src/io/OsimFunctions.cpp
     src/io/OsimControllers.cpp
     src/io/ControlsFile.cpp
     src/io/OsimReader.cpp
+    src/io/OsimDocument.cpp
+    src/io/OsimDocumentPrinter.cpp
+    src/io/OsimWriter.cpp
+    src/io/OsimPropertyOrder.cpp
+    src/io/ModelListing.cpp
     src/io/OsimSettings.cpp
     src/io/ExcitationText.cpp
     src/io/ResultTable.cpp

@@ -2,6 +2,7 @@
 
 #include "Outputs.h"
 #include "Provenance.h"
+#include "musclesim/io/Animation.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/ExcitationText.h"
 #include "musclesim/io/Motion.h"
@@ -9,12 +10,35 @@
 #include "musclesim/io/Plot.h"
 #include "musclesim/io/ResultTable.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
 
 namespace musclesim::app {
+
+void requireAnimationPath(const std::string& path, const std::string& extension,
+                          const std::string& option, const ModelSpec& spec) {
+    const std::string given = std::filesystem::path(path).extension().string();
+    if (given != extension) {
+        throw std::invalid_argument(option + " " + path + ": '" + given + "' is not what " +
+                                    option + " writes; give a " + extension + " file");
+    }
+    io::requireOutputFolder(path, option);
+    io::requireSomethingToDraw(spec);
+}
+
+/// Five frames evenly spread over the animation, first and last included.
+std::vector<std::size_t> evenlySpreadFrames(const io::Animation& animation) {
+    std::vector<std::size_t> frames;
+    const std::size_t last = animation.frames.size() - 1;
+    for (std::size_t k = 0; k < 5; ++k) {
+        frames.push_back(k * last / 4);
+    }
+    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    return frames;
+}
 
 int runModel(const RunOptions& options) {
     std::vector<io::PropertySetting> settings;
@@ -37,6 +61,12 @@ int runModel(const RunOptions& options) {
     }
     if (options.motion_path) {
         io::requireOutputFolder(*options.motion_path, "--motion");
+    }
+    if (options.animation_path) {
+        requireAnimationPath(*options.animation_path, ".gif", "--animate", spec);
+    }
+    if (options.stills_path) {
+        requireAnimationPath(*options.stills_path, ".png", "--stills", spec);
     }
     const BuiltModel model(spec);
     for (const MuscleSpec& muscle : spec.muscles) { // what drives each muscle, and from where
@@ -71,6 +101,18 @@ int runModel(const RunOptions& options) {
     if (options.motion_path) {
         io::writeMotion(result.trajectory, *options.motion_path, spec.name);
         std::printf("wrote %s\n", options.motion_path->c_str());
+    }
+    if ((options.animation_path || options.stills_path) && result.trajectory.getNumRows() > 0) {
+        const io::Animation animation = io::makeArmAnimation(model, result.trajectory, spec.name);
+        if (options.animation_path) {
+            io::renderAnimatedGif(animation, *options.animation_path);
+            std::printf("wrote %s (%zu frames)\n", options.animation_path->c_str(),
+                        animation.frames.size());
+        }
+        if (options.stills_path) {
+            io::renderFrameStrip(animation, evenlySpreadFrames(animation), *options.stills_path);
+            std::printf("wrote %s\n", options.stills_path->c_str());
+        }
     }
     std::printf("musclesim: %s\n", describeStatistics(result).c_str());
     if (!result.completed) {

@@ -11,14 +11,21 @@ namespace musclesim::app {
 
 struct RunOptions {
     std::string model_path;
-    SimulationOptions simulation;           // t_end, output interval, accuracy, integrator, ...
-    std::vector<std::string> excitations;   // "[MUSCLE=]FORM" (io/ExcitationText.h), in order
-    std::vector<std::string> settings;      // "COMPONENT.PROPERTY=VALUE"
-    std::optional<std::string> output_path; // .sto or .csv
-    std::optional<std::string> plot_path;   // .png
-    std::optional<std::string> motion_path; // .mot (joint angles in degrees, for OpenSim's GUI)
+    SimulationOptions simulation;              // t_end, output interval, accuracy, integrator, ...
+    std::vector<std::string> excitations;      // "[MUSCLE=]FORM" (io/ExcitationText.h), in order
+    std::vector<std::string> settings;         // "COMPONENT.PROPERTY=VALUE"
+    std::optional<std::string> output_path;    // .sto or .csv
+    std::optional<std::string> plot_path;      // .png
+    std::optional<std::string> motion_path;    // .mot (joint angles in degrees, for OpenSim's GUI)
+    std::optional<std::string> animation_path; // .gif
+    std::optional<std::string> stills_path;    // .png: five frames of the animation
     std::optional<ActivationFormulation> activation_formulation; // every muscle's, if given
 };
+
+/// Throws std::invalid_argument unless `path` ends in `extension`, its folder exists and `spec`
+/// has something to draw; `option` names it in the message.
+void requireAnimationPath(const std::string& path, const std::string& extension,
+                          const std::string& option, const ModelSpec& spec);
 
 /// Exit codes: 0 success; 1 bad input (message on stderr); 3 the run stopped early (the rows
 /// computed so far are written).

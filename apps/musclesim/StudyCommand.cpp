@@ -2,6 +2,7 @@
 
 #include "Outputs.h"
 #include "Provenance.h"
+#include "musclesim/io/Animation.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/Plot.h"
@@ -149,10 +150,29 @@ std::string defaultStudyModelPath() {
     return std::string(MUSCLESIM_SOURCE_MODELS_DIR) + "/study_arm.osim";
 }
 
+/// Frames at 0, 1, 2, 3 and 6 s of simulation 1 (start, the rise, the peak, the settling).
+std::vector<std::size_t> stillFramesOf(const io::Animation& animation) {
+    std::vector<std::size_t> frames;
+    for (double t_s : {0.0, 1.0, 2.0, 3.0, 6.0}) {
+        const auto k = static_cast<std::size_t>(std::lround(t_s / animation.frame_interval_s));
+        if (k < animation.frames.size()) {
+            frames.push_back(k);
+        }
+    }
+    return frames;
+}
+
 int runStudy(const StudyOptions& options) {
     const std::filesystem::path directory(options.output_directory);
     std::filesystem::create_directories(directory);
     const ModelSpec arm = io::readOsimFile(options.model_path);
+    if (arm.muscles.size() != 1) {
+        throw std::invalid_argument("--model " + options.model_path +
+                                    ": the study's arm has one "
+                                    "muscle; this model has " +
+                                    std::to_string(arm.muscles.size()) +
+                                    " (use `musclesim run` for it)");
+    }
     std::printf("musclesim study: biceps flexing a humerus/radius arm (%s), Millard 2012 muscle "
                 "with OpenSim 4.5.2 physics, integrator %s at accuracy %g\n",
                 options.model_path.c_str(), toString(options.integrator), options.accuracy);
@@ -203,6 +223,13 @@ int runStudy(const StudyOptions& options) {
             simulation, step.start_value, step.end_value, step.transition_start_time_s,
             step.transition_end_time_s, simulation + 3);
         io::renderPng(makeRunFigure(t, title), (directory / (stem + ".png")).string());
+        if (simulation == 1) { // the study's Fig. 3 shows the model; this shows it moving
+            const io::Animation animation = io::makeArmAnimation(
+                model, t, "Simulation 1: the study's arm, excitation 0.3 -> 1 over [0.5, 3] s");
+            io::renderAnimatedGif(animation, (directory / "study_sim1.gif").string());
+            io::renderFrameStrip(animation, stillFramesOf(animation),
+                                 (directory / "study_sim1_frames.png").string());
+        }
     }
     if (trajectories.size() == 3) {
         io::renderPng(combinedFigure(trajectories), (directory / "study_combined.png").string());
@@ -210,7 +237,7 @@ int runStudy(const StudyOptions& options) {
     writeMarkdownSummary(summaries, directory / "study_summary.md", options);
     if (exit_code == 0) {
         std::printf("Wrote into %s/: study_sim{1,2,3}.{sto,csv,png}, study_combined.png, "
-                    "study_summary.md\n",
+                    "study_sim1.gif (the arm moving), study_sim1_frames.png, study_summary.md\n",
                     directory.c_str());
     } else {
         std::printf("Wrote into %s/: study_sim{1,2,3}.{sto,csv} (a stopped run's rows so far), "

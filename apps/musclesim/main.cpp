@@ -5,6 +5,7 @@
 // file or line); 3 a simulation stopped early (its rows so far are written).
 
 #include "DemoCommand.h"
+#include "ModelCommand.h"
 #include "Provenance.h"
 #include "RunCommand.h"
 #include "StudyCommand.h"
@@ -80,6 +81,27 @@ void addSimulationOptions(CLI::App& cmd, musclesim::SimulationOptions& sim,
     addAccuracyAndIntegrator(cmd, sim.accuracy, shared);
 }
 
+void addSetOption(CLI::App& cmd, std::vector<std::string>& settings) {
+    cmd.add_option(
+        "--set", settings,
+        "COMPONENT.PROPERTY=VALUE, repeatable: COMPONENT a name or path, PROPERTY an "
+        "OpenSim property (nested with dots), VALUE as in the .osim (vectors "
+        "space-separated), e.g. biceps.max_isometric_force=109, "
+        "biceps.ActiveForceLengthCurve.minimum_value=0.1, "
+        "/jointset/elbow/elbow_coord_0.default_value=1.2, radius.mass_center=\"0 0.08 0\"");
+}
+
+void addModelCommand(CLI::App& app, musclesim::app::ModelCommandOptions& options) {
+    CLI::App* cmd = app.add_subcommand(
+        "model", "List every property musclesim reads from a model file (defaults included), or "
+                 "with --out write the model, --set settings applied, as an OpenSim 4.5.2 "
+                 "document that OpenSim opens");
+    cmd->add_option("MODEL", options.model_path, "The .osim model file")->required();
+    addSetOption(*cmd, options.settings);
+    cmd->add_option("--out", options.output_path,
+                    "Write the model here (.osim, in OpenSim's layout; not the input file)");
+}
+
 void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulationOptions& shared,
                    bool& no_equilibrate) {
     CLI::App* cmd = app.add_subcommand(
@@ -100,13 +122,7 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulat
                     "(default), 3 cubic, 5 quintic); quote forms with ';'")
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    cmd->add_option(
-        "--set", run.settings,
-        "COMPONENT.PROPERTY=VALUE, repeatable: COMPONENT a name or path, PROPERTY an "
-        "OpenSim property (nested with dots), VALUE as in the .osim (vectors "
-        "space-separated), e.g. biceps.max_isometric_force=109, "
-        "biceps.ActiveForceLengthCurve.minimum_value=0.1, "
-        "/jointset/elbow/elbow_coord_0.default_value=1.2, radius.mass_center=\"0 0.08 0\"");
+    addSetOption(*cmd, run.settings);
     cmd->add_option("--out", run.output_path,
                     "Write the outputs: .sto (OpenSim labels) or .csv (short names)");
     cmd->add_option("--plot", run.plot_path,
@@ -114,6 +130,12 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulat
     cmd->add_option("--motion", run.motion_path,
                     "Write the joint angles as an OpenSim motion file (.mot, degrees) that "
                     "OpenSim's GUI plays on the same model (File > Load Motion)");
+    cmd->add_option("--animate", run.animation_path,
+                    "Write an animated GIF of the arm moving (bodies, joints, each muscle's path "
+                    "coloured by its activation; time and joint angles), one frame per 40 ms");
+    cmd->add_option("--stills", run.stills_path,
+                    "Write five frames of that animation side by side as a PNG (a still for a "
+                    "report)");
     cmd->add_flag("--no-equilibrate", no_equilibrate,
                   "Start from the file's default_fiber_length instead of the static equilibrium");
 }
@@ -169,6 +191,9 @@ int main(int argc, char** argv) {
     bool no_equilibrate = false;
     addRunCommand(app, run_options, run_shared, no_equilibrate);
 
+    musclesim::app::ModelCommandOptions model_options;
+    addModelCommand(app, model_options);
+
     musclesim::app::SweepCommandOptions sweep_options;
     SharedSimulationOptions sweep_shared;
     addSweepCommand(app, sweep_options, sweep_shared);
@@ -203,6 +228,9 @@ int main(int argc, char** argv) {
             run_options.simulation.equilibrate = !no_equilibrate;
             run_options.activation_formulation = activationFormulationOf(run_shared);
             return musclesim::app::runModel(run_options);
+        }
+        if (app.got_subcommand("model")) {
+            return musclesim::app::runModelCommand(model_options);
         }
         if (app.got_subcommand("sweep")) {
             sweep_options.sweep.simulation.integrator =

@@ -365,8 +365,9 @@ TEST_F(AppCli, AKilledRunLeavesNoTruncatedFile) {
 TEST_F(AppCli, StudyFillsTheResultsFolder) {
     const Invocation r = run("study --out-dir " + path("results"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    for (const char* file : {"study_sim1.sto", "study_sim2.csv", "study_sim3.png",
-                             "study_combined.png", "study_summary.md"}) {
+    for (const char* file :
+         {"study_sim1.sto", "study_sim2.csv", "study_sim3.png", "study_combined.png",
+          "study_sim1.gif", "study_sim1_frames.png", "study_summary.md"}) {
         EXPECT_TRUE(fs::exists(path("results/") + file)) << file;
     }
     std::ifstream summary(path("results/study_summary.md"));
@@ -626,6 +627,66 @@ TEST_F(AppCli, MotionFilesHoldTheJointAnglesInDegreesForOpenSimsGui) {
     const Invocation missing =
         run("run " + model() + " --t-end 0.5 --motion " + path("nowhere/arm.mot"));
     EXPECT_EQ(missing.exit_code, 1) << missing.output;
+}
+
+TEST_F(AppCli, ModelListsEveryPropertyAndWritesTheChangedModel) {
+    // The listing: every property with what --set would name it, defaults included.
+    const Invocation listing = run("model " + model() + " --set biceps.fiber_damping=0.2");
+    ASSERT_EQ(listing.exit_code, 0) << listing.output;
+    EXPECT_TRUE(contains(listing.output, "biceps.max_isometric_force = 109\n")) << listing.output;
+    EXPECT_TRUE(contains(listing.output, "biceps.fiber_damping = 0.2\n")) << listing.output;
+    EXPECT_TRUE(contains(listing.output, "biceps.deactivation_time_constant = 0.04\n"));
+    EXPECT_TRUE(contains(listing.output, "elbow_coord_0.default_value = 1.5707963267948966\n"));
+
+    // Written with a setting, the new file runs as the original does with that setting.
+    const Invocation written =
+        run("model " + model() + " --set biceps.max_isometric_force=150 --out " + path("new.osim"));
+    ASSERT_EQ(written.exit_code, 0) << written.output;
+    EXPECT_TRUE(contains(written.output, "1 setting(s) applied")) << written.output;
+    ASSERT_EQ(run("run " + path("new.osim") + " --t-end 1 --out " + path("new.csv")).exit_code, 0);
+    ASSERT_EQ(run("run " + model() + " --set biceps.max_isometric_force=150 --t-end 1 --out " +
+                  path("set.csv"))
+                  .exit_code,
+              0);
+    EXPECT_EQ(fileText(path("new.csv")), fileText(path("set.csv")));
+
+    // Never over its own input; a bad setting writes nothing.
+    const std::string copy = path("arm.osim");
+    std::ofstream(copy) << fileText(model());
+    const Invocation over = run("model " + copy + " --set biceps.fiber_damping=0.2 --out " + copy);
+    EXPECT_EQ(over.exit_code, 1) << over.output;
+    EXPECT_TRUE(contains(over.output, "that is the model file itself")) << over.output;
+    EXPECT_EQ(fileText(copy), fileText(model()));
+    const Invocation bad =
+        run("model " + model() + " --set biceps.fiber_damping=lots --out " + path("bad.osim"));
+    EXPECT_EQ(bad.exit_code, 1) << bad.output;
+    EXPECT_TRUE(contains(bad.output, "--set biceps.fiber_damping=lots")) << bad.output;
+    EXPECT_FALSE(fs::exists(path("bad.osim")));
+}
+
+TEST_F(AppCli, RunAnimatesTheArmAndRefusesWhatItCannotDraw) {
+    const std::string models = MUSCLESIM_MODELS_DIR;
+    const Invocation r = run("run " + models + "/flexor_extensor_arm.osim --t-end 1 --animate " +
+                             path("arm.gif") + " --stills " + path("arm.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "arm.gif (26 frames)")) << r.output; // 0, 0.04, ..., 1 s
+    EXPECT_EQ(fileText(path("arm.gif")).substr(0, 6), "GIF89a");
+    EXPECT_EQ(fileText(path("arm.png")).substr(1, 3), "PNG");
+    // Refused before the run, nothing written: another format, a missing folder, a study of a
+    // model that is not the study's one-muscle arm.
+    const Invocation png = run("run " + model() + " --animate " + path("arm.mp4"));
+    EXPECT_EQ(png.exit_code, 1) << png.output;
+    EXPECT_TRUE(contains(png.output, "--animate " + path("arm.mp4") +
+                                         ": '.mp4' is not what --animate writes; give a .gif file"))
+        << png.output;
+    EXPECT_FALSE(contains(png.output, "simulated in")) << png.output;
+    const Invocation missing = run("run " + model() + " --animate " + path("nowhere/arm.gif"));
+    EXPECT_EQ(missing.exit_code, 1) << missing.output;
+    const Invocation study =
+        run("study --model " + models + "/flexor_extensor_arm.osim --out-dir " + path("s"));
+    EXPECT_EQ(study.exit_code, 1) << study.output;
+    EXPECT_TRUE(contains(study.output, "the study's arm has one muscle; this model has 2"))
+        << study.output;
 }
 
 TEST_F(AppCli, AStoSaysWhatProducedItAndItsCommandReproducesIt) {

@@ -461,6 +461,45 @@ TEST(OsimReader, TheModelsFolderFilesLoad) {
         const ModelSpec model = io::readOsimFile(std::string(MUSCLESIM_MODELS_DIR) + "/" + file);
         EXPECT_EQ(model.muscles.size(), 1u) << file;
     }
+    const ModelSpec two =
+        io::readOsimFile(std::string(MUSCLESIM_MODELS_DIR) + "/flexor_extensor_arm.osim");
+    ASSERT_EQ(two.muscles.size(), 2u);
+    EXPECT_EQ(two.muscles[1].name, "triceps");
+    ASSERT_EQ(two.coordinate_limits.size(), 1u);
+    EXPECT_EQ(two.coordinate_limits[0].coordinate, "elbow_coord_0");
+}
+
+/// The study file with another force after its biceps.
+std::string studyOsimWithSecondForce(const std::string& force) {
+    return studyOsimWith("</Millard2012EquilibriumMuscle>",
+                         "</Millard2012EquilibriumMuscle>" + force);
+}
+
+TEST(OsimRefusals, AMuscleNamedTwiceAndALimitWithLowerAboveUpper) {
+    const std::string text = studyOsimText();
+    const auto begin = text.find("<Millard2012EquilibriumMuscle");
+    const auto end = text.find("</Millard2012EquilibriumMuscle>") +
+                     std::string("</Millard2012EquilibriumMuscle>").size();
+    const std::string twice = studyOsimWithSecondForce(text.substr(begin, end - begin));
+    // Pointed at the second one: the first is a valid muscle until another takes its name.
+    const int second_line =
+        1 +
+        static_cast<int>(std::count(
+            twice.begin(), twice.begin() + static_cast<long>(twice.rfind("<Millard2012")), '\n'));
+    EXPECT_EQ(errorOf(twice), "arm.osim:" + std::to_string(second_line) +
+                                  ": muscle 'biceps': muscle names must be non-empty and unique");
+    const std::string limit = studyOsimWithSecondForce(
+        "<CoordinateLimitForce name=\"range\"><coordinate>elbow_coord_0</coordinate>"
+        "<upper_stiffness>1</upper_stiffness><upper_limit>20</upper_limit>"
+        "<lower_stiffness>1</lower_stiffness><lower_limit>130</lower_limit>"
+        "<damping>0.01</damping><transition>2</transition></CoordinateLimitForce>");
+    const std::string message = errorOf(limit);
+    EXPECT_EQ(message.rfind(
+                  "arm.osim:" + std::to_string(lineOf(limit, "<CoordinateLimitForce")) + ": ", 0),
+              0u)
+        << message;
+    EXPECT_NE(message.find("lower_limit"), std::string::npos) << message;
+    EXPECT_NE(message.find("130"), std::string::npos) << message;
 }
 
 } // namespace

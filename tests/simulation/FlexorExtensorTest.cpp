@@ -4,6 +4,7 @@
 // have opposite signs and are −dL/dq; with gravity off and both at the same activation the arm
 // settles where their moments cancel, found independently from the muscles' static equilibria.
 
+#include "musclesim/io/OsimReader.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/model/BuiltModel.h"
 #include "musclesim/simulation/Simulation.h"
@@ -39,8 +40,9 @@ SimTK::State atAngle(const BuiltModel& model, double q_rad) {
     return state;
 }
 
-TEST(FlexorExtensor, MomentArmsHaveOppositeSignsAndAreMinusThePathLengthSlope) {
-    const BuiltModel model(flexorAndExtensor(0.3));
+const std::string kModelFile = std::string(MUSCLESIM_MODELS_DIR) + "/flexor_extensor_arm.osim";
+
+void expectOppositeMomentArmsEqualToMinusTheLengthSlope(const BuiltModel& model) {
     const SimTK::MobilizedBody& elbow = model.getCoordinates()[1].body;
     const double h = 1e-6; // rad; central difference error ~h² L''' ~ 1e-14 m
     for (double q : {0.3, 0.9, 1.5707963267948966, 2.2}) {
@@ -58,6 +60,55 @@ TEST(FlexorExtensor, MomentArmsHaveOppositeSignsAndAreMinusThePathLengthSlope) {
                 << k << " at " << q;
         }
     }
+}
+
+TEST(FlexorExtensor, MomentArmsHaveOppositeSignsAndAreMinusThePathLengthSlope) {
+    expectOppositeMomentArmsEqualToMinusTheLengthSlope(BuiltModel(flexorAndExtensor(0.3)));
+    // The model in models/: the study's biceps and a triceps with OpenSim arm26's TRIlong fibers.
+    expectOppositeMomentArmsEqualToMinusTheLengthSlope(BuiltModel(io::readOsimFile(kModelFile)));
+}
+
+/// The elbow angle [rad] of `t` at the sample nearest `time_s`.
+double angleAt(const Trajectory& t, double time_s) {
+    const auto times = t.getColumn("time");
+    const auto angles = t.getColumn("elbow_angle");
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        if (std::fabs(times[i] - time_s) < std::fabs(times[best] - time_s)) {
+            best = i;
+        }
+    }
+    return angles[best];
+}
+
+TEST(FlexorExtensor, TheModelFileFlexesExtendsAndStaysInItsRange) {
+    const ModelSpec spec = io::readOsimFile(kModelFile);
+    ASSERT_EQ(spec.coordinate_limits.size(), 1u);
+    const double lower_rad = spec.coordinate_limits[0].parameters.lower_limit * SimTK::Pi / 180;
+    const double upper_rad = spec.coordinate_limits[0].parameters.upper_limit * SimTK::Pi / 180;
+    SimulationOptions options;
+    options.integrator = IntegratorKind::BogackiShampineRosenbrock;
+    options.accuracy = 1e-7;
+    const SimulationResult result = simulate(BuiltModel(spec), options);
+    ASSERT_TRUE(result.completed) << result.failure_message;
+    const Trajectory& t = result.trajectory;
+    const auto angles = t.getColumn("elbow_angle");
+    const double deg = SimTK::Pi / 180;
+    // Biceps held at 0.3: the forearm sinks from 90° to a hold near 68° (measured 68.3°).
+    EXPECT_NEAR(angleAt(t, 2.0) / deg, 68.3, 3.0);
+    // Biceps fully excited (2.2-6 s): flexion beyond 100° (measured 103-114°), never into the
+    // upper limit's stiff region.
+    EXPECT_GT(angleAt(t, 4.0) / deg, 100.0);
+    // Triceps alone (6.2-8 s): extension until the lower limit holds the arm at it (measured
+    // 9.6° at 10 s, 0.4° inside it; bound 2°); the swing into it goes at most 10° past it
+    // (measured 6.7°, 3.3° past: the limit's 20 N·m/° stiffness stops it).
+    EXPECT_NEAR(angles.back(), lower_rad, 2.0 * deg);
+    const double lowest = *std::min_element(angles.begin(), angles.end());
+    const double highest = *std::max_element(angles.begin(), angles.end());
+    std::cout << "[ measured ] " << lowest / deg << "° to " << highest / deg << "°, final "
+              << angles.back() / deg << "°\n";
+    EXPECT_GT(lowest, lower_rad - 10.0 * deg);
+    EXPECT_LT(highest, upper_rad);
 }
 
 /// The net muscle moment [N·m] about the elbow at angle q with both fibers in static

@@ -1,6 +1,7 @@
 #include "musclesim/io/OsimReader.h"
 
 #include "OsimControllers.h"
+#include "OsimDocument.h"
 #include "OsimElement.h"
 #include "OsimFunctions.h"
 #include "OsimSettings.h"
@@ -8,9 +9,7 @@
 #include "musclesim/physics/ParameterError.h"
 
 #include <cstdlib>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 namespace musclesim::io {
 
@@ -421,7 +420,9 @@ void validateModel(const ModelSpec& model, const XMLElement* model_element,
     }
 }
 
-ModelSpec readModel(const XMLElement* model_element, const OsimContext& context) {
+} // namespace
+
+ModelSpec detail::readModelElement(const XMLElement* model_element, const OsimContext& context) {
     ElementReader r(model_element, context);
     ModelSpec model;
     model.name = r.name().empty() ? "model" : r.name();
@@ -455,54 +456,10 @@ ModelSpec readModel(const XMLElement* model_element, const OsimContext& context)
     return model;
 }
 
-} // namespace
-
-namespace {
-
-/// Parses `xml` into `document` and returns its <OpenSimDocument> root (version 4 or later).
-XMLElement* parseOpenSimDocument(tinyxml2::XMLDocument& document, const std::string& xml,
-                                 const std::string& source_name) {
-    if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
-        // tinyxml2's text is "Error=... ErrorID=... Line number=N: <detail>"; keep the detail.
-        std::string detail = document.ErrorStr();
-        const auto colon = detail.find(": ");
-        detail = colon == std::string::npos ? detail : detail.substr(colon + 2);
-        throw OsimError(source_name + ":" + std::to_string(document.ErrorLineNum()) +
-                        ": malformed XML (" + document.ErrorName() + "): " + detail);
-    }
-    XMLElement* root = document.RootElement();
-    if (!root || std::string(root->Name()) != "OpenSimDocument") {
-        throw OsimError(source_name + ":" + std::to_string(root ? root->GetLineNum() : 1) +
-                        ": not an OpenSim model: the root element is <" +
-                        (root ? root->Name() : "") + ">, not <OpenSimDocument>");
-    }
-    const int version = root->IntAttribute("Version", 0);
-    if (version < 40000) {
-        throw OsimError(source_name + ":" + std::to_string(root->GetLineNum()) +
-                        ": written by OpenSim 3.x or older (Version=\"" +
-                        (root->Attribute("Version") ? root->Attribute("Version") : "") +
-                        "\"); musclesim reads the OpenSim 4 format: open and save the model in "
-                        "OpenSim 4");
-    }
-    return root;
-}
-
-std::string readWholeFile(const std::string& path, const char* what) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        throw OsimError(path + ": cannot open the " + what);
-    }
-    std::ostringstream text;
-    text << file.rdbuf();
-    return text.str();
-}
-
-} // namespace
-
 std::shared_ptr<const ExcitationSource> parseOsimFunctionText(const std::string& xml,
                                                               const std::string& source_name) {
     tinyxml2::XMLDocument document;
-    XMLElement* root = parseOpenSimDocument(document, xml, source_name);
+    XMLElement* root = detail::parseOpenSimDocument(document, xml, source_name);
     const XMLElement* function = root->FirstChildElement();
     if (!function) {
         throw OsimError(source_name + ":" + std::to_string(root->GetLineNum()) +
@@ -513,27 +470,23 @@ std::shared_ptr<const ExcitationSource> parseOsimFunctionText(const std::string&
 }
 
 std::shared_ptr<const ExcitationSource> readOsimFunctionFile(const std::string& path) {
-    return parseOsimFunctionText(readWholeFile(path, "function file"), path);
+    return parseOsimFunctionText(detail::readWholeFile(path, "function file"), path);
 }
 
 ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
                         const std::vector<PropertySetting>& settings) {
     tinyxml2::XMLDocument document;
-    XMLElement* root = parseOpenSimDocument(document, xml, source_name);
+    XMLElement* root = detail::parseOpenSimDocument(document, xml, source_name);
     OsimContext context{source_name, {}};
-    XMLElement* model = root->FirstChildElement("Model");
-    if (!model) {
-        throw OsimError(source_name + ":" + std::to_string(root->GetLineNum()) +
-                        ": <OpenSimDocument> holds no <Model>");
-    }
+    XMLElement* model = detail::modelElementOf(root, source_name);
     for (const PropertySetting& setting : settings) {
         detail::applySetting(document, model, setting, context);
     }
-    return readModel(model, context);
+    return detail::readModelElement(model, context);
 }
 
 ModelSpec readOsimFile(const std::string& path, const std::vector<PropertySetting>& settings) {
-    return parseOsimText(readWholeFile(path, "model file"), path, settings);
+    return parseOsimText(detail::readWholeFile(path, "model file"), path, settings);
 }
 
 } // namespace musclesim::io

@@ -3,6 +3,12 @@
 
 #include "OsimSettings.h"
 
+#include "OsimPropertyOrder.h"
+
+#include "musclesim/physics/NumberText.h"
+
+#include <sstream>
+
 #include <vector>
 
 namespace musclesim::io {
@@ -112,6 +118,21 @@ XMLElement* resolveComponent(XMLElement* model, const PropertySetting& s) {
     return found[0];
 }
 
+/// `value` as OpenSim writes numbers (17 significant digits, space-separated) when it is one or
+/// more numbers, so a written model holds what OpenSim would save; any other text unchanged.
+std::string inOpenSimsNumberForm(const std::string& value) {
+    std::istringstream words(value);
+    std::string word, formatted;
+    while (words >> word) {
+        const auto number = parseNumber(word);
+        if (!number) {
+            return value;
+        }
+        formatted += (formatted.empty() ? "" : " ") + formatNumber(*number, 17);
+    }
+    return formatted.empty() ? value : formatted;
+}
+
 } // namespace
 
 void applySetting(tinyxml2::XMLDocument& document, XMLElement* model, const PropertySetting& s,
@@ -128,7 +149,7 @@ void applySetting(tinyxml2::XMLDocument& document, XMLElement* model, const Prop
             // Absent: the property is at its default in the file. Create it; if musclesim does
             // not know it, the read refuses it as an unknown property.
             next = document.NewElement(tag.c_str());
-            element->InsertEndChild(next);
+            insertProperty(element, next);
         }
         element = next;
     }
@@ -136,7 +157,7 @@ void applySetting(tinyxml2::XMLDocument& document, XMLElement* model, const Prop
         throw OsimError("--set " + s.text + ": <" + s.property_path.back() +
                         "> is an object, not a value; name one of its properties");
     }
-    element->SetText(s.value.c_str());
+    element->SetText(inOpenSimsNumberForm(s.value).c_str());
     context.set_origin[element] = s.text;
 }
 

@@ -1,16 +1,10 @@
 #include "musclesim/io/Plot.h"
 
+#include "Gnuplot.h"
+
 #include "musclesim/physics/NumberText.h"
 
-#include <cerrno>
-#include <csignal>
 #include <cstdio>
-#include <cstdlib>
-#include <ctime>
-#include <memory>
-#include <pthread.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace musclesim::io {
 
@@ -71,57 +65,9 @@ std::string script(const Figure& figure, const std::string& png_path) {
 
 } // namespace
 
-bool isGnuplotAvailable() {
-    return std::system("gnuplot --version > /dev/null 2>&1") == 0;
-}
-
-namespace {
-/// Writes `text` to `pipe` with SIGPIPE blocked in this thread, so a gnuplot that exits before
-/// reading everything makes the write fail with EPIPE instead of killing the whole program
-/// (status 141, no message). A SIGPIPE raised meanwhile is consumed before the mask is restored.
-/// Returns false if not everything was written.
-bool writeWithoutSigpipe(std::FILE* pipe, const std::string& text) {
-    sigset_t sigpipe, previous;
-    sigemptyset(&sigpipe);
-    sigaddset(&sigpipe, SIGPIPE);
-    pthread_sigmask(SIG_BLOCK, &sigpipe, &previous);
-    const bool written =
-        std::fwrite(text.data(), 1, text.size(), pipe) == text.size() && std::fflush(pipe) == 0;
-    if (!written && errno == EPIPE) {
-        const timespec no_wait{0, 0};
-        while (sigtimedwait(&sigpipe, nullptr, &no_wait) == SIGPIPE) {
-        }
-    }
-    pthread_sigmask(SIG_SETMASK, &previous, nullptr);
-    return written;
-}
-} // namespace
-
 void renderPng(const Figure& figure, const std::string& png_path) {
-    if (!isGnuplotAvailable()) {
-        throw PlotError("cannot draw " + png_path +
-                        ": gnuplot is not installed (Debian: apt-get install gnuplot-nox; "
-                        "cmake/setup.sh installs it)");
-    }
-    // gnuplot draws into a temporary file beside the target, renamed when it succeeded, so a
-    // reader never sees half a PNG (the same rule as io/AtomicFile.h).
-    const std::string partial = png_path + ".partial-" + std::to_string(getpid());
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> pipe(popen("gnuplot", "w"), &pclose);
-    if (!pipe) {
-        throw PlotError("cannot start gnuplot to draw " + png_path);
-    }
-    const bool written = writeWithoutSigpipe(pipe.get(), script(figure, partial));
-    const int status = pclose(pipe.release());
-    if (!written || status != 0) {
-        std::remove(partial.c_str());
-        throw PlotError("gnuplot failed drawing " + png_path + " (" +
-                        (written ? "" : "it stopped reading its script; ") + "exit status " +
-                        std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) + ")");
-    }
-    if (std::rename(partial.c_str(), png_path.c_str()) != 0) {
-        std::remove(partial.c_str());
-        throw PlotError("cannot move the finished figure into place at " + png_path);
-    }
+    detail::runGnuplotInto(png_path, "figure",
+                           [&](const std::string& partial) { return script(figure, partial); });
 }
 
 } // namespace musclesim::io

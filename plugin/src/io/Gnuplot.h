@@ -1,0 +1,15 @@
+#pragma once
+// Running gnuplot (internal to the io library): the figure and animation writers' common part.
+
+#include <functional>
+#include <string>
+
+namespace musclesim::io::detail {
+
+/// Runs gnuplot on `script(partial_path)`, which must draw into `partial_path` (a temporary
+/// file beside `path`), then moves the result to `path`. Throws PlotError naming `path` and
+/// `what` ("figure", "animation") if gnuplot is missing, fails or stops reading.
+void runGnuplotInto(const std::string& path, const char* what,
+                    const std::function<std::string(const std::string&)>& script);
+
+} // namespace musclesim::io::detail
