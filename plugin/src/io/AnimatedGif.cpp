@@ -17,14 +17,6 @@ namespace musclesim::io {
 
 namespace {
 
-std::string quoted(const std::string& text) {
-    std::string out = "'";
-    for (char c : text) {
-        out += c == '\'' ? std::string("''") : std::string(1, c);
-    }
-    return out + "'";
-}
-
 std::string point(const ScenePoint& p) {
     return formatNumber(p.x_m, 8) + " " + formatNumber(p.y_m, 8);
 }
@@ -66,7 +58,8 @@ Range rangeOf(const Animation& animation) {
 }
 
 void appendFrame(const SceneFrame& frame, std::string& s) {
-    s += "set label 1 " + quoted(frame.caption) + " at graph 0.03, 0.95 left front\n";
+    s +=
+        "set label 1 " + detail::gnuplotQuoted(frame.caption) + " at graph 0.03, 0.95 left front\n";
     s += "plot '-' with lines linewidth 12 linecolor rgb '#a0a0a0'";
     if (!frame.muscles.empty()) {
         s += ", '-' using 1:2:3 with lines linewidth 4 linecolor rgb variable";
@@ -113,8 +106,8 @@ std::string gifScript(const Animation& animation, const std::string& gif_path) {
     const long delay = std::max(1L, std::lround(animation.frame_interval_s * 100));
     std::string s = "set terminal gif animate delay " + std::to_string(delay) +
                     " size 480,520 font 'DejaVuSans,10'\n";
-    s += "set output " + quoted(gif_path) + "\n" + sceneSettings(animation);
-    s += "set title " + quoted(animation.title) + "\n";
+    s += "set output " + detail::gnuplotQuoted(gif_path) + "\n" + sceneSettings(animation);
+    s += "set title " + detail::gnuplotQuoted(animation.title) + "\n";
     for (const SceneFrame& frame : animation.frames) {
         appendFrame(frame, s);
     }
@@ -125,9 +118,9 @@ std::string stripScript(const Animation& animation, const std::vector<std::size_
                         const std::string& png_path) {
     std::string s = "set terminal pngcairo size " + std::to_string(360 * frames.size()) +
                     ",420 font 'Sans,9'\n";
-    s += "set output " + quoted(png_path) + "\n" + sceneSettings(animation);
+    s += "set output " + detail::gnuplotQuoted(png_path) + "\n" + sceneSettings(animation);
     s += "set multiplot layout 1," + std::to_string(frames.size()) + " title " +
-         quoted(animation.title) + "\n";
+         detail::gnuplotQuoted(animation.title) + "\n";
     for (std::size_t k : frames) {
         appendFrame(animation.frames.at(k), s);
     }

@@ -44,6 +44,14 @@ bool writeWithoutSigpipe(std::FILE* pipe, const std::string& text) {
 
 namespace detail {
 
+std::string gnuplotQuoted(const std::string& text) {
+    std::string out = "'";
+    for (char c : text) {
+        out += c == '\'' ? std::string("''") : std::string(1, c);
+    }
+    return out + "'";
+}
+
 void runGnuplotInto(const std::string& path, const char* what,
                     const std::function<std::string(const std::string&)>& script) {
     if (!isGnuplotAvailable()) {

@@ -6,6 +6,9 @@
 
 namespace musclesim::io::detail {
 
+/// `text` as a gnuplot single-quoted string ('' stands for one quote).
+std::string gnuplotQuoted(const std::string& text);
+
 /// Runs gnuplot on `script(partial_path)`, which must draw into `partial_path` (a temporary
 /// file beside `path`), then moves the result to `path`. Throws PlotError naming `path` and
 /// `what` ("figure", "animation") if gnuplot is missing, fails or stops reading.

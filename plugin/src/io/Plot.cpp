@@ -10,15 +10,6 @@ namespace musclesim::io {
 
 namespace {
 
-/// A gnuplot single-quoted string ('' stands for one quote).
-std::string quoted(const std::string& text) {
-    std::string out = "'";
-    for (char c : text) {
-        out += c == '\'' ? std::string("''") : std::string(1, c);
-    }
-    return out + "'";
-}
-
 std::string script(const Figure& figure, const std::string& png_path) {
     std::string s;
     char line[256];
@@ -26,7 +17,7 @@ std::string script(const Figure& figure, const std::string& png_path) {
     std::snprintf(line, sizeof line, "set terminal pngcairo size %d,%d font 'Sans,10'\n",
                   figure.width_px, height);
     s += line;
-    s += "set output " + quoted(png_path) + "\n";
+    s += "set output " + detail::gnuplotQuoted(png_path) + "\n";
     // Titles are names and paths ("study_arm"), not gnuplot's enhanced text ("_" = subscript).
     s += "set termoption noenhanced\n";
     // Fixed margins keep the panels' x axes aligned; keys sit inside, boxed.
@@ -45,17 +36,19 @@ std::string script(const Figure& figure, const std::string& png_path) {
         }
     }
     s += "set multiplot layout " + std::to_string(figure.panels.size()) + ",1 title " +
-         quoted(figure.title) + "\n";
+         detail::gnuplotQuoted(figure.title) + "\n";
     block = 0;
     for (std::size_t p = 0; p < figure.panels.size(); ++p) {
         const PlotPanel& panel = figure.panels[p];
-        s += "set ylabel " + quoted(panel.y_label) + "\n";
-        s += p + 1 == figure.panels.size() ? "set xlabel " + quoted(figure.x_label) + "\n"
-                                           : std::string("unset xlabel\n");
+        s += "set ylabel " + detail::gnuplotQuoted(panel.y_label) + "\n";
+        s += p + 1 == figure.panels.size()
+                 ? "set xlabel " + detail::gnuplotQuoted(figure.x_label) + "\n"
+                 : std::string("unset xlabel\n");
         s += "plot ";
         for (std::size_t k = 0; k < panel.series.size(); ++k) {
             s += (k ? ", " : "") + std::string("$data") + std::to_string(block++) +
-                 " using 1:2 with lines linewidth 2 title " + quoted(panel.series[k].label);
+                 " using 1:2 with lines linewidth 2 title " +
+                 detail::gnuplotQuoted(panel.series[k].label);
         }
         s += "\n";
     }
