@@ -9,6 +9,7 @@
 add_library(musclesim_physics
     src/physics/CoordinateLimit.cpp
     src/physics/Excitation.cpp
+    src/physics/reflexes/ReflexLaw.cpp
     src/physics/functions/FunctionData.cpp
     src/physics/functions/PiecewiseFunctions.cpp
     src/physics/functions/SimmSpline.cpp
@@ -114,6 +115,7 @@ add_library(musclesim_io
     src/io/ModelListing.cpp
     src/io/OsimSettings.cpp
     src/io/ExcitationText.cpp
+    src/io/ReflexText.cpp
     src/io/ResultTable.cpp
 )
 add_library(musclesim::io ALIAS musclesim_io)

@@ -30,7 +30,7 @@ endfunction()
 
 foreach(test ActivationDynamicsTest ExcitationTest CurveReferenceTest CurveInvariantsTest
         CurveParameterValidationTest SegmentedQuinticBezierCurveTest MillardMuscleReferenceTest
-        MillardMuscleTest EquilibriumGridTest FunctionsTest CoordinateLimitTest)
+        MillardMuscleTest EquilibriumGridTest FunctionsTest CoordinateLimitTest ReflexLawTest)
     musclesim_add_physics_test(${test})
 endforeach()
 # Every public physics header compiles on its own against musclesim::physics alone.

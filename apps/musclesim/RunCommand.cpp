@@ -8,6 +8,7 @@
 #include "musclesim/io/Motion.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/Plot.h"
+#include "musclesim/io/ReflexText.h"
 #include "musclesim/io/ResultTable.h"
 
 #include <algorithm>
@@ -49,9 +50,13 @@ int runModel(const RunOptions& options) {
     for (const std::string& excitation : options.excitations) {
         io::applyExcitationText(spec, excitation, "--excitation", options.model_path);
     }
+    for (const std::string& reflex : options.reflexes) {
+        io::applyReflexText(spec, reflex, "--reflex");
+    }
     if (options.activation_formulation) {
         spec.setEveryActivationFormulation(*options.activation_formulation);
     }
+    spec.validate(); // the reflexes' coordinates, and what they need of their muscles
     // Where the results go is checked before spending time on the run.
     if (options.output_path) {
         io::requireWritableTablePath(*options.output_path, "--out");
@@ -72,6 +77,10 @@ int runModel(const RunOptions& options) {
     for (const MuscleSpec& muscle : spec.muscles) { // what drives each muscle, and from where
         std::printf("musclesim: %s excitation: %s\n", muscle.name.c_str(),
                     muscle.excitation ? muscle.excitation->describe().c_str() : "constant 0");
+        for (const ReflexSpec& reflex : muscle.reflexes) {
+            std::printf("musclesim: %s reflex '%s': %s\n", muscle.name.c_str(), reflex.name.c_str(),
+                        reflex.law->describe().c_str());
+        }
     }
 
     SimulationOptions simulation = options.simulation;

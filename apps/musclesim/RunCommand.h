@@ -14,6 +14,7 @@ struct RunOptions {
     SimulationOptions simulation;              // t_end, output interval, accuracy, integrator, ...
     std::vector<std::string> excitations;      // "[MUSCLE=]FORM" (io/ExcitationText.h), in order
     std::vector<std::string> settings;         // "COMPONENT.PROPERTY=VALUE"
+    std::vector<std::string> reflexes;         // "[MUSCLE=]LAW:KEY=VALUE,..." (io/ReflexText.h)
     std::optional<std::string> output_path;    // .sto or .csv
     std::optional<std::string> plot_path;      // .png
     std::optional<std::string> motion_path;    // .mot (joint angles in degrees, for OpenSim's GUI)

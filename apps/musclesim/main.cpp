@@ -11,6 +11,7 @@
 #include "StudyCommand.h"
 #include "SweepCommand.h"
 
+#include "musclesim/io/ReflexText.h"
 #include "musclesim/physics/NumberText.h"
 
 #include <CLI/CLI.hpp>
@@ -123,6 +124,9 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulat
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     addSetOption(*cmd, run.settings);
+    cmd->add_option("--reflex", run.reflexes, musclesim::io::reflexTextHelp())
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     cmd->add_option("--out", run.output_path,
                     "Write the outputs: .sto (OpenSim labels) or .csv (short names)");
     cmd->add_option("--plot", run.plot_path,

@@ -689,6 +689,55 @@ TEST_F(AppCli, RunAnimatesTheArmAndRefusesWhatItCannotDraw) {
         << study.output;
 }
 
+TEST_F(AppCli, ReflexesFromTheCommandLineActAsFromTheModelFile) {
+    // --reflex toy:gain=2 on the study's arm is data/reflex/toy_reflex.osim (OpenSim's
+    // ToyReflexController "reflex" on the same arm): the same run, to the bit.
+    const std::string models = MUSCLESIM_MODELS_DIR;
+    const Invocation cli =
+        run("run " + models + "/study_arm.osim --reflex toy:gain=2,name=reflex " +
+            "--t-end 2 --out " + path("cli.csv"));
+    ASSERT_EQ(cli.exit_code, 0) << cli.output;
+    EXPECT_TRUE(contains(cli.output, "biceps reflex 'reflex': ToyReflexController gain 2"))
+        << cli.output;
+    const Invocation file = run("run " + test::dataPath("reflex/toy_reflex.osim") +
+                                " --t-end 2 --out " + path("file.csv"));
+    ASSERT_EQ(file.exit_code, 0) << file.output;
+    EXPECT_EQ(fileText(path("cli.csv")), fileText(path("file.csv")));
+    const auto table = test::CsvTable::read(path("cli.csv"));
+    const auto reflex = table.getColumn("reflex_reflex");
+    EXPECT_GT(*std::max_element(reflex.begin(), reflex.end()), 0.01); // it acted
+
+    // Two laws on one muscle, each with its column; the total is the excitation column.
+    const Invocation two =
+        run("run " + models + "/study_arm.osim --t-end 1 --reflex toy " +
+            "--reflex biceps=tsrt:threshold_deg=100,stretch=decreasing,mu_s=0.2 " + "--out " +
+            path("two.csv"));
+    ASSERT_EQ(two.exit_code, 0) << two.output;
+    const auto both = test::CsvTable::read(path("two.csv"));
+    const auto tsrt = both.getColumn("reflex_tsrt");
+    EXPECT_NEAR(tsrt.front(), 10.0 * M_PI / 180.0, 1e-12); // 90° is 10° below λ, gain 1/rad
+
+    // Bad reflexes: exit 1, nothing run, the message names the form and what is allowed.
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"spindle:gain=1", "unknown reflex law 'spindle' (allowed: toy, tsrt, muscle)"},
+        {"toy:gian=2", "unknown key 'gian' (allowed: gain, name)"},
+        {"toy:gain=-1", "gain = -1 is out of range"},
+        {"toy:gain=lots", "gain = 'lots' is not a finite number"},
+        {"tsrt:stretch=decreasing", "'threshold_deg' is required"},
+        {"tsrt:threshold_deg=60", "stretch=increasing or stretch=decreasing is required"},
+        {"tsrt:threshold_deg=60,stretch=decreasing,mu_s=-0.1", "mu = -0.1 is out of range"},
+        {"tsrt:threshold_deg=60,stretch=decreasing,coordinate=knee",
+         "reads coordinate 'knee', which is not the coordinate of any pin joint"},
+        {"triceps=toy", "the model has no muscle 'triceps' (its muscles: biceps)"},
+    };
+    for (const auto& [form, message] : bad) {
+        const Invocation r = run("run " + models + "/study_arm.osim --reflex '" + form + "'");
+        EXPECT_EQ(r.exit_code, 1) << form << ": " << r.output;
+        EXPECT_TRUE(contains(r.output, message)) << form << ": " << r.output;
+        EXPECT_FALSE(contains(r.output, "simulated in")) << form;
+    }
+}
+
 TEST_F(AppCli, AStoSaysWhatProducedItAndItsCommandReproducesIt) {
     const std::string copy = path("arm.osim");
     std::ofstream(copy) << fileText(model());

@@ -7,6 +7,8 @@
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/model/ArmModels.h"
 
+#include "musclesim/physics/reflexes/ReflexLaw.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -500,6 +502,77 @@ TEST(OsimRefusals, AMuscleNamedTwiceAndALimitWithLowerAboveUpper) {
         << message;
     EXPECT_NE(message.find("lower_limit"), std::string::npos) << message;
     EXPECT_NE(message.find("130"), std::string::npos) << message;
+}
+
+// ---- Reflexes
+// ------------------------------------------------------------------------------------
+
+/// The study file with a ToyReflexController (its inner XML `inner`) after its
+/// PrescribedController.
+std::string studyOsimWithToyReflex(const std::string& inner) {
+    return studyOsimWith("</PrescribedController>",
+                         "</PrescribedController><ToyReflexController name=\"reflex\">" + inner +
+                             "</ToyReflexController>");
+}
+
+TEST(OsimReflexes, AToyReflexControllerAddsItsLawToEachMuscleItNames) {
+    const ModelSpec model = io::parseOsimText(
+        studyOsimWithToyReflex(
+            "<socket_actuators>/forceset/biceps</socket_actuators><gain>2</gain>"),
+        "arm.osim");
+    ASSERT_EQ(model.muscles[0].reflexes.size(), 1u);
+    EXPECT_EQ(model.muscles[0].reflexes[0].name, "reflex");
+    const auto* toy = dynamic_cast<const ToyReflexLaw*>(model.muscles[0].reflexes[0].law.get());
+    ASSERT_NE(toy, nullptr);
+    EXPECT_EQ(toy->getGain(), 2.0);
+    // The step stays the prescribed control: the reflex adds to it.
+    EXPECT_EQ(model.muscles[0].excitation->calcValue(0.0), 0.3);
+    // OpenSim's default gain is 1; older files name actuators in <actuator_list>.
+    const ModelSpec by_default = io::parseOsimText(
+        studyOsimWithToyReflex("<actuator_list>biceps</actuator_list>"), "arm.osim");
+    EXPECT_EQ(dynamic_cast<const ToyReflexLaw&>(*by_default.muscles[0].reflexes[0].law).getGain(),
+              1.0);
+    // A disabled one adds nothing.
+    const ModelSpec disabled = io::parseOsimText(
+        studyOsimWithToyReflex("<enabled>false</enabled><socket_actuators>/forceset/biceps"
+                               "</socket_actuators>"),
+        "arm.osim");
+    EXPECT_TRUE(disabled.muscles[0].reflexes.empty());
+    // So does a disabled PrescribedController, functions and all: the muscle's control is 0.
+    const ModelSpec no_step = io::parseOsimText(
+        studyOsimWith(
+            "<PrescribedController name=\"prescribedcontroller\">",
+            "<PrescribedController name=\"prescribedcontroller\"><enabled>false</enabled>"),
+        "arm.osim");
+    EXPECT_EQ(no_step.muscles[0].excitation->calcValue(5.0), 0.0);
+}
+
+TEST(OsimReflexes, BadToyReflexControllersAreRefusedWithTheLine) {
+    std::string text = studyOsimWithToyReflex(
+        "<socket_actuators>/forceset/biceps</socket_actuators><gain>-2</gain>");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<ToyReflexController")) +
+                  ": ToyReflexController 'reflex': ToyReflexController: gain = -2 is "
+                  "out of range; allowed: a finite gain >= 0");
+    text = studyOsimWithToyReflex("<socket_actuators>/forceset/triceps</socket_actuators>");
+    EXPECT_EQ(errorOf(text),
+              "arm.osim:" + std::to_string(lineOf(text, "<ToyReflexController")) +
+                  ": ToyReflexController 'reflex' names actuator 'triceps', which is "
+                  "not a muscle of the model");
+    text = studyOsimWithToyReflex("<gain>1</gain>");
+    EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<ToyReflexController")) +
+                                 ": ToyReflexController 'reflex' names no actuator: it controls "
+                                 "nothing");
+    // A reflex needs activation dynamics to act through.
+    text = studyOsimWith("<max_control>1</max_control>",
+                         "<max_control>1</max_control><ignore_activation_dynamics>true"
+                         "</ignore_activation_dynamics>");
+    text = text.replace(
+        text.find("</PrescribedController>"), 23,
+        "</PrescribedController><ToyReflexController name=\"reflex\"><socket_actuators>"
+        "/forceset/biceps</socket_actuators></ToyReflexController>");
+    EXPECT_NE(errorOf(text).find("reflex 'reflex' needs activation dynamics"), std::string::npos)
+        << errorOf(text);
 }
 
 } // namespace

@@ -24,6 +24,9 @@ struct SimulationCase {
     bool from_osim; // read <osim folder>/<file>.osim (as OpenSim wrote it) instead of inline
     std::string osim_folder = "osim";             // under data/
     std::string reference_folder = "simulations"; // under data/
+    /// The excitation's bound when it is not a function of time alone (a reflex reads the
+    /// state, so the excitation carries the state's error); 0: the table's.
+    double excitation_bound = 0.0;
 };
 
 std::ostream& operator<<(std::ostream& out, const SimulationCase& c) {
@@ -50,6 +53,16 @@ std::vector<SimulationCase> functionsControlsAndLimitsCases() {
         result.push_back({file, studyArmParameters(), true, "simulations_t2", "simulations_t2"});
     }
     return result;
+}
+
+/// The study's arm and simulation 1's step with OpenSim's example ToyReflexController (gain 2)
+/// on the biceps: the excitation is the step plus the reflex. Measured: excitation 1.9e-9 (at
+/// 0.15 s, the reflex's fastest change), so its bound is 2e-8, ~10x; the other columns stay
+/// inside the table's bounds (angle 3.4e-9 rad, activation 1.4e-8, force 7.5e-7 N).
+std::vector<SimulationCase> reflexCases() {
+    SimulationCase toy{"toy_reflex", studyArmParameters(), true, "reflex", "reflex"};
+    toy.excitation_bound = 2e-8;
+    return {toy};
 }
 
 struct Tolerance {
@@ -97,8 +110,13 @@ TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
     const SimulationResult result = simulate(model, options);
     ASSERT_TRUE(result.completed) << result.failure_message;
     ASSERT_EQ(result.trajectory.getNumRows(), reference.getNumRows());
-    // The same columns, in the same order, as OpenSim's tables (the .csv format).
-    EXPECT_EQ(result.trajectory.getColumnNames(), reference.getColumnNames());
+    // The same columns, in the same order, as OpenSim's tables (the .csv format), then a
+    // reflex's part of the excitation if the model has one.
+    const auto& names = result.trajectory.getColumnNames();
+    ASSERT_GE(names.size(), reference.getColumnNames().size());
+    EXPECT_EQ(
+        std::vector<std::string>(names.begin(), names.begin() + reference.getColumnNames().size()),
+        reference.getColumnNames());
     EXPECT_TRUE(result.warnings.empty());
 
     const auto times = result.trajectory.getColumn("time");
@@ -106,7 +124,10 @@ TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
     for (std::size_t i = 0; i < times.size(); ++i) {
         ASSERT_NEAR(times[i], reference_times[i], 1e-12);
     }
-    for (const Tolerance& t : kTolerances) {
+    for (Tolerance t : kTolerances) {
+        if (std::string(t.column) == "excitation" && c.excitation_bound > 0.0) {
+            t.reached = c.excitation_bound;
+        }
         const auto ours = result.trajectory.getColumn(t.column);
         const auto theirs = reference.getColumn(t.column);
         double worst = 0.0;
@@ -138,6 +159,8 @@ INSTANTIATE_TEST_SUITE_P(ReadFromOsim, ArmSimulationReference, ::testing::Values
                          caseName);
 INSTANTIATE_TEST_SUITE_P(FunctionsControlsAndLimits, ArmSimulationReference,
                          ::testing::ValuesIn(functionsControlsAndLimitsCases()), caseName);
+INSTANTIATE_TEST_SUITE_P(Reflexes, ArmSimulationReference, ::testing::ValuesIn(reflexCases()),
+                         caseName);
 
 } // namespace
 } // namespace musclesim

@@ -123,6 +123,9 @@ void listMuscle(Lines& lines, const MuscleSpec& muscle) {
     }
     lines.add(m + ".excitation",
               muscle.excitation ? muscle.excitation->describe() : std::string("constant 0"));
+    for (const ReflexSpec& reflex : muscle.reflexes) {
+        lines.add(m + ".reflex." + reflex.name, reflex.law->describe());
+    }
 }
 
 void listLimit(Lines& lines, const CoordinateLimitSpec& limit) {

@@ -4,6 +4,7 @@
 
 #include "musclesim/io/ControlsFile.h"
 #include "musclesim/physics/NumberText.h"
+#include "musclesim/physics/ParameterError.h"
 #include "musclesim/support/Log.h"
 
 #include <algorithm>
@@ -51,20 +52,25 @@ std::string resolveNamedControlsFile(ElementReader& r) {
     }
 }
 
-void readPrescribedController(ElementReader r, Controls& controls) {
-    if (!r.flag("enabled", true) || r.flag("isDisabled", false)) {
-        r.finish();
-        return; // a disabled controller adds nothing
-    }
-    std::vector<std::string> actuators;
-    const XMLElement* naming = r.element()->FirstChildElement("socket_actuators");
+/// The actuators a controller names by <socket_actuators> (4.x paths) or <actuator_list>.
+std::vector<std::string> actuatorsNamedBy(ElementReader& r) {
     const auto names = r.text("socket_actuators");
     const auto old_names = r.text("actuator_list");
-    naming = naming ? naming : r.element()->FirstChildElement("actuator_list");
     std::istringstream stream(names ? *names : old_names.value_or(""));
+    std::vector<std::string> actuators;
     for (std::string name; stream >> name;) {
         actuators.push_back(lastPathComponent(name));
     }
+    return actuators;
+}
+
+void readPrescribedController(ElementReader r, Controls& controls) {
+    if (!r.flag("enabled", true) || r.flag("isDisabled", false)) {
+        return; // a disabled controller adds nothing, whatever it holds
+    }
+    const XMLElement* naming = r.element()->FirstChildElement("socket_actuators");
+    naming = naming ? naming : r.element()->FirstChildElement("actuator_list");
+    std::vector<std::string> actuators = actuatorsNamedBy(r);
     std::vector<std::shared_ptr<const ExcitationSource>> functions;
     if (const XMLElement* set = r.child("FunctionSet")) {
         ElementReader set_reader(set, r.context());
@@ -159,11 +165,40 @@ void readControlSetController(ElementReader r, Controls& controls) {
     }
 }
 
+/// Reflexes found in the ControllerSet, by muscle name.
+using ReflexesByMuscle =
+    std::map<std::string, std::vector<std::pair<ReflexSpec, const XMLElement*>>>;
+
+/// OpenSim's example ToyReflexController (physics/reflexes/ReflexLaw.h ToyReflexLaw): a gain
+/// (default 1) on every muscle it names.
+void readToyReflexController(ElementReader r, ReflexesByMuscle& reflexes) {
+    if (!r.flag("enabled", true) || r.flag("isDisabled", false)) {
+        return; // a disabled controller adds nothing, whatever it holds
+    }
+    const std::vector<std::string> actuators = actuatorsNamedBy(r);
+    const XMLElement* gain_element = r.element()->FirstChildElement("gain");
+    const double gain = r.number("gain", 1.0);
+    std::shared_ptr<const ReflexLaw> law;
+    try {
+        law = std::make_shared<ToyReflexLaw>(gain);
+    } catch (const InvalidParameterError& e) {
+        r.fail(gain_element ? gain_element : r.element(), describe(r.element()) + ": " + e.what());
+    }
+    if (actuators.empty()) {
+        r.fail(r.element(), describe(r.element()) + " names no actuator: it controls nothing");
+    }
+    for (const std::string& actuator : actuators) {
+        reflexes[actuator].push_back({{r.name(), law}, r.element()});
+    }
+    r.finish();
+}
+
 } // namespace
 
 void readControllerSet(const XMLElement* set, const OsimContext& context,
                        const std::map<std::string, const XMLElement*>& muscles, ModelSpec& model) {
     Controls controls;
+    ReflexesByMuscle reflexes;
     if (set) {
         ElementReader set_reader(set, context);
         for (const XMLElement* e : listObjects(set_reader)) {
@@ -172,10 +207,12 @@ void readControllerSet(const XMLElement* set, const OsimContext& context,
                 readPrescribedController(ElementReader(e, context), controls);
             } else if (type == "ControlSetController") {
                 readControlSetController(ElementReader(e, context), controls);
+            } else if (type == "ToyReflexController") {
+                readToyReflexController(ElementReader(e, context), reflexes);
             } else {
                 set_reader.fail(e, "unsupported controller " + describe(e) +
-                                       " (musclesim reads PrescribedController and "
-                                       "ControlSetController)");
+                                       " (musclesim reads PrescribedController, "
+                                       "ControlSetController and ToyReflexController)");
             }
         }
         set_reader.finish();
@@ -190,7 +227,20 @@ void readControllerSet(const XMLElement* set, const OsimContext& context,
                              ", which is not a muscle of the model");
         }
     }
+    for (const auto& [name, muscle_reflexes] : reflexes) {
+        if (!muscles.count(name)) {
+            context.fail(muscle_reflexes.front().second,
+                         describe(muscle_reflexes.front().second) + " names actuator '" + name +
+                             "', which is not a muscle of the model");
+        }
+    }
     for (MuscleSpec& muscle : model.muscles) {
+        const auto found = reflexes.find(muscle.name);
+        if (found != reflexes.end()) {
+            for (const auto& [reflex, element] : found->second) {
+                muscle.reflexes.push_back(reflex);
+            }
+        }
         const auto it = controls.excitations.find(muscle.name);
         muscle.excitation = it != controls.excitations.end()
                                 ? it->second

@@ -79,6 +79,15 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
                                                  : static_cast<const ExcitationSource&>(zero);
         m_muscles.emplace_back(m_forces, MillardMuscle(spec_muscle.name, spec_muscle.parameters),
                                MusclePath(spec_muscle.name + "/path", points), excitation);
+        for (const ReflexSpec& reflex : spec_muscle.reflexes) {
+            MuscleReflex built{reflex.name, reflex.law, {}};
+            for (const BuiltCoordinate& coordinate : m_coordinates) {
+                if (coordinate.coordinate_name == reflex.law->getCoordinate()) {
+                    built.joint = coordinate.body;
+                }
+            }
+            m_muscles.back().addReflex(built);
+        }
     }
     for (const CoordinateLimitSpec& limit : m_spec.coordinate_limits) {
         for (const BuiltCoordinate& coordinate : m_coordinates) {

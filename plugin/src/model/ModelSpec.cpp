@@ -50,6 +50,30 @@ void validateBody(const BodySpec& b) {
     }
 }
 
+/// A muscle's reflexes: each has a law, reads an existing pin coordinate if any, and the muscle
+/// has activation dynamics (with activation equal to the excitation, a reflex reading the
+/// muscle's own fiber would define the activation by itself).
+void validateReflexes(const MuscleSpec& m, const std::string& element,
+                      const std::vector<PinJointSpec>& joints) {
+    for (const ReflexSpec& reflex : m.reflexes) {
+        const std::string what = "reflex '" + reflex.name + "'";
+        if (!reflex.law) {
+            fail(element, what + " has no law");
+        }
+        const std::string& coordinate = reflex.law->getCoordinate();
+        if (!coordinate.empty() &&
+            std::none_of(joints.begin(), joints.end(),
+                         [&](const PinJointSpec& j) { return j.coordinate_name == coordinate; })) {
+            fail(element, what + " reads coordinate '" + coordinate +
+                              "', which is not the coordinate of any pin joint");
+        }
+        if (m.parameters.ignore_activation_dynamics) {
+            fail(element, what + " needs activation dynamics; with ignore_activation_dynamics "
+                                 "the activation is the excitation the reflex would change");
+        }
+    }
+}
+
 } // namespace
 
 void ModelSpec::validate() const {
@@ -134,6 +158,7 @@ void ModelSpec::validate() const {
         } catch (const InvalidParameterError& e) {
             fail(element, e.what());
         }
+        validateReflexes(m, element, joints);
     }
     for (const CoordinateLimitSpec& limit : coordinate_limits) {
         const std::string element = "coordinate limit '" + limit.name + "'";

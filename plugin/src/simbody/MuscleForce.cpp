@@ -16,9 +16,10 @@ namespace {
 /// Everything computed once per state through Stage::Dynamics.
 struct MuscleSolution {
     PathKinematics path;
-    double excitation;
+    double excitation; ///< the source's plus the reflexes'
     double activation_derivative_per_s;
     MuscleOutputs outputs;
+    std::vector<double> reflex_excitations; ///< sized when the cache entry is made: no allocation
 };
 } // namespace
 
@@ -33,6 +34,16 @@ public:
     const MillardMuscle& muscle() const { return m_muscle; }
     const MusclePath& path() const { return m_path; }
     const ExcitationSource& excitation() const { return *m_excitation; }
+    const std::vector<MuscleReflex>& reflexes() const { return m_reflexes; }
+    void addReflex(const MuscleReflex& reflex) {
+        if (!m_muscle.hasActivationState()) {
+            throw std::invalid_argument(m_muscle.getName() + ": reflex '" + reflex.name +
+                                        "' needs activation dynamics (with "
+                                        "ignore_activation_dynamics the activation is the "
+                                        "excitation the reflex would change)");
+        }
+        m_reflexes.push_back(reflex);
+    }
 
     void realizeTopology(State& state) const override {
         const int num_states =
@@ -53,9 +64,11 @@ public:
         // entry whose earliest stage were Dynamics would be recomputed in each, the subsystem
         // being at Velocity until Dynamics completes). Invalidated by t, q and u through the
         // Velocity stage and by z as an explicit prerequisite.
+        MuscleSolution initial{};
+        initial.reflex_excitations.assign(m_reflexes.size(), 0.0);
         m_solution_cache = state.allocateCacheEntryWithPrerequisites(
             m_subsystem, Stage::Velocity, Stage::Infinity, false, false, true, {}, {},
-            new SimTK::Value<MuscleSolution>());
+            new SimTK::Value<MuscleSolution>(initial));
     }
 
     double activationState(const State& state) const {
@@ -112,12 +125,39 @@ public:
             m_muscle.hasFiberLengthState() ? state.getZ(m_subsystem)[fiberLengthZ()] : 0.0;
         m_muscle.calcOutputs(
             {activation, fiber_length, s.path.length_m, s.path.lengthening_speed_mps}, s.outputs);
+        addReflexExcitations(state, s);
         s.activation_derivative_per_s =
             m_muscle.hasActivationState()
                 ? m_muscle.getActivationDynamics().calcDerivative(activation, s.excitation)
                 : 0.0;
         state.markCacheValueRealized(m_subsystem, m_solution_cache);
         return s;
+    }
+
+    /// Each reflex's output from this state's sensors, added to the excitation. The reflexes
+    /// change only da/dt: the solution above depends on the activation state, not the excitation.
+    void addReflexExcitations(const State& state, MuscleSolution& s) const {
+        if (m_reflexes.empty()) {
+            return;
+        }
+        const MillardMuscleParameters& p = m_muscle.getParameters();
+        const MuscleScales scales{p.optimal_fiber_length, p.max_contraction_velocity,
+                                  p.max_isometric_force};
+        ReflexInputs in;
+        in.mtu_length_m = s.path.length_m;
+        in.mtu_lengthening_speed_mps = s.path.lengthening_speed_mps;
+        in.fiber_length_m = s.outputs.fiber_length_m;
+        in.fiber_velocity_mps = s.outputs.fiber_velocity_mps;
+        in.tendon_force_N = s.outputs.tendon_force_N;
+        for (std::size_t k = 0; k < m_reflexes.size(); ++k) {
+            const MuscleReflex& reflex = m_reflexes[k];
+            if (!reflex.joint.isEmptyHandle()) {
+                in.joint_angle_rad = reflex.joint.getOneQ(state, 0);
+                in.joint_speed_radps = reflex.joint.getOneU(state, 0);
+            }
+            s.reflex_excitations[k] = reflex.law->calcExcitation(in, scales);
+            s.excitation += s.reflex_excitations[k];
+        }
     }
 
     void calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
@@ -155,6 +195,7 @@ private:
     MillardMuscle m_muscle;
     MusclePath m_path;
     std::unique_ptr<ExcitationSource> m_excitation;
+    std::vector<MuscleReflex> m_reflexes;
     // Set in realizeTopology (const by Simbody's design; the same for every State of the system).
     mutable SimTK::ZIndex m_first_z{0};
     mutable SimTK::CacheEntryIndex m_solution_cache;
@@ -203,8 +244,24 @@ double MuscleForce::getFiberLength(const State& state) const {
 void MuscleForce::setFiberLength(State& state, double fiber_length_m) const {
     getMuscleImpl().setFiberLengthState(state, fiber_length_m);
 }
+void MuscleForce::addReflex(const MuscleReflex& reflex) {
+    static_cast<MuscleForceImpl&>(updImplementation()).addReflex(reflex);
+}
+int MuscleForce::getNumReflexes() const {
+    return static_cast<int>(getMuscleImpl().reflexes().size());
+}
+const MuscleReflex& MuscleForce::getReflex(int index) const {
+    return getMuscleImpl().reflexes().at(static_cast<std::size_t>(index));
+}
 double MuscleForce::calcExcitation(const State& state) const {
-    return getMuscleImpl().excitation().calcValue(state.getTime());
+    if (getMuscleImpl().reflexes().empty()) {
+        return getMuscleImpl().excitation().calcValue(state.getTime());
+    }
+    return getMuscleImpl().realizeSolution(state).excitation;
+}
+double MuscleForce::getReflexExcitation(const State& state, int index) const {
+    return getMuscleImpl().getRealizedSolution(state).reflex_excitations.at(
+        static_cast<std::size_t>(index));
 }
 void MuscleForce::realizeOutputs(const State& state) const {
     getMuscleImpl().realizeSolution(state);

@@ -151,6 +151,15 @@ Trajectory makeTrajectory(const BuiltModel& model) {
         }
         addMuscleColumns(columns, prefixOf(m), m.getName(), kColumnsAfterMomentArm);
     }
+    // Each reflex's part of its muscle's excitation, after OpenSim's columns (the excitation
+    // column is the total).
+    for (const MuscleForce& m : model.getMuscles()) {
+        for (int k = 0; k < m.getNumReflexes(); ++k) {
+            const std::string& reflex = m.getReflex(k).name;
+            columns.add(prefixOf(m) + "reflex_" + reflex,
+                        "/forceset/" + m.getName() + "|reflex_" + reflex);
+        }
+    }
     return Trajectory(columns.names, columns.labels);
 }
 
@@ -170,6 +179,11 @@ std::vector<double> sampleRow(const BuiltModel& model, const State& state) {
             row.push_back(m.calcMomentArm(state, c->body));
         }
         appendMuscleValues(row, m, state, kColumnsAfterMomentArm);
+    }
+    for (const MuscleForce& m : model.getMuscles()) {
+        for (int k = 0; k < m.getNumReflexes(); ++k) {
+            row.push_back(m.getReflexExcitation(state, k));
+        }
     }
     return row;
 }

@@ -16,6 +16,7 @@ ground, parameters in range) and throws InvalidModelError naming the element and
 #include "musclesim/physics/CoordinateLimit.h"
 #include "musclesim/physics/Excitation.h"
 #include "musclesim/physics/MillardMuscle.h"
+#include "musclesim/physics/reflexes/ReflexLaw.h"
 
 #include <array>
 #include <memory>
@@ -65,11 +66,19 @@ struct PathPointSpec {
     Vec3d location_m{0, 0, 0}; ///< in that body's frame
 };
 
+/// A reflex adding to a muscle's excitation (physics/reflexes/ReflexLaw.h), as OpenSim adds a
+/// controller's output to the others'.
+struct ReflexSpec {
+    std::string name;                     ///< e.g. "reflex" (its controller's name)
+    std::shared_ptr<const ReflexLaw> law; ///< its coordinate, if it reads one, must be a pin's
+};
+
 struct MuscleSpec {
     std::string name; ///< e.g. "biceps"
     MillardMuscleParameters parameters;
     std::vector<PathPointSpec> path;                    ///< origin, via points, insertion
     std::shared_ptr<const ExcitationSource> excitation; ///< null: constant 0 (OpenSim's default)
+    std::vector<ReflexSpec> reflexes; ///< added to the excitation (none: the excitation alone)
 };
 
 /// OpenSim's CoordinateLimitForce on one pin coordinate (physics/CoordinateLimit.h).

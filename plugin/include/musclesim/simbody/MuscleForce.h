@@ -9,7 +9,8 @@ What it adds to the system:
   is rigid;
 - at every realization through Stage::Dynamics: the path kinematics and the muscle solve, done
   once and cached in the State, then the tension applied as point forces along the path and the
-  state derivatives (da/dt from the excitation source, dl/dt the solved fiber velocity);
+  state derivatives (da/dt from the excitation: the source plus any reflexes, dl/dt the solved
+  fiber velocity);
 - the elastic potential energy of fiber and tendon.
 
 Typical use:
@@ -34,13 +35,24 @@ Simbody's integrators treat as a failed trial step.
 
 #include "musclesim/physics/Excitation.h"
 #include "musclesim/physics/MillardMuscle.h"
+#include "musclesim/physics/reflexes/ReflexLaw.h"
 #include "musclesim/simbody/MusclePath.h"
 
 #include <Simbody.h>
 
+#include <memory>
+
 namespace musclesim {
 
 class MuscleForceImpl;
+
+/// A reflex on a muscle: its law, reading the muscle's own path and fiber and, if the law names
+/// a coordinate, the angle and speed of that pin's mobilized body.
+struct MuscleReflex {
+    std::string name;
+    std::shared_ptr<const ReflexLaw> law;
+    SimTK::MobilizedBody joint; ///< a pin (one q, one u); an empty handle if the law reads none
+};
 
 /// Handle to the force element (no data members, as Simbody handles require).
 class MuscleForce : public SimTK::Force::Custom {
@@ -64,8 +76,19 @@ public:
     /// Stores max(fiber_length, l_min), as OpenSim does; no-op for a rigid tendon.
     void setFiberLength(SimTK::State& state, double fiber_length_m) const;
 
-    /// u(t) [normalized] at the state's time.
+    /// Adds a reflex: its output is added to the excitation source's, as OpenSim sums
+    /// controllers (no clamp). Before the system's topology is realized. Throws
+    /// std::invalid_argument if the muscle has no activation state (its activation would be the
+    /// excitation the reflex reads the muscle to make).
+    void addReflex(const MuscleReflex& reflex);
+    int getNumReflexes() const;
+    const MuscleReflex& getReflex(int index) const;
+
+    /// The excitation [normalized] at this state: the source's u(t) plus every reflex's output.
+    /// Solves the muscle if the state's cache does not hold it (a reflex reads the solution).
     double calcExcitation(const SimTK::State& state) const;
+    /// Reflex `index`'s part of that excitation (read from the cache like getOutputs).
+    double getReflexExcitation(const SimTK::State& state, int index) const;
 
     /// Solves the muscle at this state (realized to Stage::Velocity at least) and keeps the
     /// solution in the state's cache; nothing to do if it holds the solution already. Realizing

@@ -1,0 +1,31 @@
+#pragma once
+/** @file
+The command line's reflexes (`--reflex [MUSCLE=]LAW:KEY=VALUE,...`), each a law of
+physics/reflexes/ReflexLaw.h added to the muscle's excitation (without MUSCLE, to every muscle's):
+
+| LAW | keys (default) |
+|---|---|
+| `toy` | `gain` (1): OpenSim's ToyReflexController |
+| `tsrt` | `threshold_deg` (required): the joint angle λ where a slow stretch starts it; `stretch`
+(required): `increasing` or `decreasing`, the way of the coordinate that stretches the muscle (an
+elbow flexor: `decreasing`); `mu_s` (0): μ [s]; `gain_per_rad` (1); `coordinate` (the model's one
+unlocked coordinate) | | `muscle` | SCONE's MuscleReflex: `C0` (0), `KL` (0), `L0` (1), `KV` (0),
+`V0` (0), `KF` (0), `F0` (0), `allow_neg_L` (true), `allow_neg_V` (false), `allow_neg_F` (true) |
+
+Every law takes `name` (default: the law's name, numbered if it repeats on a muscle).
+*/
+
+#include "musclesim/model/ModelSpec.h"
+
+#include <string>
+
+namespace musclesim::io {
+
+/// Adds the reflex `text` describes to its muscle(s) in `spec`. Throws std::invalid_argument
+/// starting "<where> <text>: " for an unknown law, key, muscle or a bad value.
+void applyReflexText(ModelSpec& spec, const std::string& text, const std::string& where);
+
+/// The forms and keys, one paragraph, for the app's --help.
+const char* reflexTextHelp();
+
+} // namespace musclesim::io

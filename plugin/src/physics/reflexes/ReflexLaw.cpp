@@ -1,0 +1,103 @@
+#include "musclesim/physics/reflexes/ReflexLaw.h"
+
+#include "musclesim/physics/NumberText.h"
+#include "musclesim/physics/ParameterError.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace musclesim {
+
+namespace {
+const std::string kNoCoordinate;
+
+/// A term that may be negative, or only its positive part (SCONE's allow_neg_*).
+double term(double z, bool allow_negative) { return allow_negative ? z : std::max(0.0, z); }
+
+void requireFinite(double value, const char* component, const char* parameter) {
+    requireParameter(std::isfinite(value), component, parameter, value, "finite");
+}
+} // namespace
+
+const std::string& ReflexLaw::getCoordinate() const { return kNoCoordinate; }
+
+ToyReflexLaw::ToyReflexLaw(double gain) : m_gain(gain) {
+    requireParameter(std::isfinite(gain) && gain >= 0.0, "ToyReflexController", "gain", gain,
+                     "a finite gain >= 0");
+}
+
+double ToyReflexLaw::calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const {
+    // OpenSim writes it as gain · ½(|v| + v) / v_max: the same for every v.
+    return m_gain * std::max(0.0, inputs.mtu_lengthening_speed_mps) /
+           (scales.optimal_fiber_length_m * scales.max_contraction_velocity);
+}
+
+std::unique_ptr<ReflexLaw> ToyReflexLaw::clone() const {
+    return std::make_unique<ToyReflexLaw>(*this);
+}
+
+std::string ToyReflexLaw::describe() const {
+    return "ToyReflexController gain " + formatNumber(m_gain) +
+           " (gain x musculotendon lengthening speed / (l_o v_max))";
+}
+
+StretchThresholdLaw::StretchThresholdLaw(const Parameters& p) : m_p(p) {
+    const char* c = "stretch-threshold reflex";
+    requireParameter(p.stretch_sign == 1.0 || p.stretch_sign == -1.0, c, "stretch_sign",
+                     p.stretch_sign, "+1 or -1");
+    requireParameter(std::isfinite(p.gain) && p.gain >= 0.0, c, "gain", p.gain, "finite, >= 0");
+    requireFinite(p.threshold_rad, c, "threshold");
+    requireParameter(std::isfinite(p.velocity_sensitivity_s) && p.velocity_sensitivity_s >= 0.0, c,
+                     "mu", p.velocity_sensitivity_s, "finite, >= 0 s");
+    if (p.coordinate.empty()) {
+        throw InvalidParameterError(std::string(c) + ": names no coordinate");
+    }
+}
+
+double StretchThresholdLaw::calcExcitation(const ReflexInputs& inputs, const MuscleScales&) const {
+    const double stretch = m_p.stretch_sign * (inputs.joint_angle_rad - m_p.threshold_rad);
+    const double stretch_speed = m_p.stretch_sign * inputs.joint_speed_radps;
+    return m_p.gain * std::max(0.0, stretch + m_p.velocity_sensitivity_s * stretch_speed);
+}
+
+std::unique_ptr<ReflexLaw> StretchThresholdLaw::clone() const {
+    return std::make_unique<StretchThresholdLaw>(*this);
+}
+
+std::string StretchThresholdLaw::describe() const {
+    return "stretch-threshold (TSRT) reflex on " + m_p.coordinate + " stretched by " +
+           (m_p.stretch_sign > 0 ? "increasing" : "decreasing") + " it: gain " +
+           formatNumber(m_p.gain) + " per rad past lambda " + formatNumber(m_p.threshold_rad) +
+           " rad, mu " + formatNumber(m_p.velocity_sensitivity_s) + " s";
+}
+
+MuscleReflexLaw::MuscleReflexLaw(const Parameters& p) : m_p(p) {
+    const char* c = "muscle reflex";
+    requireFinite(p.C0, c, "C0");
+    requireFinite(p.KL, c, "KL");
+    requireFinite(p.L0, c, "L0");
+    requireFinite(p.KV, c, "KV");
+    requireFinite(p.V0, c, "V0");
+    requireFinite(p.KF, c, "KF");
+    requireFinite(p.F0, c, "F0");
+}
+
+double MuscleReflexLaw::calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const {
+    const double L = inputs.fiber_length_m / scales.optimal_fiber_length_m;
+    const double V = inputs.fiber_velocity_mps / scales.optimal_fiber_length_m;
+    const double F = inputs.tendon_force_N / scales.max_isometric_force_N;
+    return m_p.C0 + m_p.KL * term(L - m_p.L0, m_p.allow_neg_L) +
+           m_p.KV * term(V - m_p.V0, m_p.allow_neg_V) + m_p.KF * term(F - m_p.F0, m_p.allow_neg_F);
+}
+
+std::unique_ptr<ReflexLaw> MuscleReflexLaw::clone() const {
+    return std::make_unique<MuscleReflexLaw>(*this);
+}
+
+std::string MuscleReflexLaw::describe() const {
+    return "muscle reflex C0 " + formatNumber(m_p.C0) + ", KL " + formatNumber(m_p.KL) + " (L0 " +
+           formatNumber(m_p.L0) + "), KV " + formatNumber(m_p.KV) + " (V0 " + formatNumber(m_p.V0) +
+           "), KF " + formatNumber(m_p.KF) + " (F0 " + formatNumber(m_p.F0) + ")";
+}
+
+} // namespace musclesim

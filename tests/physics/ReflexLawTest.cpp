@@ -1,0 +1,126 @@
+// The reflex laws against values computed by hand at given sensor inputs, each clipping and
+// threshold case included, and their parameter checks.
+
+#include "musclesim/physics/reflexes/ReflexLaw.h"
+#include "musclesim/physics/ParameterError.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace musclesim {
+namespace {
+
+// The study's biceps: l_o 0.34 m, v_max 10 l_o/s, F_o 109 N.
+const MuscleScales kBiceps{0.34, 10.0, 109.0};
+
+ReflexInputs withMtuSpeed(double speed_mps) {
+    ReflexInputs in;
+    in.mtu_lengthening_speed_mps = speed_mps;
+    return in;
+}
+
+TEST(ToyReflexLaw, IsGainTimesLengtheningSpeedOverOptimalLengthTimesVmax) {
+    const ToyReflexLaw law(2.0);
+    // 0.17 m/s lengthening = 0.05 l_o v_max: 2 × 0.05 = 0.1.
+    EXPECT_DOUBLE_EQ(law.calcExcitation(withMtuSpeed(0.17), kBiceps), 0.1);
+    // Shortening adds nothing (OpenSim's ½(|v| + v)); nor does rest.
+    EXPECT_EQ(law.calcExcitation(withMtuSpeed(-0.5), kBiceps), 0.0);
+    EXPECT_EQ(law.calcExcitation(withMtuSpeed(0.0), kBiceps), 0.0);
+    // Fiber velocity, force and joint values are not what it reads.
+    ReflexInputs other = withMtuSpeed(0.034);
+    other.fiber_velocity_mps = 5.0;
+    other.tendon_force_N = 100.0;
+    other.joint_speed_radps = 3.0;
+    EXPECT_DOUBLE_EQ(law.calcExcitation(other, kBiceps), 2.0 * 0.034 / 3.4);
+    EXPECT_DOUBLE_EQ(ToyReflexLaw().getGain(), 1.0); // OpenSim's default
+}
+
+StretchThresholdLaw::Parameters tsrt(double sign) {
+    StretchThresholdLaw::Parameters p;
+    p.coordinate = "elbow_coord_0";
+    p.stretch_sign = sign;
+    p.gain = 0.5;
+    p.threshold_rad = 1.0;
+    p.velocity_sensitivity_s = 0.25;
+    return p;
+}
+
+ReflexInputs atJoint(double angle_rad, double speed_radps) {
+    ReflexInputs in;
+    in.joint_angle_rad = angle_rad;
+    in.joint_speed_radps = speed_radps;
+    return in;
+}
+
+TEST(StretchThresholdLaw, ActsBeyondTheDynamicThresholdInTheStretchingDirection) {
+    // Stretched by increasing q: x = q.
+    const StretchThresholdLaw up(tsrt(+1.0));
+    EXPECT_DOUBLE_EQ(up.calcExcitation(atJoint(1.2, 0.0), kBiceps), 0.5 * 0.2); // tonic
+    EXPECT_EQ(up.calcExcitation(atJoint(0.8, 0.0), kBiceps), 0.0);              // below λ
+    // Stretching at 2 rad/s lowers the threshold by μ·ẋ = 0.5 rad: 0.8 − 1 + 0.5 = 0.3.
+    EXPECT_DOUBLE_EQ(up.calcExcitation(atJoint(0.8, 2.0), kBiceps), 0.5 * 0.3);
+    // Shortening raises it: 1.2 − 1 − 0.25 × 2 < 0.
+    EXPECT_EQ(up.calcExcitation(atJoint(1.2, -2.0), kBiceps), 0.0);
+    // Stretched by decreasing q (an elbow flexor, q = flexion): the reflex acts below λ = 1 rad.
+    const StretchThresholdLaw down(tsrt(-1.0));
+    EXPECT_DOUBLE_EQ(down.calcExcitation(atJoint(0.8, 0.0), kBiceps), 0.5 * 0.2);
+    EXPECT_EQ(down.calcExcitation(atJoint(1.2, 0.0), kBiceps), 0.0);
+    // Extending at 2 rad/s (q̇ = −2) starts it 0.5 rad early; flexing delays it.
+    EXPECT_DOUBLE_EQ(down.calcExcitation(atJoint(1.2, -2.0), kBiceps), 0.5 * 0.3);
+    EXPECT_EQ(down.calcExcitation(atJoint(0.8, 2.0), kBiceps), 0.0);
+    EXPECT_EQ(up.getCoordinate(), "elbow_coord_0");
+}
+
+TEST(MuscleReflexLaw, SumsItsTermsClippingThoseThatMayNotBeNegative) {
+    MuscleReflexLaw::Parameters p;
+    p.C0 = 0.05;
+    p.KL = 0.4; // L0 = 1, may be negative (SCONE's defaults)
+    p.KV = 0.1; // V0 = 0, may not
+    p.KF = 0.2; // F0 = 0, may be negative
+    p.F0 = 0.5;
+    const MuscleReflexLaw law(p);
+    ReflexInputs in;
+    in.fiber_length_m = 0.34 * 1.1;   // L = 1.1
+    in.fiber_velocity_mps = 0.34 * 2; // V = 2 l_o/s
+    in.tendon_force_N = 109.0 * 0.75; // F = 0.75
+    EXPECT_NEAR(law.calcExcitation(in, kBiceps), 0.05 + 0.4 * 0.1 + 0.1 * 2 + 0.2 * 0.25, 1e-15);
+    // Shortening: the velocity term is clipped to 0; a short fiber and a small force subtract.
+    in.fiber_length_m = 0.34 * 0.9;
+    in.fiber_velocity_mps = -0.34;
+    in.tendon_force_N = 109.0 * 0.25;
+    EXPECT_NEAR(law.calcExcitation(in, kBiceps), 0.05 - 0.4 * 0.1 + 0.0 - 0.2 * 0.25, 1e-15);
+    // With every term non-negative only: the length and force terms are clipped too.
+    p.allow_neg_L = p.allow_neg_F = false;
+    EXPECT_DOUBLE_EQ(MuscleReflexLaw(p).calcExcitation(in, kBiceps), 0.05);
+    // A negative velocity term where allowed.
+    p.allow_neg_V = true;
+    EXPECT_NEAR(MuscleReflexLaw(p).calcExcitation(in, kBiceps), 0.05 - 0.1, 1e-15);
+}
+
+TEST(ReflexLaws, RefuseBadParametersNamingThem) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(ToyReflexLaw{-1.0}, InvalidParameterError);
+    EXPECT_THROW(ToyReflexLaw{nan}, InvalidParameterError);
+    auto p = tsrt(1.0);
+    p.stretch_sign = 0.5;
+    EXPECT_THROW(StretchThresholdLaw{p}, InvalidParameterError);
+    p = tsrt(1.0);
+    p.velocity_sensitivity_s = -0.1;
+    try {
+        StretchThresholdLaw law(p);
+        FAIL() << "accepted a negative mu";
+    } catch (const InvalidParameterError& e) {
+        EXPECT_EQ(std::string(e.what()), "stretch-threshold reflex: mu = -0.1 is out of range; "
+                                         "allowed: finite, >= 0 s");
+    }
+    p = tsrt(1.0);
+    p.coordinate.clear();
+    EXPECT_THROW(StretchThresholdLaw{p}, InvalidParameterError);
+    MuscleReflexLaw::Parameters m;
+    m.KF = std::numeric_limits<double>::infinity();
+    EXPECT_THROW(MuscleReflexLaw{m}, InvalidParameterError);
+}
+
+} // namespace
+} // namespace musclesim
