@@ -51,6 +51,7 @@ add_library(musclesim_plugin
     src/simbody/CoordinateLimitForce.cpp
     src/simbody/GcvSpline.cpp
     src/simbody/MuscleForce.cpp
+    src/simbody/ReflexSensor.cpp
     src/simbody/MusclePath.cpp
     src/model/ModelSpec.cpp
     src/model/ArmModels.cpp

@@ -34,6 +34,12 @@ void BogackiShampineIntegrator::setInitialStepSize(double step_s) {
     m_next_step_s = step_s;
 }
 
+void BogackiShampineIntegrator::setMaximumStepSize(double step_s) {
+    requireParameter(step_s > 0.0, "integrator", "maximum_step_size", step_s,
+                     "maximum_step_size > 0 s");
+    m_max_step_s = step_s;
+}
+
 void BogackiShampineIntegrator::initialize(const State& state) {
     m_evaluator.reset(state);
     const State& s = m_evaluator.getState();
@@ -74,7 +80,8 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
     Real* error = m_error.updContiguousScalarData();
 
     for (;;) {
-        const detail::ClippedStep clipped_step = detail::clipStep(t, m_next_step_s, t_stop_s);
+        const detail::ClippedStep clipped_step =
+            detail::clipStep(t, std::min(m_next_step_s, m_max_step_s), t_stop_s);
         const double h = clipped_step.step_s;
         if (!clipped_step.advances) {
             m_evaluator.restore(t, m_y); // the last accepted state, for the caller's report
@@ -115,6 +122,7 @@ double BogackiShampineIntegrator::step(double t_stop_s) {
             std::copy_n(getState().getY().getContiguousScalarData(), n,
                         m_y.updContiguousScalarData());
             std::copy_n(k4, n, m_k1.updContiguousScalarData());
+            m_evaluator.commitAcceptedStep();
             const double growth = detail::acceptedStepGrowth(norm, m_accuracy, kErrorExponent);
             if (!clipped_step.clipped && growth >= detail::kMinStepGrowth) {
                 m_next_step_s = h * growth;

@@ -55,6 +55,11 @@ void StiffnessSwitchingIntegrator::setInitialStepSize(double step_s) {
     m_initial_step_s = step_s;
 }
 
+void StiffnessSwitchingIntegrator::setMaximumStepSize(double step_s) {
+    m_explicit.setMaximumStepSize(step_s); // validates
+    m_max_step_s = step_s;
+}
+
 void StiffnessSwitchingIntegrator::setPrescribedMotionIsSteady(bool steady) {
     m_explicit.setPrescribedMotionIsSteady(steady);
     m_evaluator.setPrescribedMotionIsSteady(steady);
@@ -145,6 +150,9 @@ void StiffnessSwitchingIntegrator::probeSpectralRadius() {
     for (int i = 0; i < n; ++i) {
         m_stage[i] = y[i] + epsilon * m_probe_direction[i];
     }
+    if (m_state_has_history) {
+        m_evaluator.adoptState(m_explicit.getState()); // f(y + εv) with the same history as f(y)
+    }
     if (!m_evaluator.evaluate(m_explicit.getTime(), m_stage, m_stage_f)) {
         return; // keep the last estimate
     }
@@ -158,6 +166,9 @@ void StiffnessSwitchingIntegrator::probeSpectralRadius() {
 }
 
 void StiffnessSwitchingIntegrator::enterRosenbrockPhase() {
+    if (m_state_has_history) {
+        m_evaluator.adoptState(m_explicit.getState()); // the history the explicit steps made
+    }
     m_t_s = m_t_previous_s = m_explicit.getTime();
     m_y = m_explicit.getY();
     m_f = m_explicit.getYDot();
@@ -295,7 +306,8 @@ void StiffnessSwitchingIntegrator::rosenbrockStep() {
         computeJacobian();
     }
     for (;;) {
-        const detail::ClippedStep step = detail::clipStep(m_t_s, m_h_s, m_final_time_s);
+        const detail::ClippedStep step =
+            detail::clipStep(m_t_s, std::min(m_h_s, m_max_step_s), m_final_time_s);
         if (!step.advances) {
             m_evaluator.restore(m_t_s, m_y);
             m_report_state = &m_evaluator.getState();
@@ -307,6 +319,7 @@ void StiffnessSwitchingIntegrator::rosenbrockStep() {
         // end slope): a throw here rejects the step like any other stage.
         if (std::isfinite(norm) && norm <= m_explicit.getAccuracy() &&
             m_evaluator.evaluate(step.end_time_s, m_trial, m_stage_f)) {
+            m_evaluator.commitAcceptedStep();
             acceptRosenbrockStep(step, norm);
             return;
         }
@@ -393,6 +406,9 @@ const State& StiffnessSwitchingIntegrator::interpolateTo(double t_s) {
     for (int i = 0; i < n; ++i) {
         m_interpolated[i] =
             h00 * m_y_previous[i] + h10 * h * m_f_previous[i] + h01 * m_y[i] + h11 * h * m_f[i];
+    }
+    if (m_state_has_history) {
+        m_report_evaluator.adoptState(m_evaluator.getState()); // the history at the step's end
     }
     if (!m_report_evaluator.evaluate(t_s, m_interpolated, m_stage_f)) {
         m_evaluator.restore(m_t_s, m_y);

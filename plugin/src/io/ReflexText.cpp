@@ -161,6 +161,10 @@ void applyReflexText(ModelSpec& spec, const std::string& text, const std::string
         keys.fail(e.what());
     }
     const auto name = keys.text("name");
+    const double delay_ms = keys.number("delay_ms", 0.0);
+    if (delay_ms < 0.0) {
+        keys.fail("delay_ms = " + formatNumber(delay_ms) + "; allowed: a delay >= 0 ms");
+    }
     keys.finish();
     bool found = false;
     for (MuscleSpec& m : spec.muscles) {
@@ -176,7 +180,7 @@ void applyReflexText(ModelSpec& spec, const std::string& text, const std::string
             }
             reflex_name += same ? std::to_string(same + 1) : "";
         }
-        m.reflexes.push_back({reflex_name, made});
+        m.reflexes.push_back({reflex_name, made, delay_ms / 1000.0});
     }
     if (!found) {
         std::string names;
@@ -197,7 +201,9 @@ const char* reflexTextHelp() {
            "unlocked)), "
            "muscle (SCONE's MuscleReflex: C0=0, KL=0, L0=1, KV=0, V0=0, KF=0, F0=0, "
            "allow_neg_L=true, allow_neg_V=false, allow_neg_F=true; L, V, F normalized by l_o, "
-           "l_o/s, F_o); each also name=; no delay yet";
+           "l_o/s, F_o); each also delay_ms=0 (a pure transmission delay of what it senses, e.g. "
+           "30) "
+           "and name=";
 }
 
 } // namespace musclesim::io

@@ -1,5 +1,10 @@
 #include "musclesim/model/BuiltModel.h"
 
+#include "musclesim/simbody/ReflexSensor.h"
+
+#include <algorithm>
+#include <limits>
+
 #include <stdexcept>
 
 namespace musclesim {
@@ -80,10 +85,19 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
         m_muscles.emplace_back(m_forces, MillardMuscle(spec_muscle.name, spec_muscle.parameters),
                                MusclePath(spec_muscle.name + "/path", points), excitation);
         for (const ReflexSpec& reflex : spec_muscle.reflexes) {
-            MuscleReflex built{reflex.name, reflex.law, {}};
+            MuscleReflex built{reflex.name, reflex.law, {}, {}};
             for (const BuiltCoordinate& coordinate : m_coordinates) {
                 if (coordinate.coordinate_name == reflex.law->getCoordinate()) {
                     built.joint = coordinate.body;
+                }
+            }
+            if (reflex.delay_s > 0.0) {
+                // Every signal the laws read, each through its own delay line in the State.
+                for (int k = 0; k < kNumReflexSignals; ++k) {
+                    const Measure_<double> sensor = makeReflexSensor(
+                        m_forces, m_muscles.back(), static_cast<ReflexSignal>(k), built.joint);
+                    m_delays.emplace_back(m_forces, sensor, reflex.delay_s);
+                    built.delayed_signals.push_back(m_delays.back());
                 }
             }
             m_muscles.back().addReflex(built);
@@ -124,7 +138,29 @@ State BuiltModel::makeInitialState(bool equilibrate,
         }
         m_system.realize(state, Stage::Velocity);
     }
+    if (!m_delays.empty()) {
+        // Each delay line starts with one entry, the present value (read before t0: as if it
+        // had held forever): what an Acceleration realization prepares, committed as an
+        // integrator commits an accepted step.
+        m_system.realize(state, Stage::Acceleration);
+        state.autoUpdateDiscreteVariables();
+        // That realization solved the muscles while the histories were empty: solve again.
+        state.updTime() = state.getTime();
+        m_system.realize(state, Stage::Velocity);
+    }
     return state;
+}
+
+double BuiltModel::getShortestReflexDelay() const {
+    double shortest = std::numeric_limits<double>::infinity();
+    for (const MuscleSpec& muscle : m_spec.muscles) {
+        for (const ReflexSpec& reflex : muscle.reflexes) {
+            if (reflex.delay_s > 0.0) {
+                shortest = std::min(shortest, reflex.delay_s);
+            }
+        }
+    }
+    return shortest;
 }
 
 } // namespace musclesim

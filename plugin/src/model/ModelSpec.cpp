@@ -60,6 +60,10 @@ void validateReflexes(const MuscleSpec& m, const std::string& element,
         if (!reflex.law) {
             fail(element, what + " has no law");
         }
+        if (!(reflex.delay_s >= 0.0) || !std::isfinite(reflex.delay_s)) {
+            fail(element, what + ": delay = " + formatNumber(reflex.delay_s) +
+                              " s; allowed: a finite delay >= 0 s");
+        }
         const std::string& coordinate = reflex.law->getCoordinate();
         if (!coordinate.empty() &&
             std::none_of(joints.begin(), joints.end(),

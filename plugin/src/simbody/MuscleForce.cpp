@@ -1,5 +1,7 @@
 #include "musclesim/simbody/MuscleForce.h"
 
+#include "musclesim/simbody/ReflexSensor.h"
+
 #include "musclesim/support/Log.h"
 
 #include <algorithm>
@@ -155,7 +157,13 @@ public:
                 in.joint_angle_rad = reflex.joint.getOneQ(state, 0);
                 in.joint_speed_radps = reflex.joint.getOneU(state, 0);
             }
-            s.reflex_excitations[k] = reflex.law->calcExcitation(in, scales);
+            ReflexInputs delayed;
+            for (int i = 0; i < static_cast<int>(reflex.delayed_signals.size()); ++i) {
+                setReflexInput(delayed, static_cast<ReflexSignal>(i),
+                               reflex.delayed_signals[static_cast<std::size_t>(i)].getValue(state));
+            }
+            s.reflex_excitations[k] =
+                reflex.law->calcExcitation(reflex.delayed_signals.empty() ? in : delayed, scales);
             s.excitation += s.reflex_excitations[k];
         }
     }

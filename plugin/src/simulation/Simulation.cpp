@@ -73,6 +73,20 @@ std::vector<double> collectJumpTimes(const BuiltModel& model, double t0, double 
     return jumps;
 }
 
+/// A reflex whose delay is the whole run would only ever read the initial state.
+void requireDelaysShorterThanTheRun(const BuiltModel& model, double duration_s) {
+    for (const MuscleSpec& muscle : model.getSpec().muscles) {
+        for (const ReflexSpec& reflex : muscle.reflexes) {
+            if (reflex.delay_s >= duration_s) {
+                throw std::invalid_argument(
+                    muscle.name + " reflex '" + reflex.name + "': its delay " +
+                    formatNumber(reflex.delay_s) + " s is not shorter than the run (" +
+                    formatNumber(duration_s) + " s); it would only read the initial state");
+            }
+        }
+    }
+}
+
 void validateOptions(const SimulationOptions& o) {
     const char* kName = "simulation";
     requireParameter(o.t_end_s > 0.0 && std::isfinite(o.t_end_s), kName, "t_end", o.t_end_s,
@@ -155,11 +169,16 @@ SimulationResult simulate(const BuiltModel& model, const SimulationOptions& opti
 SimulationResult simulateFrom(const BuiltModel& model, const State& initial_state,
                               const SimulationOptions& options) {
     validateOptions(options);
+    requireDelaysShorterThanTheRun(model, options.t_end_s - initial_state.getTime());
     const System& system = model.getSystem();
     SimulationResult result;
     result.trajectory = makeTrajectory(model);
 
-    std::unique_ptr<detail::Stepper> stepper = detail::makeStepper(system, options);
+    // A delayed reflex reads a history of accepted steps: no step longer than a quarter of the
+    // shortest delay, so the delayed time is always inside it (never extrapolated).
+    SimulationOptions stepping = options;
+    stepping.max_step_s = std::min(options.max_step_s, model.getShortestReflexDelay() / 4.0);
+    std::unique_ptr<detail::Stepper> stepper = detail::makeStepper(system, stepping);
 
     std::vector<bool> clamp_reported(model.getMuscles().size(), false);
     auto checkClamps = [&](const State& state) {

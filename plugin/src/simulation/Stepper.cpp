@@ -4,6 +4,7 @@
 #include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
 #include "musclesim/physics/NumberText.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace musclesim::detail {
@@ -38,6 +39,9 @@ public:
         m_integrator->setAllowInterpolation(options.interpolate_outputs ||
                                             kind == IntegratorKind::CPodes);
         m_integrator->setReturnEveryInternalStep(true);
+        if (std::isfinite(options.max_step_s)) {
+            m_integrator->setMaximumStepSize(options.max_step_s);
+        }
     }
     void advanceTo(double t_report_s,
                    const std::function<void(const State&)>& after_step) override {
@@ -112,6 +116,9 @@ public:
         m_integrator.setAccuracy(options.accuracy);
         // A BuiltModel's only prescribed motion is Motion::Steady on its locked coordinates.
         m_integrator.setPrescribedMotionIsSteady(true);
+        if (std::isfinite(options.max_step_s)) {
+            m_integrator.setMaximumStepSize(options.max_step_s);
+        }
     }
     void advanceTo(double t_report_s,
                    const std::function<void(const State&)>& after_step) override {
@@ -137,6 +144,10 @@ public:
         : m_integrator(system) {
         m_integrator.setAccuracy(options.accuracy);
         m_integrator.setPrescribedMotionIsSteady(true); // as BogackiShampineStepper
+        if (std::isfinite(options.max_step_s)) {
+            m_integrator.setMaximumStepSize(options.max_step_s);
+            m_integrator.setStateHasHistory(true); // a capped step means delayed sensors
+        }
     }
     void advanceTo(double t_report_s,
                    const std::function<void(const State&)>& after_step) override {

@@ -4,6 +4,8 @@
 
 #include <Simbody.h>
 
+#include <limits>
+
 namespace musclesim {
 
 /// musclesim's own error-controlled integrator for Simbody systems: the Bogacki–Shampine 3(2)
@@ -39,6 +41,8 @@ public:
     double getAccuracy() const { return m_accuracy; }
     /// The first trial step [s]; default 0.01 s (Simbody's: the system's time scale / 10).
     void setInitialStepSize(double step_s);
+    /// No step longer than this [s] (default: unlimited), e.g. shorter than a sensor delay.
+    void setMaximumStepSize(double step_s);
 
     /// A promise that every prescribed motion in the system is steady — does not depend on time
     /// or on the state, as Motion::Steady (a locked coordinate) — so applying it once in
@@ -75,6 +79,7 @@ private:
     detail::SystemEvaluator m_evaluator;
     double m_accuracy = 1e-3;
     double m_next_step_s = 0.01;
+    double m_max_step_s = std::numeric_limits<double>::infinity();
     double m_last_step_s = 0.0;
     // y_n, its derivative k1 (FSAL), the stages, the trial solution and the error estimate.
     SimTK::Vector m_y, m_k1, m_k2, m_k3, m_k4, m_stage, m_trial, m_error;

@@ -6,6 +6,8 @@
 
 #include <Simbody.h>
 
+#include <limits>
+
 #include <vector>
 
 namespace musclesim {
@@ -60,6 +62,12 @@ public:
     void setAccuracy(double accuracy);
     /// The first trial step [s]; default 0.01 s.
     void setInitialStepSize(double step_s);
+    /// No step of either method longer than this [s] (default: unlimited).
+    void setMaximumStepSize(double step_s);
+    /// The state carries a history (a Measure::Delay's): a report interpolated inside a W step
+    /// is realized on a copy of the integrator's state, so it reads the history as the
+    /// integrator has it (a State copy per such report; off by default).
+    void setStateHasHistory(bool has_history) { m_state_has_history = has_history; }
     /// As BogackiShampineIntegrator::setPrescribedMotionIsSteady.
     void setPrescribedMotionIsSteady(bool steady);
     void setMode(Mode mode) { m_mode = mode; }
@@ -128,6 +136,8 @@ private:
     detail::SystemEvaluator m_report_evaluator; // interpolated samples
     Mode m_mode = Mode::Switching;
     double m_initial_step_s = 0.01;
+    double m_max_step_s = std::numeric_limits<double>::infinity();
+    bool m_state_has_history = false;
     double m_final_time_s = SimTK::Infinity;
 
     bool m_in_w_phase = false;

@@ -27,6 +27,16 @@ public:
     /// behind for a failure report.
     void restore(double t_s, const SimTK::Vector& y);
 
+    /// The working state is an accepted step's end, realized to Acceleration: its auto-update
+    /// discrete variables (the history of a Measure::Delay) take their update values, as
+    /// Simbody's integrators do after each successful step. Trial and rejected evaluations
+    /// never reach the history.
+    void commitAcceptedStep() { m_state.autoUpdateDiscreteVariables(); }
+
+    /// Takes `state` whole as the working state (its discrete variables included): a copy, so
+    /// only for states whose history matters.
+    void adoptState(const SimTK::State& state) { m_state = state; }
+
     const SimTK::System& getSystem() const { return m_system; }
     const SimTK::State& getState() const { return m_state; }
     int getNumRealizations() const { return m_realizations; }

@@ -12,7 +12,8 @@ elbow flexor: `decreasing`); `mu_s` (0): μ [s]; `gain_per_rad` (1); `coordinate
 unlocked coordinate) | | `muscle` | SCONE's MuscleReflex: `C0` (0), `KL` (0), `L0` (1), `KV` (0),
 `V0` (0), `KF` (0), `F0` (0), `allow_neg_L` (true), `allow_neg_V` (false), `allow_neg_F` (true) |
 
-Every law takes `name` (default: the law's name, numbered if it repeats on a muscle).
+Every law takes `delay_ms` (0): a pure transmission delay of what it senses (typically 20-40 ms),
+and `name` (default: the law's name, numbered if it repeats on a muscle).
 */
 
 #include "musclesim/model/ModelSpec.h"

@@ -45,13 +45,17 @@ public:
     const std::vector<CoordinateLimitForce>& getCoordinateLimits() const {
         return m_coordinate_limits;
     }
+    /// The shortest reflex delay [s] of any muscle, +inf if no reflex is delayed.
+    double getShortestReflexDelay() const;
+
     /// The mobilized body of `name` ("ground" included); throws std::out_of_range if absent.
     const SimTK::MobilizedBody& getBody(const std::string& name) const;
 
     /// The default state with coordinates at their default values and speeds, activations at
     /// default_activation and fiber lengths at default_fiber_length, realized to Velocity. With
     /// `equilibrate`, each muscle's fiber length is then solved for static equilibrium (OpenSim's
-    /// equilibrateMuscles); the results are returned through `equilibria` if given.
+    /// equilibrateMuscles); the results are returned through `equilibria` if given. Delayed
+    /// reflex sensors start their histories from this state (as if it had held forever).
     SimTK::State makeInitialState(bool equilibrate,
                                   std::vector<EquilibriumResult>* equilibria = nullptr) const;
 
@@ -64,6 +68,7 @@ private:
     std::vector<BuiltCoordinate> m_coordinates;
     std::vector<MuscleForce> m_muscles;
     std::vector<CoordinateLimitForce> m_coordinate_limits;
+    std::vector<SimTK::Measure_<double>::Delay> m_delays; ///< every delayed reflex signal
 };
 
 } // namespace musclesim

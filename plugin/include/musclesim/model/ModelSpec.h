@@ -71,6 +71,9 @@ struct PathPointSpec {
 struct ReflexSpec {
     std::string name;                     ///< e.g. "reflex" (its controller's name)
     std::shared_ptr<const ReflexLaw> law; ///< its coordinate, if it reads one, must be a pin's
+    /// Pure transmission delay of what the law senses [s], >= 0 (typically 0.02-0.04 s): the
+    /// law reads the state at t − delay (before the start: the initial state).
+    double delay_s = 0.0;
 };
 
 struct MuscleSpec {

@@ -41,6 +41,7 @@ Simbody's integrators treat as a failed trial step.
 #include <Simbody.h>
 
 #include <memory>
+#include <vector>
 
 namespace musclesim {
 
@@ -52,6 +53,9 @@ struct MuscleReflex {
     std::string name;
     std::shared_ptr<const ReflexLaw> law;
     SimTK::MobilizedBody joint; ///< a pin (one q, one u); an empty handle if the law reads none
+    /// The law's inputs delayed (simbody/ReflexSensor.h: one Measure_<double>::Delay per
+    /// ReflexSignal, in its order), or none: the law reads the present state.
+    std::vector<SimTK::Measure_<double>> delayed_signals;
 };
 
 /// Handle to the force element (no data members, as Simbody handles require).

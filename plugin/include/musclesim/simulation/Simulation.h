@@ -16,6 +16,7 @@ so far and says where and why it stopped.
 #include "musclesim/simulation/Trajectory.h"
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,10 @@ struct SimulationOptions {
     /// bs23-rosw, which have their own rule: bs23 ends a step at every sample; bs23-rosw does in
     /// its explicit stretches and interpolates in its stiff ones (StiffnessSwitchingIntegrator).
     bool interpolate_outputs = false;
+    /// No integrator step longer than this [s]. simulate() lowers it to a quarter of the
+    /// shortest reflex delay of the model, so a delayed value is always interpolated in the
+    /// recorded history, never extrapolated (SPASTICITY.md A3.3).
+    double max_step_s = std::numeric_limits<double>::infinity();
     /// Called after each sampled row with (t, t_end) [s]; may be empty.
     std::function<void(double, double)> progress;
 };

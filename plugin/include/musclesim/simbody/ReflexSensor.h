@@ -1,0 +1,40 @@
+#pragma once
+/** @file
+Reflex sensors: one signal a reflex senses of its muscle (or of a joint), as a Simbody Measure, so
+that Simbody's Measure_<double>::Delay can hold its history in the State: the delayed value at
+t is the sensor's value at t − d, interpolated linearly in the history of accepted steps (before
+the start: the initial value). The history is an auto-update discrete variable committed only
+when a step is accepted, so trial and rejected evaluations never enter it and copying a State
+copies it (SPASTICITY.md A3.3).
+
+A sensor depends on Stage::Dynamics: it reads the muscle's solution, which depends on the
+fiber-length state as well as on q and u.
+*/
+
+#include "musclesim/simbody/MuscleForce.h"
+
+#include <Simbody.h>
+
+namespace musclesim {
+
+/// What a ReflexSensor reads, in the order of ReflexInputs' fields.
+enum class ReflexSignal {
+    MtuLength,           ///< L [m]
+    MtuLengtheningSpeed, ///< dL/dt [m/s]
+    FiberLength,         ///< l [m]
+    FiberVelocity,       ///< dl/dt [m/s]
+    TendonForce,         ///< T [N]
+    JointAngle,          ///< q [rad] of the reflex's pin
+    JointSpeed,          ///< u [rad/s]
+};
+constexpr int kNumReflexSignals = 7;
+
+/// A Measure of `signal` (depends on Stage::Dynamics) in `subsystem`; `joint` may be an empty
+/// handle for the muscle's own signals.
+SimTK::Measure_<double> makeReflexSensor(SimTK::Subsystem& subsystem, const MuscleForce& muscle,
+                                         ReflexSignal signal, const SimTK::MobilizedBody& joint);
+
+/// Sets `inputs`' field for `signal` to `value`.
+void setReflexInput(ReflexInputs& inputs, ReflexSignal signal, double value);
+
+} // namespace musclesim

@@ -1,0 +1,100 @@
+#include "musclesim/simbody/ReflexSensor.h"
+
+namespace musclesim {
+
+using SimTK::Stage;
+using SimTK::State;
+
+namespace {
+
+class SensorImplementation : public SimTK::Measure_<double>::Implementation {
+public:
+    SensorImplementation(const MuscleForce& muscle, ReflexSignal signal,
+                         const SimTK::MobilizedBody& joint)
+        : SimTK::Measure_<double>::Implementation(0.0, 1), m_muscle(muscle), m_signal(signal),
+          m_joint(joint) {}
+
+    SensorImplementation* cloneVirtual() const override { return new SensorImplementation(*this); }
+    int getNumTimeDerivativesVirtual() const override { return 0; }
+    Stage getDependsOnStageVirtual(int) const override { return Stage::Dynamics; }
+
+    void calcCachedValueVirtual(const State& state, int, double& value) const override {
+        switch (m_signal) {
+        case ReflexSignal::JointAngle:
+            value = m_joint.isEmptyHandle() ? 0.0 : m_joint.getOneQ(state, 0); // 0: reads no joint
+            return;
+        case ReflexSignal::JointSpeed:
+            value = m_joint.isEmptyHandle() ? 0.0 : m_joint.getOneU(state, 0);
+            return;
+        default:
+            break;
+        }
+        m_muscle.realizeOutputs(state);
+        switch (m_signal) {
+        case ReflexSignal::MtuLength:
+            value = m_muscle.getPathKinematics(state).length_m;
+            return;
+        case ReflexSignal::MtuLengtheningSpeed:
+            value = m_muscle.getPathKinematics(state).lengthening_speed_mps;
+            return;
+        case ReflexSignal::FiberLength:
+            value = m_muscle.getOutputs(state).fiber_length_m;
+            return;
+        case ReflexSignal::FiberVelocity:
+            value = m_muscle.getOutputs(state).fiber_velocity_mps;
+            return;
+        case ReflexSignal::TendonForce:
+            value = m_muscle.getOutputs(state).tendon_force_N;
+            return;
+        default:
+            return;
+        }
+    }
+
+private:
+    MuscleForce m_muscle;
+    ReflexSignal m_signal = ReflexSignal::MtuLength;
+    SimTK::MobilizedBody m_joint;
+};
+
+/// Simbody's way to give a Measure handle its implementation (a protected constructor).
+class SensorHandle : public SimTK::Measure_<double> {
+public:
+    SensorHandle(SimTK::Subsystem& subsystem, SensorImplementation* implementation)
+        : SimTK::Measure_<double>(subsystem, implementation, SetHandle()) {}
+};
+
+} // namespace
+
+SimTK::Measure_<double> makeReflexSensor(SimTK::Subsystem& subsystem, const MuscleForce& muscle,
+                                         ReflexSignal signal, const SimTK::MobilizedBody& joint) {
+    return SensorHandle(subsystem, new SensorImplementation(muscle, signal, joint));
+}
+
+void setReflexInput(ReflexInputs& inputs, ReflexSignal signal, double value) {
+    switch (signal) {
+    case ReflexSignal::MtuLength:
+        inputs.mtu_length_m = value;
+        break;
+    case ReflexSignal::MtuLengtheningSpeed:
+        inputs.mtu_lengthening_speed_mps = value;
+        break;
+    case ReflexSignal::FiberLength:
+        inputs.fiber_length_m = value;
+        break;
+    case ReflexSignal::FiberVelocity:
+        inputs.fiber_velocity_mps = value;
+        break;
+    case ReflexSignal::TendonForce:
+        inputs.tendon_force_N = value;
+        break;
+    case ReflexSignal::JointAngle:
+        inputs.joint_angle_rad = value;
+        break;
+    case ReflexSignal::JointSpeed:
+        inputs.joint_speed_radps = value;
+        break;
+    }
+}
+
+} // namespace musclesim
