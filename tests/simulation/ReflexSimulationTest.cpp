@@ -96,6 +96,33 @@ TEST(ReflexSimulation, AReflexThatAddsNothingLeavesTheRunBitForBit) {
     }
 }
 
+/// Local maxima of the elbow angle between 0.2 and 1.4 s (before the step's rise).
+int swingsBeforeTheStep(const SimulationResult& result) {
+    const auto t = result.trajectory.getColumn("time");
+    const auto q = result.trajectory.getColumn("elbow_angle");
+    int peaks = 0;
+    for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+        if (t[i] > 0.2 && t[i] < 1.4 && q[i] > q[i - 1] && q[i] > q[i + 1]) {
+            ++peaks;
+        }
+    }
+    return peaks;
+}
+
+TEST(ReflexSimulation, ATransmissionDelayMakesTheStretchReflexLoopOscillate) {
+    // The README's figures (docs/figures/make_reflex_figures.sh): the same reflex settles
+    // without a delay and swings with 30 ms (measured: 0 and 5 swings in 1.2 s, ~4 Hz; clonus
+    // is this kind of delayed-loop oscillation).
+    const int undelayed = swingsBeforeTheStep(
+        runWith(armWithStretchReflex(0.0), IntegratorKind::BogackiShampineRosenbrock, 0.01));
+    const int delayed = swingsBeforeTheStep(
+        runWith(armWithStretchReflex(0.03), IntegratorKind::BogackiShampineRosenbrock, 0.01));
+    std::cout << "[ measured ] swings in 0.2-1.4 s: " << undelayed << " undelayed, " << delayed
+              << " with 30 ms\n";
+    EXPECT_LE(undelayed, 1);
+    EXPECT_GE(delayed, 4);
+}
+
 TEST(ReflexSimulation, ADelayAsLongAsTheRunIsRefused) {
     SimulationOptions options;
     options.t_end_s = 0.5;
