@@ -719,8 +719,9 @@ TEST_F(AppCli, ReflexesFromTheCommandLineActAsFromTheModelFile) {
 
     // Bad reflexes: exit 1, nothing run, the message names the form and what is allowed.
     const std::vector<std::pair<std::string, std::string>> bad = {
-        {"spindle:gain=1", "unknown reflex law 'spindle' (allowed: toy, tsrt, muscle)"},
-        {"toy:gian=2", "unknown key 'gian' (allowed: delay_ms, gain, name)"},
+        {"spindle:gain=1", "unknown reflex law 'spindle' (allowed: toy, tsrt, muscle, falisse)"},
+        {"toy:lag_ms=-1", "lag_ms = -1; allowed: a time constant >= 0 ms"},
+        {"toy:gian=2", "unknown key 'gian' (allowed: delay_ms, gain, lag_ms, name)"},
         {"toy:delay_ms=-5", "delay_ms = -5; allowed: a delay >= 0 ms"},
         {"toy:delay_ms=20000", "its delay 20 s is not shorter than the run (10 s)"},
         {"toy:gain=-1", "gain = -1 is out of range"},

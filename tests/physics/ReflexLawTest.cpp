@@ -98,6 +98,36 @@ TEST(MuscleReflexLaw, SumsItsTermsClippingThoseThatMayNotBeNegative) {
     EXPECT_NEAR(MuscleReflexLaw(p).calcExcitation(in, kBiceps), 0.05 - 0.1, 1e-15);
 }
 
+TEST(ForceFeedbackLaw, SwitchesForceAndForceRateFeedbackOnAboveTheirThresholds) {
+    ForceFeedbackLaw::Parameters p;
+    p.force_gain = 0.5;
+    p.force_threshold = 0.2;
+    p.rate_gain = 2.0;
+    p.rate_threshold_per_s = 0.0;
+    p.switch_sharpness = 100.0;
+    const ForceFeedbackLaw law(p);
+    ReflexInputs in;
+    // F̃ = 0.5, well above 0.2: H = ½ tanh(30) + ½ = 1 to 1e-26; no rate.
+    in.tendon_force_N = 0.5 * 109.0;
+    EXPECT_NEAR(law.calcExcitation(in, kBiceps), 0.5 * 0.5 + 2.0 * 0.0, 1e-15);
+    // At the threshold the switch is half on.
+    in.tendon_force_N = 0.2 * 109.0;
+    EXPECT_NEAR(law.calcExcitation(in, kBiceps), 0.5 * 0.2 * 0.5, 1e-15);
+    // Well below it, off: ½ tanh(−15) + ½ = 4.7e-14.
+    in.tendon_force_N = 0.05 * 109.0;
+    EXPECT_NEAR(law.calcExcitation(in, kBiceps), 0.0, 1e-14);
+    // A rising force (3 F_o/s) adds the rate term; a falling one does not.
+    in.tendon_force_rate_Nps = 3.0 * 109.0;
+    EXPECT_NEAR(law.calcExcitation(in, kBiceps), 2.0 * 3.0, 1e-12);
+    in.tendon_force_rate_Nps = -3.0 * 109.0;
+    EXPECT_NEAR(law.calcExcitation(in, kBiceps), 0.0, 1e-12);
+    EXPECT_TRUE(law.readsTendonForceRate());
+    p.rate_gain = 0.0;
+    EXPECT_FALSE(ForceFeedbackLaw(p).readsTendonForceRate());
+    p.switch_sharpness = 0.0;
+    EXPECT_THROW(ForceFeedbackLaw{p}, InvalidParameterError);
+}
+
 TEST(ReflexLaws, RefuseBadParametersNamingThem) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     EXPECT_THROW(ToyReflexLaw{-1.0}, InvalidParameterError);

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -121,6 +122,74 @@ TEST(ReflexSimulation, ATransmissionDelayMakesTheStretchReflexLoopOscillate) {
               << " with 30 ms\n";
     EXPECT_LE(undelayed, 1);
     EXPECT_GE(delayed, 4);
+}
+
+TEST(ReflexSimulation, ALaggedReflexIsTheFirstOrderLagOfItsLaw) {
+    // Falisse's force feedback (gain 0.5, threshold 0) through a 30 ms lag on the study's
+    // simulation 1: the reflex column e must solve de/dt = (law − e)/τ for the law's value from
+    // the run's own tendon force, integrated here independently (trapezoidal, 1 ms samples).
+    ModelSpec spec = io::readOsimFile(kStudyArm);
+    ForceFeedbackLaw::Parameters p;
+    p.force_gain = 0.5;
+    spec.muscles[0].reflexes.push_back(
+        {"falisse", std::make_shared<ForceFeedbackLaw>(p), 0.0, 0.03});
+    const SimulationResult run = runWith(spec, IntegratorKind::BogackiShampineRosenbrock, 0.001);
+    const auto t = run.trajectory.getColumn("time");
+    const auto force = run.trajectory.getColumn("tendon_force");
+    const auto lagged = run.trajectory.getColumn("reflex_falisse");
+    const double tau_s = 0.03;
+    auto law = [&](std::size_t i) {
+        const double f = force[i] / 109.0;
+        return 0.5 * f * (0.5 * std::tanh(100.0 * f) + 0.5);
+    };
+    EXPECT_NEAR(lagged[0], law(0), 1e-15); // started at its steady state
+    double e = lagged[0], worst = 0.0;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+        const double a = (t[i] - t[i - 1]) / (2.0 * tau_s);
+        e = (e * (1.0 - a) + a * (law(i - 1) + law(i))) / (1.0 + a);
+        worst = std::max(worst, std::fabs(e - lagged[i]));
+    }
+    const double peak = *std::max_element(lagged.begin(), lagged.end());
+    std::cout << "[ measured ] lag state vs independent integration: " << worst << " (peak " << peak
+              << ")\n";
+    // Measured 1.6e-5 (the trapezoid's own error at 1 ms on a force that rises in ~20 ms);
+    // bound ~10x.
+    EXPECT_LT(worst, 2e-4);
+    EXPECT_GT(peak, 0.1); // it did act
+}
+
+TEST(ReflexSimulation, DelayedSensorsDeliverEachSignalToItsLaw) {
+    // The elbow locked, the muscle is at rest seconds after simulation 1's step, so each delayed
+    // signal equals the present one: every reflex must then equal its law on the last row.
+    ModelSpec spec = io::readOsimFile(kStudyArm);
+    spec.joints[1].locked = true;
+    MuscleReflexLaw::Parameters scone;
+    scone.C0 = 0.01;
+    scone.KL = 0.2;  // L − 1, may be negative
+    scone.KV = 0.1;  // V, clipped at 0
+    scone.KF = 0.05; // F̃
+    ForceFeedbackLaw::Parameters falisse;
+    falisse.force_gain = 0.1;
+    falisse.rate_gain = 1.0; // dF̃/dt: 0 at rest
+    spec.muscles[0].reflexes.push_back({"scone", std::make_shared<MuscleReflexLaw>(scone), 0.02});
+    spec.muscles[0].reflexes.push_back(
+        {"falisse", std::make_shared<ForceFeedbackLaw>(falisse), 0.03});
+    spec.muscles[0].reflexes.push_back({"toy", std::make_shared<ToyReflexLaw>(3.0), 0.025});
+    const SimulationResult run = runWith(spec, IntegratorKind::BogackiShampineRosenbrock, 0.01);
+    const Trajectory& t = run.trajectory;
+    const std::size_t last = t.getNumRows() - 1;
+    auto at = [&](const char* column) { return t.get(last, t.findColumn(column)); };
+    const double L = at("fiber_length") / 0.34;
+    const double F = at("tendon_force") / 109.0;
+    const double V = at("fiber_velocity") / 0.34;
+    // 1e-6: what is left of the fiber's motion 7 s after the step.
+    EXPECT_NEAR(at("reflex_scone"), 0.01 + 0.2 * (L - 1.0) + 0.1 * std::max(0.0, V) + 0.05 * F,
+                1e-6);
+    EXPECT_NEAR(at("reflex_falisse"), 0.1 * F * (0.5 * std::tanh(100.0 * F) + 0.5), 1e-6);
+    EXPECT_EQ(at("mtu_lengthening_speed"), 0.0);
+    EXPECT_EQ(at("reflex_toy"), 0.0);
+    EXPECT_LT(at("reflex_scone"), 0.0); // the length term (L − 1 < 0 at 90°) outweighs the rest
+    EXPECT_GT(at("reflex_falisse"), 0.0);
 }
 
 TEST(ReflexSimulation, ADelayAsLongAsTheRunIsRefused) {

@@ -124,7 +124,9 @@ void listMuscle(Lines& lines, const MuscleSpec& muscle) {
     lines.add(m + ".excitation",
               muscle.excitation ? muscle.excitation->describe() : std::string("constant 0"));
     for (const ReflexSpec& reflex : muscle.reflexes) {
-        lines.add(m + ".reflex." + reflex.name, reflex.law->describe());
+        lines.add(m + ".reflex." + reflex.name, reflex.law->describe() + "; delay " +
+                                                    formatNumber(reflex.delay_s) + " s, lag " +
+                                                    formatNumber(reflex.lag_s) + " s");
     }
 }
 

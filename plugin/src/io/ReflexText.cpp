@@ -141,7 +141,16 @@ std::shared_ptr<const ReflexLaw> makeLaw(const std::string& law, KeyValues& keys
         p.allow_neg_F = keys.flag("allow_neg_F", p.allow_neg_F);
         return std::make_shared<MuscleReflexLaw>(p);
     }
-    keys.fail("unknown reflex law '" + law + "' (allowed: toy, tsrt, muscle)");
+    if (law == "falisse") {
+        ForceFeedbackLaw::Parameters p;
+        p.force_gain = keys.number("force_gain", p.force_gain);
+        p.force_threshold = keys.number("force_threshold", p.force_threshold);
+        p.rate_gain = keys.number("rate_gain", p.rate_gain);
+        p.rate_threshold_per_s = keys.number("rate_threshold_per_s", p.rate_threshold_per_s);
+        p.switch_sharpness = keys.number("sharpness", p.switch_sharpness);
+        return std::make_shared<ForceFeedbackLaw>(p);
+    }
+    keys.fail("unknown reflex law '" + law + "' (allowed: toy, tsrt, muscle, falisse)");
 }
 
 } // namespace
@@ -165,6 +174,10 @@ void applyReflexText(ModelSpec& spec, const std::string& text, const std::string
     if (delay_ms < 0.0) {
         keys.fail("delay_ms = " + formatNumber(delay_ms) + "; allowed: a delay >= 0 ms");
     }
+    const double lag_ms = keys.number("lag_ms", 0.0);
+    if (lag_ms < 0.0) {
+        keys.fail("lag_ms = " + formatNumber(lag_ms) + "; allowed: a time constant >= 0 ms");
+    }
     keys.finish();
     bool found = false;
     for (MuscleSpec& m : spec.muscles) {
@@ -180,7 +193,7 @@ void applyReflexText(ModelSpec& spec, const std::string& text, const std::string
             }
             reflex_name += same ? std::to_string(same + 1) : "";
         }
-        m.reflexes.push_back({reflex_name, made, delay_ms / 1000.0});
+        m.reflexes.push_back({reflex_name, made, delay_ms / 1000.0, lag_ms / 1000.0});
     }
     if (!found) {
         std::string names;

@@ -85,7 +85,7 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
         m_muscles.emplace_back(m_forces, MillardMuscle(spec_muscle.name, spec_muscle.parameters),
                                MusclePath(spec_muscle.name + "/path", points), excitation);
         for (const ReflexSpec& reflex : spec_muscle.reflexes) {
-            MuscleReflex built{reflex.name, reflex.law, {}, {}};
+            MuscleReflex built{reflex.name, reflex.law, {}, {}, reflex.lag_s};
             for (const BuiltCoordinate& coordinate : m_coordinates) {
                 if (coordinate.coordinate_name == reflex.law->getCoordinate()) {
                     built.joint = coordinate.body;
@@ -148,6 +148,10 @@ State BuiltModel::makeInitialState(bool equilibrate,
         state.updTime() = state.getTime();
         m_system.realize(state, Stage::Velocity);
     }
+    for (const MuscleForce& muscle : m_muscles) { // lagged reflexes start where they tend to
+        muscle.setReflexLagsToSteadyState(state);
+    }
+    m_system.realize(state, Stage::Velocity);
     return state;
 }
 

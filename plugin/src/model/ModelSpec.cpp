@@ -64,6 +64,14 @@ void validateReflexes(const MuscleSpec& m, const std::string& element,
             fail(element, what + ": delay = " + formatNumber(reflex.delay_s) +
                               " s; allowed: a finite delay >= 0 s");
         }
+        if (!(reflex.lag_s >= 0.0) || !std::isfinite(reflex.lag_s)) {
+            fail(element, what + ": lag = " + formatNumber(reflex.lag_s) +
+                              " s; allowed: a finite time constant >= 0 s");
+        }
+        if (reflex.law->readsTendonForceRate() && m.parameters.ignore_tendon_compliance) {
+            fail(element, what + " reads the tendon force rate, which a rigid tendon does not "
+                                 "have (ignore_tendon_compliance is true)");
+        }
         const std::string& coordinate = reflex.law->getCoordinate();
         if (!coordinate.empty() &&
             std::none_of(joints.begin(), joints.end(),

@@ -22,6 +22,7 @@ struct MuscleSolution {
     double activation_derivative_per_s;
     MuscleOutputs outputs;
     std::vector<double> reflex_excitations; ///< sized when the cache entry is made: no allocation
+    std::vector<double> reflex_targets;     ///< each law's output (what a lag tends to)
 };
 } // namespace
 
@@ -48,8 +49,15 @@ public:
     }
 
     void realizeTopology(State& state) const override {
-        const int num_states =
+        const int num_muscle_states =
             (m_muscle.hasActivationState() ? 1 : 0) + (m_muscle.hasFiberLengthState() ? 1 : 0);
+        m_lag_z.assign(m_reflexes.size(), -1);
+        int num_states = num_muscle_states;
+        for (std::size_t k = 0; k < m_reflexes.size(); ++k) {
+            if (m_reflexes[k].lag_s > 0.0) {
+                m_lag_z[k] = num_states++;
+            }
+        }
         if (num_states > 0) {
             SimTK::Vector initial(num_states);
             int k = 0;
@@ -58,6 +66,9 @@ public:
             }
             if (m_muscle.hasFiberLengthState()) {
                 initial[k++] = m_muscle.getDefaultFiberLengthState();
+            }
+            for (; k < num_states; ++k) {
+                initial[k] = 0.0; // lag states; BuiltModel starts them at their steady state
             }
             m_first_z = state.allocateZ(m_subsystem, initial);
         }
@@ -68,6 +79,7 @@ public:
         // Velocity stage and by z as an explicit prerequisite.
         MuscleSolution initial{};
         initial.reflex_excitations.assign(m_reflexes.size(), 0.0);
+        initial.reflex_targets.assign(m_reflexes.size(), 0.0);
         m_solution_cache = state.allocateCacheEntryWithPrerequisites(
             m_subsystem, Stage::Velocity, Stage::Infinity, false, false, true, {}, {},
             new SimTK::Value<MuscleSolution>(initial));
@@ -151,6 +163,7 @@ public:
         in.fiber_length_m = s.outputs.fiber_length_m;
         in.fiber_velocity_mps = s.outputs.fiber_velocity_mps;
         in.tendon_force_N = s.outputs.tendon_force_N;
+        in.tendon_force_rate_Nps = calcTendonForceRate(s.outputs);
         for (std::size_t k = 0; k < m_reflexes.size(); ++k) {
             const MuscleReflex& reflex = m_reflexes[k];
             if (!reflex.joint.isEmptyHandle()) {
@@ -162,8 +175,11 @@ public:
                 setReflexInput(delayed, static_cast<ReflexSignal>(i),
                                reflex.delayed_signals[static_cast<std::size_t>(i)].getValue(state));
             }
-            s.reflex_excitations[k] =
+            s.reflex_targets[k] =
                 reflex.law->calcExcitation(reflex.delayed_signals.empty() ? in : delayed, scales);
+            s.reflex_excitations[k] = m_lag_z[k] < 0
+                                          ? s.reflex_targets[k]
+                                          : state.getZ(m_subsystem)[m_first_z + m_lag_z[k]];
             s.excitation += s.reflex_excitations[k];
         }
     }
@@ -175,10 +191,16 @@ public:
 
     void realizeDynamics(const State& state) const override {
         if (!m_muscle.hasActivationState() && !m_muscle.hasFiberLengthState()) {
-            return;
+            return; // (a muscle without activation dynamics has no reflexes)
         }
         const MuscleSolution& s = realizeSolution(state);
         SimTK::Vector& zdot = state.updZDot(m_subsystem);
+        for (std::size_t k = 0; k < m_reflexes.size(); ++k) {
+            if (m_lag_z[k] >= 0) {
+                zdot[m_first_z + m_lag_z[k]] =
+                    (s.reflex_targets[k] - s.reflex_excitations[k]) / m_reflexes[k].lag_s;
+            }
+        }
         if (m_muscle.hasActivationState()) {
             zdot[activationZ()] = s.activation_derivative_per_s;
         }
@@ -195,6 +217,19 @@ public:
 
     SimTK::SubsystemIndex subsystem() const { return m_subsystem; }
 
+    void setLagsToSteadyState(State& state) const {
+        if (std::none_of(m_lag_z.begin(), m_lag_z.end(), [](int z) { return z >= 0; })) {
+            return; // nothing to set: leave the state unsolved
+        }
+        const MuscleSolution& s = realizeSolution(state);
+        std::vector<double> targets = s.reflex_targets; // copied: updZ invalidates the cache
+        for (std::size_t k = 0; k < m_reflexes.size(); ++k) {
+            if (m_lag_z[k] >= 0) {
+                state.updZ(m_subsystem)[m_first_z + m_lag_z[k]] = targets[k];
+            }
+        }
+    }
+
 private:
     int activationZ() const { return m_first_z; }
     int fiberLengthZ() const { return m_first_z + (m_muscle.hasActivationState() ? 1 : 0); }
@@ -206,6 +241,7 @@ private:
     std::vector<MuscleReflex> m_reflexes;
     // Set in realizeTopology (const by Simbody's design; the same for every State of the system).
     mutable SimTK::ZIndex m_first_z{0};
+    mutable std::vector<int> m_lag_z; ///< per reflex: its lag state's offset from m_first_z, or −1
     mutable SimTK::CacheEntryIndex m_solution_cache;
 };
 
@@ -266,6 +302,9 @@ double MuscleForce::calcExcitation(const State& state) const {
         return getMuscleImpl().excitation().calcValue(state.getTime());
     }
     return getMuscleImpl().realizeSolution(state).excitation;
+}
+void MuscleForce::setReflexLagsToSteadyState(State& state) const {
+    getMuscleImpl().setLagsToSteadyState(state);
 }
 double MuscleForce::getReflexExcitation(const State& state, int index) const {
     return getMuscleImpl().getRealizedSolution(state).reflex_excitations.at(

@@ -1,5 +1,7 @@
 #include "musclesim/simbody/ReflexSensor.h"
 
+#include <cmath>
+
 namespace musclesim {
 
 using SimTK::Stage;
@@ -46,6 +48,9 @@ public:
         case ReflexSignal::TendonForce:
             value = m_muscle.getOutputs(state).tendon_force_N;
             return;
+        case ReflexSignal::TendonForceRate:
+            value = calcTendonForceRate(m_muscle.getOutputs(state));
+            return;
         default:
             return;
         }
@@ -71,10 +76,20 @@ SimTK::Measure_<double> makeReflexSensor(SimTK::Subsystem& subsystem, const Musc
     return SensorHandle(subsystem, new SensorImplementation(muscle, signal, joint));
 }
 
+double calcTendonForceRate(const MuscleOutputs& outputs) {
+    // dT/dt = (∂T/∂l_T) dl_T/dt; a rigid tendon (infinite stiffness) senses none.
+    return std::isfinite(outputs.tendon_stiffness_Npm)
+               ? outputs.tendon_stiffness_Npm * outputs.tendon_velocity_mps
+               : 0.0;
+}
+
 void setReflexInput(ReflexInputs& inputs, ReflexSignal signal, double value) {
     switch (signal) {
     case ReflexSignal::MtuLength:
         inputs.mtu_length_m = value;
+        break;
+    case ReflexSignal::TendonForceRate:
+        inputs.tendon_force_rate_Nps = value;
         break;
     case ReflexSignal::MtuLengtheningSpeed:
         inputs.mtu_lengthening_speed_mps = value;

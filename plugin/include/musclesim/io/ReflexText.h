@@ -9,10 +9,13 @@ physics/reflexes/ReflexLaw.h added to the muscle's excitation (without MUSCLE, t
 | `tsrt` | `threshold_deg` (required): the joint angle λ where a slow stretch starts it; `stretch`
 (required): `increasing` or `decreasing`, the way of the coordinate that stretches the muscle (an
 elbow flexor: `decreasing`); `mu_s` (0): μ [s]; `gain_per_rad` (1); `coordinate` (the model's one
-unlocked coordinate) | | `muscle` | SCONE's MuscleReflex: `C0` (0), `KL` (0), `L0` (1), `KV` (0),
-`V0` (0), `KF` (0), `F0` (0), `allow_neg_L` (true), `allow_neg_V` (false), `allow_neg_F` (true) |
+unlocked coordinate) | | `falisse` | Falisse 2018's force feedback: `force_gain` (0),
+`force_threshold` (0) [F_o], `rate_gain` (0), `rate_threshold_per_s` (0) [F_o/s], `sharpness` (100)
+| | `muscle` | SCONE's MuscleReflex: `C0` (0), `KL` (0), `L0` (1), `KV` (0), `V0` (0), `KF` (0),
+`F0` (0), `allow_neg_L` (true), `allow_neg_V` (false), `allow_neg_F` (true) |
 
 Every law takes `delay_ms` (0): a pure transmission delay of what it senses (typically 20-40 ms),
+`lag_ms` (0): a first-order lag on its output (Falisse 2018: 30 ms),
 and `name` (default: the law's name, numbered if it repeats on a muscle).
 */
 

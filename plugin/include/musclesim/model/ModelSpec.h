@@ -74,6 +74,9 @@ struct ReflexSpec {
     /// Pure transmission delay of what the law senses [s], >= 0 (typically 0.02-0.04 s): the
     /// law reads the state at t − delay (before the start: the initial state).
     double delay_s = 0.0;
+    /// > 0: a first-order lag on the law's output with this time constant [s] (a continuous
+    /// state, Falisse et al. 2018's form); 0: none.
+    double lag_s = 0.0;
 };
 
 struct MuscleSpec {

@@ -56,6 +56,9 @@ struct MuscleReflex {
     /// The law's inputs delayed (simbody/ReflexSensor.h: one Measure_<double>::Delay per
     /// ReflexSignal, in its order), or none: the law reads the present state.
     std::vector<SimTK::Measure_<double>> delayed_signals;
+    /// > 0: the law's output passes through a first-order lag with this time constant [s], a
+    /// continuous state e with de/dt = (law − e)/τ whose value is the reflex's excitation.
+    double lag_s = 0.0;
 };
 
 /// Handle to the force element (no data members, as Simbody handles require).
@@ -93,6 +96,9 @@ public:
     double calcExcitation(const SimTK::State& state) const;
     /// Reflex `index`'s part of that excitation (read from the cache like getOutputs).
     double getReflexExcitation(const SimTK::State& state, int index) const;
+    /// Sets every lagged reflex's state to its law's present output (as if it had held), at a
+    /// state realized to Velocity.
+    void setReflexLagsToSteadyState(SimTK::State& state) const;
 
     /// Solves the muscle at this state (realized to Stage::Velocity at least) and keeps the
     /// solution in the state's cache; nothing to do if it holds the solution already. Realizing

@@ -24,15 +24,19 @@ enum class ReflexSignal {
     FiberLength,         ///< l [m]
     FiberVelocity,       ///< dl/dt [m/s]
     TendonForce,         ///< T [N]
+    TendonForceRate,     ///< dT/dt [N/s] (0 for a rigid tendon)
     JointAngle,          ///< q [rad] of the reflex's pin
     JointSpeed,          ///< u [rad/s]
 };
-constexpr int kNumReflexSignals = 7;
+constexpr int kNumReflexSignals = 8;
 
 /// A Measure of `signal` (depends on Stage::Dynamics) in `subsystem`; `joint` may be an empty
 /// handle for the muscle's own signals.
 SimTK::Measure_<double> makeReflexSensor(SimTK::Subsystem& subsystem, const MuscleForce& muscle,
                                          ReflexSignal signal, const SimTK::MobilizedBody& joint);
+
+/// dT/dt [N/s] from a solution: tendon stiffness × tendon velocity, 0 for a rigid tendon.
+double calcTendonForceRate(const MuscleOutputs& outputs);
 
 /// Sets `inputs`' field for `signal` to `value`.
 void setReflexInput(ReflexInputs& inputs, ReflexSignal signal, double value);

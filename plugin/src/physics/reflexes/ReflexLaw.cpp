@@ -12,14 +12,18 @@ namespace {
 const std::string kNoCoordinate;
 
 /// A term that may be negative, or only its positive part (SCONE's allow_neg_*).
-double term(double z, bool allow_negative) { return allow_negative ? z : std::max(0.0, z); }
+double term(double z, bool allow_negative) {
+    return allow_negative ? z : std::max(0.0, z);
+}
 
 void requireFinite(double value, const char* component, const char* parameter) {
     requireParameter(std::isfinite(value), component, parameter, value, "finite");
 }
 } // namespace
 
-const std::string& ReflexLaw::getCoordinate() const { return kNoCoordinate; }
+const std::string& ReflexLaw::getCoordinate() const {
+    return kNoCoordinate;
+}
 
 ToyReflexLaw::ToyReflexLaw(double gain) : m_gain(gain) {
     requireParameter(std::isfinite(gain) && gain >= 0.0, "ToyReflexController", "gain", gain,
@@ -82,7 +86,8 @@ MuscleReflexLaw::MuscleReflexLaw(const Parameters& p) : m_p(p) {
     requireFinite(p.F0, c, "F0");
 }
 
-double MuscleReflexLaw::calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const {
+double MuscleReflexLaw::calcExcitation(const ReflexInputs& inputs,
+                                       const MuscleScales& scales) const {
     const double L = inputs.fiber_length_m / scales.optimal_fiber_length_m;
     const double V = inputs.fiber_velocity_mps / scales.optimal_fiber_length_m;
     const double F = inputs.tendon_force_N / scales.max_isometric_force_N;
@@ -98,6 +103,40 @@ std::string MuscleReflexLaw::describe() const {
     return "muscle reflex C0 " + formatNumber(m_p.C0) + ", KL " + formatNumber(m_p.KL) + " (L0 " +
            formatNumber(m_p.L0) + "), KV " + formatNumber(m_p.KV) + " (V0 " + formatNumber(m_p.V0) +
            "), KF " + formatNumber(m_p.KF) + " (F0 " + formatNumber(m_p.F0) + ")";
+}
+
+ForceFeedbackLaw::ForceFeedbackLaw(const Parameters& p) : m_p(p) {
+    const char* c = "force-feedback reflex";
+    requireParameter(std::isfinite(p.force_gain) && p.force_gain >= 0.0, c, "force_gain",
+                     p.force_gain, "finite, >= 0");
+    requireFinite(p.force_threshold, c, "force_threshold");
+    requireParameter(std::isfinite(p.rate_gain) && p.rate_gain >= 0.0, c, "rate_gain", p.rate_gain,
+                     "finite, >= 0");
+    requireFinite(p.rate_threshold_per_s, c, "rate_threshold");
+    requireParameter(std::isfinite(p.switch_sharpness) && p.switch_sharpness > 0.0, c,
+                     "switch_sharpness", p.switch_sharpness, "finite, > 0");
+}
+
+double ForceFeedbackLaw::calcExcitation(const ReflexInputs& inputs,
+                                        const MuscleScales& scales) const {
+    const auto smoothSwitch = [this](double z) {
+        return 0.5 * std::tanh(m_p.switch_sharpness * z) + 0.5;
+    };
+    const double force = inputs.tendon_force_N / scales.max_isometric_force_N;
+    const double rate = inputs.tendon_force_rate_Nps / scales.max_isometric_force_N;
+    return m_p.force_gain * force * smoothSwitch(force - m_p.force_threshold) +
+           m_p.rate_gain * rate * smoothSwitch(rate - m_p.rate_threshold_per_s);
+}
+
+std::unique_ptr<ReflexLaw> ForceFeedbackLaw::clone() const {
+    return std::make_unique<ForceFeedbackLaw>(*this);
+}
+
+std::string ForceFeedbackLaw::describe() const {
+    return "force feedback (Falisse 2018): force gain " + formatNumber(m_p.force_gain) + " above " +
+           formatNumber(m_p.force_threshold) + " F_o, rate gain " + formatNumber(m_p.rate_gain) +
+           " above " + formatNumber(m_p.rate_threshold_per_s) + " F_o/s, switch sharpness " +
+           formatNumber(m_p.switch_sharpness);
 }
 
 } // namespace musclesim

@@ -22,15 +22,16 @@ struct ReflexInputs {
     double fiber_length_m = 0.0;            ///< l
     double fiber_velocity_mps = 0.0;        ///< dl/dt, positive lengthening
     double tendon_force_N = 0.0;            ///< T
+    double tendon_force_rate_Nps = 0.0;     ///< dT/dt (0 for a rigid tendon: not sensed)
     double joint_angle_rad = 0.0;           ///< the law's coordinate (0 if it reads none)
     double joint_speed_radps = 0.0;
 };
 
 /// The muscle's own scales the laws normalize by.
 struct MuscleScales {
-    double optimal_fiber_length_m;     ///< l_o
-    double max_contraction_velocity;   ///< v_max [optimal fiber lengths per second]
-    double max_isometric_force_N;      ///< F_o
+    double optimal_fiber_length_m;   ///< l_o
+    double max_contraction_velocity; ///< v_max [optimal fiber lengths per second]
+    double max_isometric_force_N;    ///< F_o
 };
 
 class ReflexLaw {
@@ -44,6 +45,8 @@ public:
     virtual std::string describe() const = 0;
     /// The coordinate whose angle and speed the law reads, "" if none.
     virtual const std::string& getCoordinate() const;
+    /// Whether the law reads dT/dt (which a rigid tendon does not have).
+    virtual bool readsTendonForceRate() const { return false; }
 };
 
 /// OpenSim 4.5.2's example ToyReflexController (opensim-core
@@ -74,10 +77,10 @@ private:
 class StretchThresholdLaw : public ReflexLaw {
 public:
     struct Parameters {
-        std::string coordinate;       ///< the joint coordinate x is measured on
-        double stretch_sign = -1.0;   ///< +1 or −1: the direction of q that stretches the muscle
-        double gain = 1.0;            ///< g [normalized excitation per rad], >= 0
-        double threshold_rad = 0.0;   ///< λ, the coordinate's angle where the reflex starts
+        std::string coordinate;     ///< the joint coordinate x is measured on
+        double stretch_sign = -1.0; ///< +1 or −1: the direction of q that stretches the muscle
+        double gain = 1.0;          ///< g [normalized excitation per rad], >= 0
+        double threshold_rad = 0.0; ///< λ, the coordinate's angle where the reflex starts
         double velocity_sensitivity_s = 0.0; ///< μ [s], >= 0
     };
     explicit StretchThresholdLaw(const Parameters& parameters);
@@ -111,6 +114,30 @@ public:
     double calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const override;
     std::unique_ptr<ReflexLaw> clone() const override;
     std::string describe() const override;
+    const Parameters& getParameters() const { return m_p; }
+
+private:
+    Parameters m_p;
+};
+
+/// Force and force-rate feedback, Falisse et al. 2018 (PLoS ONE 13:e0208811; SPASTICITY.md
+/// A6.3): u = g_F·F̃·H(F̃ − θ_F) + g_dF·(dF̃/dt)·H(dF̃/dt − θ_dF), F̃ the tendon force / F_o,
+/// H(z) = ½ tanh(b z) + ½ their smooth switch. They pass it through a first-order lag of 30 ms
+/// (ReflexSpec::lag_s), which is how their code realizes its "delay".
+class ForceFeedbackLaw : public ReflexLaw {
+public:
+    struct Parameters {
+        double force_gain = 0.0;           ///< g_F, >= 0 (fitted 0-1)
+        double force_threshold = 0.0;      ///< θ_F [normalized force]
+        double rate_gain = 0.0;            ///< g_dF [per normalized force per s], >= 0 (0-15)
+        double rate_threshold_per_s = 0.0; ///< θ_dF [normalized force / s] (Falisse: 0)
+        double switch_sharpness = 100.0;   ///< b [1/normalized unit], > 0 (our default)
+    };
+    explicit ForceFeedbackLaw(const Parameters& parameters);
+    double calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const override;
+    std::unique_ptr<ReflexLaw> clone() const override;
+    std::string describe() const override;
+    bool readsTendonForceRate() const override { return m_p.rate_gain != 0.0; }
     const Parameters& getParameters() const { return m_p; }
 
 private:
