@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 
 namespace musclesim {
 namespace {
@@ -74,60 +75,57 @@ double worstDelayError(const std::function<const State&(double)>& step_to, Oscil
     return worst;
 }
 
+/// The worst delayed error of one integrator on a fresh oscillator: `make(system, initial)`
+/// configures and initializes it and returns its step_to function.
+template <class Make> double worstDelayErrorOf(const char* name, Make&& make) {
+    Oscillator o;
+    const State initial = o.initialState();
+    const std::function<const State&(double)> step_to = make(o.system, initial);
+    int reports = 0;
+    const double worst = worstDelayError(step_to, o, reports);
+    std::cout << "[ measured ] " << name << ": worst delayed error " << worst << " rad (bound "
+              << kInterpolationBound_rad << ")\n";
+    return worst;
+}
+
 TEST(DelayedSensor, ADelayedOscillationIsTheShiftedAnalyticOneWithEveryIntegrator) {
-    {
-        Oscillator o;
-        const State initial = o.initialState();
-        BogackiShampineIntegrator integrator(o.system);
-        integrator.setAccuracy(1e-9);
-        integrator.setMaximumStepSize(kMaxStep_s);
-        integrator.initialize(initial);
-        int reports = 0;
-        const double worst = worstDelayError(
-            [&](double t) -> const State& {
-                while (integrator.getTime() < t - 1e-12) {
-                    integrator.step(t);
-                }
-                return integrator.getState();
-            },
-            o, reports);
-        std::cout << "[ measured ] bs23: worst delayed error " << worst << " rad (bound "
-                  << kInterpolationBound_rad << ")\n";
-        EXPECT_LT(worst, kInterpolationBound_rad);
-        EXPECT_GT(worst, 0.0); // it is an interpolation, not an exact copy of the signal
-    }
-    {
-        Oscillator o;
-        const State initial = o.initialState();
-        StiffnessSwitchingIntegrator integrator(o.system);
-        integrator.setAccuracy(1e-9);
-        integrator.setMaximumStepSize(kMaxStep_s);
-        integrator.setStateHasHistory(true);
-        integrator.setMode(StiffnessSwitchingIntegrator::Mode::RosenbrockOnly);
-        integrator.initialize(initial);
-        int reports = 0;
-        const double worst = worstDelayError(
-            [&](double t) -> const State& { return integrator.advanceTo(t); }, o, reports);
-        std::cout << "[ measured ] Rosenbrock-W: worst delayed error " << worst << " rad\n";
-        EXPECT_LT(worst, kInterpolationBound_rad);
-    }
-    {
-        Oscillator o;
-        const State initial = o.initialState();
-        RungeKuttaMersonIntegrator integrator(o.system);
-        integrator.setAccuracy(1e-9);
-        integrator.setMaximumStepSize(kMaxStep_s);
-        integrator.initialize(initial);
-        int reports = 0;
-        const double worst = worstDelayError(
-            [&](double t) -> const State& {
-                integrator.stepTo(t);
-                return integrator.getState();
-            },
-            o, reports);
-        std::cout << "[ measured ] rk-merson: worst delayed error " << worst << " rad\n";
-        EXPECT_LT(worst, kInterpolationBound_rad);
-    }
+    const double bs23 = worstDelayErrorOf("bs23", [](const System& system, const State& initial) {
+        auto integrator = std::make_shared<BogackiShampineIntegrator>(system);
+        integrator->setAccuracy(1e-9);
+        integrator->setMaximumStepSize(kMaxStep_s);
+        integrator->initialize(initial);
+        return [integrator](double t) -> const State& {
+            while (integrator->getTime() < t - 1e-12) {
+                integrator->step(t);
+            }
+            return integrator->getState();
+        };
+    });
+    EXPECT_LT(bs23, kInterpolationBound_rad);
+    EXPECT_GT(bs23, 0.0); // it is an interpolation, not an exact copy of the signal
+    const double w =
+        worstDelayErrorOf("Rosenbrock-W", [](const System& system, const State& initial) {
+            auto integrator = std::make_shared<StiffnessSwitchingIntegrator>(system);
+            integrator->setAccuracy(1e-9);
+            integrator->setMaximumStepSize(kMaxStep_s);
+            integrator->setStateHasHistory(true);
+            integrator->setMode(StiffnessSwitchingIntegrator::Mode::RosenbrockOnly);
+            integrator->initialize(initial);
+            return [integrator](double t) -> const State& { return integrator->advanceTo(t); };
+        });
+    EXPECT_LT(w, kInterpolationBound_rad);
+    const double rkm =
+        worstDelayErrorOf("rk-merson", [](const System& system, const State& initial) {
+            auto integrator = std::make_shared<RungeKuttaMersonIntegrator>(system);
+            integrator->setAccuracy(1e-9);
+            integrator->setMaximumStepSize(kMaxStep_s);
+            integrator->initialize(initial);
+            return [integrator](double t) -> const State& {
+                integrator->stepTo(t);
+                return integrator->getState();
+            };
+        });
+    EXPECT_LT(rkm, kInterpolationBound_rad);
 }
 
 TEST(DelayedSensor, BeforeTheDelayHasPassedItReadsTheInitialValue) {
