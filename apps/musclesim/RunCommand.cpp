@@ -53,6 +53,7 @@ int runModel(const RunOptions& options) {
     for (const std::string& reflex : options.reflexes) {
         io::applyReflexText(spec, reflex, "--reflex");
     }
+    spec.setEveryExcitationClamp(parseExcitationClamp(options.excitation_clamp));
     if (options.activation_formulation) {
         spec.setEveryActivationFormulation(*options.activation_formulation);
     }

@@ -21,6 +21,7 @@ struct RunOptions {
     std::optional<std::string> animation_path; // .gif
     std::optional<std::string> stills_path;    // .png: five frames of the animation
     std::optional<ActivationFormulation> activation_formulation; // every muscle's, if given
+    std::string excitation_clamp = "none"; // none | unit | controls (model/ModelSpec.h)
 };
 
 /// Throws std::invalid_argument unless `path` ends in `extension`, its folder exists and `spec`

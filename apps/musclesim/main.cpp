@@ -127,6 +127,11 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulat
     cmd->add_option("--reflex", run.reflexes, musclesim::io::reflexTextHelp())
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    cmd->add_option("--clamp-excitation", run.excitation_clamp,
+                    "Bound each muscle's summed excitation (control plus reflexes): none "
+                    "(OpenSim's: unbounded), unit ([0, 1]) or controls ([min_control, "
+                    "max_control])")
+        ->capture_default_str();
     cmd->add_option("--out", run.output_path,
                     "Write the outputs: .sto (OpenSim labels) or .csv (short names)");
     cmd->add_option("--plot", run.plot_path,

@@ -741,6 +741,25 @@ TEST_F(AppCli, ReflexesFromTheCommandLineActAsFromTheModelFile) {
     }
 }
 
+TEST_F(AppCli, TheSummedExcitationIsUnboundedAsInOpenSimUnlessClamped) {
+    const std::string models = MUSCLESIM_MODELS_DIR;
+    auto maxExcitation = [&](const std::string& clamp) {
+        const Invocation r = run("run " + models + "/study_arm.osim --reflex toy:gain=50 " +
+                                 "--clamp-excitation " + clamp + " --out " + path(clamp + ".csv"));
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        const auto u = test::CsvTable::read(path(clamp + ".csv")).getColumn("excitation");
+        return *std::max_element(u.begin(), u.end());
+    };
+    // The step reaches 1 and the reflex adds to it: OpenSim's sum goes past 1 (measured
+    // 1.002); clamped it stops at 1 (max_control is 1 too).
+    EXPECT_GT(maxExcitation("none"), 1.0);
+    EXPECT_EQ(maxExcitation("unit"), 1.0);
+    EXPECT_EQ(maxExcitation("controls"), 1.0);
+    const Invocation bad = run("run " + models + "/study_arm.osim --clamp-excitation half");
+    EXPECT_EQ(bad.exit_code, 1) << bad.output;
+    EXPECT_TRUE(contains(bad.output, "excitation clamp 'half' is not one of none")) << bad.output;
+}
+
 TEST_F(AppCli, AStoSaysWhatProducedItAndItsCommandReproducesIt) {
     const std::string copy = path("arm.osim");
     std::ofstream(copy) << fileText(model());

@@ -102,6 +102,12 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
             }
             m_muscles.back().addReflex(built);
         }
+        const MillardMuscleParameters& p = spec_muscle.parameters;
+        if (spec_muscle.excitation_clamp == ExcitationClamp::ZeroToOne) {
+            m_muscles.back().setExcitationBounds(0.0, 1.0);
+        } else if (spec_muscle.excitation_clamp == ExcitationClamp::ControlRange) {
+            m_muscles.back().setExcitationBounds(p.min_control, p.max_control);
+        }
     }
     for (const CoordinateLimitSpec& limit : m_spec.coordinate_limits) {
         for (const BuiltCoordinate& coordinate : m_coordinates) {

@@ -195,6 +195,36 @@ void ModelSpec::setEveryExcitation(const std::shared_ptr<const ExcitationSource>
     }
 }
 
+const char* toString(ExcitationClamp clamp) {
+    switch (clamp) {
+    case ExcitationClamp::None:
+        return "none";
+    case ExcitationClamp::ZeroToOne:
+        return "unit";
+    case ExcitationClamp::ControlRange:
+        return "controls";
+    }
+    return "none";
+}
+
+ExcitationClamp parseExcitationClamp(const std::string& name) {
+    for (ExcitationClamp c :
+         {ExcitationClamp::None, ExcitationClamp::ZeroToOne, ExcitationClamp::ControlRange}) {
+        if (name == toString(c)) {
+            return c;
+        }
+    }
+    throw std::invalid_argument("excitation clamp '" + name +
+                                "' is not one of none (OpenSim's: no clamp), unit ([0, 1]) or "
+                                "controls ([min_control, max_control])");
+}
+
+void ModelSpec::setEveryExcitationClamp(ExcitationClamp clamp) {
+    for (MuscleSpec& muscle : muscles) {
+        muscle.excitation_clamp = clamp;
+    }
+}
+
 void ModelSpec::setEveryActivationFormulation(ActivationFormulation formulation) {
     for (MuscleSpec& muscle : muscles) {
         muscle.parameters.activation.formulation = formulation;

@@ -5,6 +5,8 @@
 #include "musclesim/support/Log.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -38,6 +40,18 @@ public:
     const MusclePath& path() const { return m_path; }
     const ExcitationSource& excitation() const { return *m_excitation; }
     const std::vector<MuscleReflex>& reflexes() const { return m_reflexes; }
+    bool bounded() const {
+        return std::isfinite(m_excitation_low) || std::isfinite(m_excitation_high);
+    }
+    void setExcitationBounds(double low, double high) {
+        if (!(low <= high)) {
+            throw std::invalid_argument(m_muscle.getName() + ": excitation bounds [" +
+                                        std::to_string(low) + ", " + std::to_string(high) +
+                                        "] are empty");
+        }
+        m_excitation_low = low;
+        m_excitation_high = high;
+    }
     void addReflex(const MuscleReflex& reflex) {
         if (!m_muscle.hasActivationState()) {
             throw std::invalid_argument(m_muscle.getName() + ": reflex '" + reflex.name +
@@ -140,6 +154,7 @@ public:
         m_muscle.calcOutputs(
             {activation, fiber_length, s.path.length_m, s.path.lengthening_speed_mps}, s.outputs);
         addReflexExcitations(state, s);
+        s.excitation = std::clamp(s.excitation, m_excitation_low, m_excitation_high);
         s.activation_derivative_per_s =
             m_muscle.hasActivationState()
                 ? m_muscle.getActivationDynamics().calcDerivative(activation, s.excitation)
@@ -239,6 +254,8 @@ private:
     MusclePath m_path;
     std::unique_ptr<ExcitationSource> m_excitation;
     std::vector<MuscleReflex> m_reflexes;
+    double m_excitation_low = -std::numeric_limits<double>::infinity();
+    double m_excitation_high = std::numeric_limits<double>::infinity();
     // Set in realizeTopology (const by Simbody's design; the same for every State of the system).
     mutable SimTK::ZIndex m_first_z{0};
     mutable std::vector<int> m_lag_z; ///< per reflex: its lag state's offset from m_first_z, or −1
@@ -291,6 +308,9 @@ void MuscleForce::setFiberLength(State& state, double fiber_length_m) const {
 void MuscleForce::addReflex(const MuscleReflex& reflex) {
     static_cast<MuscleForceImpl&>(updImplementation()).addReflex(reflex);
 }
+void MuscleForce::setExcitationBounds(double low, double high) {
+    static_cast<MuscleForceImpl&>(updImplementation()).setExcitationBounds(low, high);
+}
 int MuscleForce::getNumReflexes() const {
     return static_cast<int>(getMuscleImpl().reflexes().size());
 }
@@ -298,7 +318,7 @@ const MuscleReflex& MuscleForce::getReflex(int index) const {
     return getMuscleImpl().reflexes().at(static_cast<std::size_t>(index));
 }
 double MuscleForce::calcExcitation(const State& state) const {
-    if (getMuscleImpl().reflexes().empty()) {
+    if (getMuscleImpl().reflexes().empty() && !getMuscleImpl().bounded()) {
         return getMuscleImpl().excitation().calcValue(state.getTime());
     }
     return getMuscleImpl().realizeSolution(state).excitation;

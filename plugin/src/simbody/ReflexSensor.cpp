@@ -9,12 +9,16 @@ using SimTK::State;
 
 namespace {
 
+/// The muscle is found by its force index in the measure's own GeneralForceSubsystem at each
+/// evaluation, not held as a handle: Simbody's handles count references, and the muscle holds
+/// this sensor's delay line, so a handle here would make a cycle that is never freed.
 class SensorImplementation : public SimTK::Measure_<double>::Implementation {
 public:
     SensorImplementation(const MuscleForce& muscle, ReflexSignal signal,
                          const SimTK::MobilizedBody& joint)
-        : SimTK::Measure_<double>::Implementation(0.0, 1), m_muscle(muscle), m_signal(signal),
-          m_joint(joint) {}
+        : SimTK::Measure_<double>::Implementation(0.0, 1),
+          m_muscle_index(muscle.isEmptyHandle() ? SimTK::ForceIndex() : muscle.getForceIndex()),
+          m_signal(signal), m_joint(joint) {}
 
     SensorImplementation* cloneVirtual() const override { return new SensorImplementation(*this); }
     int getNumTimeDerivativesVirtual() const override { return 0; }
@@ -31,25 +35,28 @@ public:
         default:
             break;
         }
-        m_muscle.realizeOutputs(state);
+        const auto& forces =
+            SimTK::GeneralForceSubsystem::downcast(SimTK::ForceSubsystem::downcast(getSubsystem()));
+        const auto& muscle = static_cast<const MuscleForce&>(forces.getForce(m_muscle_index));
+        muscle.realizeOutputs(state);
         switch (m_signal) {
         case ReflexSignal::MtuLength:
-            value = m_muscle.getPathKinematics(state).length_m;
+            value = muscle.getPathKinematics(state).length_m;
             return;
         case ReflexSignal::MtuLengtheningSpeed:
-            value = m_muscle.getPathKinematics(state).lengthening_speed_mps;
+            value = muscle.getPathKinematics(state).lengthening_speed_mps;
             return;
         case ReflexSignal::FiberLength:
-            value = m_muscle.getOutputs(state).fiber_length_m;
+            value = muscle.getOutputs(state).fiber_length_m;
             return;
         case ReflexSignal::FiberVelocity:
-            value = m_muscle.getOutputs(state).fiber_velocity_mps;
+            value = muscle.getOutputs(state).fiber_velocity_mps;
             return;
         case ReflexSignal::TendonForce:
-            value = m_muscle.getOutputs(state).tendon_force_N;
+            value = muscle.getOutputs(state).tendon_force_N;
             return;
         case ReflexSignal::TendonForceRate:
-            value = calcTendonForceRate(m_muscle.getOutputs(state));
+            value = calcTendonForceRate(muscle.getOutputs(state));
             return;
         default:
             return;
@@ -57,7 +64,7 @@ public:
     }
 
 private:
-    MuscleForce m_muscle;
+    SimTK::ForceIndex m_muscle_index;
     ReflexSignal m_signal = ReflexSignal::MtuLength;
     SimTK::MobilizedBody m_joint;
 };

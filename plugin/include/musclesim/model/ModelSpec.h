@@ -79,12 +79,25 @@ struct ReflexSpec {
     double lag_s = 0.0;
 };
 
+/// What bounds a muscle's summed excitation (prescribed control plus reflexes) before it drives
+/// the activation dynamics. OpenSim clamps nothing (its min_control and max_control are "used
+/// primarily when solving for control values"); a reflex study may want the physiological range.
+enum class ExcitationClamp {
+    None,         ///< OpenSim's behaviour (the default)
+    ZeroToOne,    ///< [0, 1]
+    ControlRange, ///< [min_control, max_control]
+};
+/// "none", "unit" or "controls"; parseExcitationClamp throws std::invalid_argument otherwise.
+const char* toString(ExcitationClamp clamp);
+ExcitationClamp parseExcitationClamp(const std::string& name);
+
 struct MuscleSpec {
     std::string name; ///< e.g. "biceps"
     MillardMuscleParameters parameters;
     std::vector<PathPointSpec> path;                    ///< origin, via points, insertion
     std::shared_ptr<const ExcitationSource> excitation; ///< null: constant 0 (OpenSim's default)
     std::vector<ReflexSpec> reflexes; ///< added to the excitation (none: the excitation alone)
+    ExcitationClamp excitation_clamp = ExcitationClamp::None;
 };
 
 /// OpenSim's CoordinateLimitForce on one pin coordinate (physics/CoordinateLimit.h).
@@ -107,6 +120,8 @@ struct ModelSpec {
 
     /// Drives every muscle with `excitation` (what `--excitation` does).
     void setEveryExcitation(const std::shared_ptr<const ExcitationSource>& excitation);
+    /// Bounds every muscle's summed excitation so (what `--clamp-excitation` does).
+    void setEveryExcitationClamp(ExcitationClamp clamp);
     /// Gives every muscle this activation formulation (what `--activation-formulation` does).
     void setEveryActivationFormulation(ActivationFormulation formulation);
 };

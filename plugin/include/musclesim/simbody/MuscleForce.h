@@ -89,6 +89,9 @@ public:
     /// excitation the reflex reads the muscle to make).
     void addReflex(const MuscleReflex& reflex);
     int getNumReflexes() const;
+    /// Bounds the summed excitation to [low, high] before it drives the activation dynamics
+    /// (default: unbounded, as OpenSim). Before the system's topology is realized.
+    void setExcitationBounds(double low, double high);
     const MuscleReflex& getReflex(int index) const;
 
     /// The excitation [normalized] at this state: the source's u(t) plus every reflex's output.
