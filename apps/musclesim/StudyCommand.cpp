@@ -224,8 +224,7 @@ int runStudy(const StudyOptions& options) {
             step.transition_end_time_s, simulation + 3);
         io::renderPng(makeRunFigure(t, title), (directory / (stem + ".png")).string());
         if (simulation == 1) { // the study's Fig. 3 shows the model; this shows it moving
-            const io::Animation animation = io::makeArmAnimation(
-                model, t, "Simulation 1: the study's arm, excitation 0.3 -> 1 over [0.5, 3] s");
+            const io::Animation animation = io::makeArmAnimation(model, t, title);
             io::renderAnimatedGif(animation, (directory / "study_sim1.gif").string());
             io::renderFrameStrip(animation, stillFramesOf(animation),
                                  (directory / "study_sim1_frames.png").string());

@@ -682,6 +682,11 @@ TEST_F(AppCli, RunAnimatesTheArmAndRefusesWhatItCannotDraw) {
     EXPECT_FALSE(contains(png.output, "simulated in")) << png.output;
     const Invocation missing = run("run " + model() + " --animate " + path("nowhere/arm.gif"));
     EXPECT_EQ(missing.exit_code, 1) << missing.output;
+    const Invocation stills = run("run " + model() + " --stills " + path("still.gif"));
+    EXPECT_EQ(stills.exit_code, 1) << stills.output;
+    EXPECT_TRUE(contains(stills.output, "'.gif' is not what --stills writes; give a .png file"))
+        << stills.output;
+    EXPECT_FALSE(fs::exists(path("still.gif")));
     const Invocation study =
         run("study --model " + models + "/flexor_extensor_arm.osim --out-dir " + path("s"));
     EXPECT_EQ(study.exit_code, 1) << study.output;

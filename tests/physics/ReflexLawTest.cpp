@@ -34,6 +34,10 @@ TEST(ToyReflexLaw, IsGainTimesLengtheningSpeedOverOptimalLengthTimesVmax) {
     other.joint_speed_radps = 3.0;
     EXPECT_DOUBLE_EQ(law.calcExcitation(other, kBiceps), 2.0 * 0.034 / 3.4);
     EXPECT_DOUBLE_EQ(ToyReflexLaw().getGain(), 1.0); // OpenSim's default
+    for (int k = 0; k < kNumReflexInputs; ++k) {     // what its delay lines are made for
+        const auto input = static_cast<ReflexInput>(k);
+        EXPECT_EQ(law.readsInput(input), input == ReflexInput::MtuLengtheningSpeed) << k;
+    }
 }
 
 StretchThresholdLaw::Parameters tsrt(double sign) {
@@ -70,6 +74,9 @@ TEST(StretchThresholdLaw, ActsBeyondTheDynamicThresholdInTheStretchingDirection)
     EXPECT_DOUBLE_EQ(down.calcExcitation(atJoint(1.2, -2.0), kBiceps), 0.5 * 0.3);
     EXPECT_EQ(down.calcExcitation(atJoint(0.8, 2.0), kBiceps), 0.0);
     EXPECT_EQ(up.getCoordinate(), "elbow_coord_0");
+    EXPECT_TRUE(up.readsInput(ReflexInput::JointAngle));
+    EXPECT_TRUE(up.readsInput(ReflexInput::JointSpeed));
+    EXPECT_FALSE(up.readsInput(ReflexInput::FiberLength));
 }
 
 TEST(MuscleReflexLaw, SumsItsTermsClippingThoseThatMayNotBeNegative) {
@@ -80,6 +87,9 @@ TEST(MuscleReflexLaw, SumsItsTermsClippingThoseThatMayNotBeNegative) {
     p.KF = 0.2; // F0 = 0, may be negative
     p.F0 = 0.5;
     const MuscleReflexLaw law(p);
+    EXPECT_TRUE(law.readsInput(ReflexInput::FiberLength));
+    EXPECT_TRUE(law.readsInput(ReflexInput::TendonForce));
+    EXPECT_FALSE(law.readsInput(ReflexInput::MtuLength));
     ReflexInputs in;
     in.fiber_length_m = 0.34 * 1.1;   // L = 1.1
     in.fiber_velocity_mps = 0.34 * 2; // V = 2 l_o/s
@@ -121,9 +131,11 @@ TEST(ForceFeedbackLaw, SwitchesForceAndForceRateFeedbackOnAboveTheirThresholds) 
     EXPECT_NEAR(law.calcExcitation(in, kBiceps), 2.0 * 3.0, 1e-12);
     in.tendon_force_rate_Nps = -3.0 * 109.0;
     EXPECT_NEAR(law.calcExcitation(in, kBiceps), 0.0, 1e-12);
-    EXPECT_TRUE(law.readsTendonForceRate());
+    EXPECT_TRUE(law.readsInput(ReflexInput::TendonForce));
+    EXPECT_TRUE(law.readsInput(ReflexInput::TendonForceRate));
+    EXPECT_FALSE(law.readsInput(ReflexInput::FiberLength));
     p.rate_gain = 0.0;
-    EXPECT_FALSE(ForceFeedbackLaw(p).readsTendonForceRate());
+    EXPECT_FALSE(ForceFeedbackLaw(p).readsInput(ReflexInput::TendonForceRate));
     p.switch_sharpness = 0.0;
     EXPECT_THROW(ForceFeedbackLaw{p}, InvalidParameterError);
 }

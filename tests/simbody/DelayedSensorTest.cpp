@@ -36,7 +36,7 @@ struct Oscillator {
                            Body::Rigid(MassProperties(1.0, Vec3(0), Inertia(kInertia_kgm2))),
                            Transform()};
     Force::MobilityLinearSpring spring{forces, pin, MobilizerUIndex(0), kStiffness_Nmprad, 0.0};
-    Measure_<double> angle = makeReflexSensor(forces, MuscleForce(), ReflexSignal::JointAngle, pin);
+    Measure_<double> angle = makeReflexSensor(forces, MuscleForce(), ReflexInput::JointAngle, pin);
     Measure_<double>::Delay delayed{forces, angle, kDelay_s};
 
     State initialState() {

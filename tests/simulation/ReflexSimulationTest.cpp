@@ -205,6 +205,9 @@ TEST(ReflexSimulation, ADelayAsLongAsTheRunIsRefused) {
     }
     ModelSpec negative = armWithStretchReflex(-0.01);
     EXPECT_THROW(negative.validate(), InvalidModelError);
+    ModelSpec negative_lag = armWithStretchReflex(0.0);
+    negative_lag.muscles[0].reflexes[0].lag_s = -0.02;
+    EXPECT_THROW(negative_lag.validate(), InvalidModelError);
 }
 
 } // namespace

@@ -92,12 +92,15 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
                 }
             }
             if (reflex.delay_s > 0.0) {
-                // Every signal the laws read, each through its own delay line in the State.
-                for (int k = 0; k < kNumReflexSignals; ++k) {
-                    const Measure_<double> sensor = makeReflexSensor(
-                        m_forces, m_muscles.back(), static_cast<ReflexSignal>(k), built.joint);
-                    m_delays.emplace_back(m_forces, sensor, reflex.delay_s);
-                    built.delayed_signals.push_back(m_delays.back());
+                // Each input the law reads through its own delay line in the State.
+                for (int k = 0; k < kNumReflexInputs; ++k) {
+                    const auto input = static_cast<ReflexInput>(k);
+                    if (reflex.law->readsInput(input)) {
+                        const Measure_<double> sensor =
+                            makeReflexSensor(m_forces, m_muscles.back(), input, built.joint);
+                        m_delays.emplace_back(m_forces, sensor, reflex.delay_s);
+                        built.delayed_inputs.push_back({input, m_delays.back()});
+                    }
                 }
             }
             m_muscles.back().addReflex(built);

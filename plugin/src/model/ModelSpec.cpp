@@ -68,7 +68,8 @@ void validateReflexes(const MuscleSpec& m, const std::string& element,
             fail(element, what + ": lag = " + formatNumber(reflex.lag_s) +
                               " s; allowed: a finite time constant >= 0 s");
         }
-        if (reflex.law->readsTendonForceRate() && m.parameters.ignore_tendon_compliance) {
+        if (reflex.law->readsInput(ReflexInput::TendonForceRate) &&
+            m.parameters.ignore_tendon_compliance) {
             fail(element, what + " reads the tendon force rate, which a rigid tendon does not "
                                  "have (ignore_tendon_compliance is true)");
         }

@@ -186,12 +186,11 @@ public:
                 in.joint_speed_radps = reflex.joint.getOneU(state, 0);
             }
             ReflexInputs delayed;
-            for (int i = 0; i < static_cast<int>(reflex.delayed_signals.size()); ++i) {
-                setReflexInput(delayed, static_cast<ReflexSignal>(i),
-                               reflex.delayed_signals[static_cast<std::size_t>(i)].getValue(state));
+            for (const MuscleReflex::DelayedInput& d : reflex.delayed_inputs) {
+                setReflexInput(delayed, d.input, d.value.getValue(state));
             }
             s.reflex_targets[k] =
-                reflex.law->calcExcitation(reflex.delayed_signals.empty() ? in : delayed, scales);
+                reflex.law->calcExcitation(reflex.delayed_inputs.empty() ? in : delayed, scales);
             s.reflex_excitations[k] = m_lag_z[k] < 0
                                           ? s.reflex_targets[k]
                                           : state.getZ(m_subsystem)[m_first_z + m_lag_z[k]];

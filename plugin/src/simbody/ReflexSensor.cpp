@@ -14,7 +14,7 @@ namespace {
 /// this sensor's delay line, so a handle here would make a cycle that is never freed.
 class SensorImplementation : public SimTK::Measure_<double>::Implementation {
 public:
-    SensorImplementation(const MuscleForce& muscle, ReflexSignal signal,
+    SensorImplementation(const MuscleForce& muscle, ReflexInput signal,
                          const SimTK::MobilizedBody& joint)
         : SimTK::Measure_<double>::Implementation(0.0, 1),
           m_muscle_index(muscle.isEmptyHandle() ? SimTK::ForceIndex() : muscle.getForceIndex()),
@@ -26,10 +26,10 @@ public:
 
     void calcCachedValueVirtual(const State& state, int, double& value) const override {
         switch (m_signal) {
-        case ReflexSignal::JointAngle:
+        case ReflexInput::JointAngle:
             value = m_joint.isEmptyHandle() ? 0.0 : m_joint.getOneQ(state, 0); // 0: reads no joint
             return;
-        case ReflexSignal::JointSpeed:
+        case ReflexInput::JointSpeed:
             value = m_joint.isEmptyHandle() ? 0.0 : m_joint.getOneU(state, 0);
             return;
         default:
@@ -40,22 +40,22 @@ public:
         const auto& muscle = static_cast<const MuscleForce&>(forces.getForce(m_muscle_index));
         muscle.realizeOutputs(state);
         switch (m_signal) {
-        case ReflexSignal::MtuLength:
+        case ReflexInput::MtuLength:
             value = muscle.getPathKinematics(state).length_m;
             return;
-        case ReflexSignal::MtuLengtheningSpeed:
+        case ReflexInput::MtuLengtheningSpeed:
             value = muscle.getPathKinematics(state).lengthening_speed_mps;
             return;
-        case ReflexSignal::FiberLength:
+        case ReflexInput::FiberLength:
             value = muscle.getOutputs(state).fiber_length_m;
             return;
-        case ReflexSignal::FiberVelocity:
+        case ReflexInput::FiberVelocity:
             value = muscle.getOutputs(state).fiber_velocity_mps;
             return;
-        case ReflexSignal::TendonForce:
+        case ReflexInput::TendonForce:
             value = muscle.getOutputs(state).tendon_force_N;
             return;
-        case ReflexSignal::TendonForceRate:
+        case ReflexInput::TendonForceRate:
             value = calcTendonForceRate(muscle.getOutputs(state));
             return;
         default:
@@ -65,7 +65,7 @@ public:
 
 private:
     SimTK::ForceIndex m_muscle_index;
-    ReflexSignal m_signal = ReflexSignal::MtuLength;
+    ReflexInput m_signal = ReflexInput::MtuLength;
     SimTK::MobilizedBody m_joint;
 };
 
@@ -79,7 +79,7 @@ public:
 } // namespace
 
 SimTK::Measure_<double> makeReflexSensor(SimTK::Subsystem& subsystem, const MuscleForce& muscle,
-                                         ReflexSignal signal, const SimTK::MobilizedBody& joint) {
+                                         ReflexInput signal, const SimTK::MobilizedBody& joint) {
     return SensorHandle(subsystem, new SensorImplementation(muscle, signal, joint));
 }
 
@@ -88,35 +88,6 @@ double calcTendonForceRate(const MuscleOutputs& outputs) {
     return std::isfinite(outputs.tendon_stiffness_Npm)
                ? outputs.tendon_stiffness_Npm * outputs.tendon_velocity_mps
                : 0.0;
-}
-
-void setReflexInput(ReflexInputs& inputs, ReflexSignal signal, double value) {
-    switch (signal) {
-    case ReflexSignal::MtuLength:
-        inputs.mtu_length_m = value;
-        break;
-    case ReflexSignal::TendonForceRate:
-        inputs.tendon_force_rate_Nps = value;
-        break;
-    case ReflexSignal::MtuLengtheningSpeed:
-        inputs.mtu_lengthening_speed_mps = value;
-        break;
-    case ReflexSignal::FiberLength:
-        inputs.fiber_length_m = value;
-        break;
-    case ReflexSignal::FiberVelocity:
-        inputs.fiber_velocity_mps = value;
-        break;
-    case ReflexSignal::TendonForce:
-        inputs.tendon_force_N = value;
-        break;
-    case ReflexSignal::JointAngle:
-        inputs.joint_angle_rad = value;
-        break;
-    case ReflexSignal::JointSpeed:
-        inputs.joint_speed_radps = value;
-        break;
-    }
 }
 
 } // namespace musclesim

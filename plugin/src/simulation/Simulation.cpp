@@ -177,8 +177,10 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     // A delayed reflex reads a history of accepted steps: no step longer than a quarter of the
     // shortest delay, so the delayed time is always inside it (never extrapolated).
     SimulationOptions stepping = options;
-    stepping.max_step_s = std::min(options.max_step_s, model.getShortestReflexDelay() / 4.0);
-    std::unique_ptr<detail::Stepper> stepper = detail::makeStepper(system, stepping);
+    const double shortest_delay_s = model.getShortestReflexDelay();
+    stepping.max_step_s = std::min(options.max_step_s, shortest_delay_s / 4.0);
+    std::unique_ptr<detail::Stepper> stepper =
+        detail::makeStepper(system, stepping, std::isfinite(shortest_delay_s));
 
     std::vector<bool> clamp_reported(model.getMuscles().size(), false);
     auto checkClamps = [&](const State& state) {

@@ -140,14 +140,15 @@ private:
 
 class StiffnessSwitchingStepper final : public Stepper {
 public:
-    StiffnessSwitchingStepper(const System& system, const SimulationOptions& options)
+    StiffnessSwitchingStepper(const System& system, const SimulationOptions& options,
+                              bool state_has_history)
         : m_integrator(system) {
         m_integrator.setAccuracy(options.accuracy);
         m_integrator.setPrescribedMotionIsSteady(true); // as BogackiShampineStepper
         if (std::isfinite(options.max_step_s)) {
             m_integrator.setMaximumStepSize(options.max_step_s);
-            m_integrator.setStateHasHistory(true); // a capped step means delayed sensors
         }
+        m_integrator.setStateHasHistory(state_has_history);
     }
     void advanceTo(double t_report_s,
                    const std::function<void(const State&)>& after_step) override {
@@ -168,12 +169,13 @@ private:
 
 } // namespace
 
-std::unique_ptr<Stepper> makeStepper(const System& system, const SimulationOptions& options) {
+std::unique_ptr<Stepper> makeStepper(const System& system, const SimulationOptions& options,
+                                     bool state_has_history) {
     if (options.integrator == IntegratorKind::BogackiShampine) {
         return std::make_unique<BogackiShampineStepper>(system, options);
     }
     if (options.integrator == IntegratorKind::BogackiShampineRosenbrock) {
-        return std::make_unique<StiffnessSwitchingStepper>(system, options);
+        return std::make_unique<StiffnessSwitchingStepper>(system, options, state_has_history);
     }
     return std::make_unique<SimbodyStepper>(options.integrator, system, options);
 }

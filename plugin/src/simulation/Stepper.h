@@ -38,6 +38,9 @@ private:
     IntegratorStatistics m_earlier_segments;
 };
 
-std::unique_ptr<Stepper> makeStepper(const SimTK::System& system, const SimulationOptions& options);
+/// `state_has_history`: the state carries auto-update discrete variables (delayed sensors) that
+/// a report interpolated inside a step must read as the integrator has them.
+std::unique_ptr<Stepper> makeStepper(const SimTK::System& system, const SimulationOptions& options,
+                                     bool state_has_history);
 
 } // namespace musclesim::detail

@@ -53,9 +53,13 @@ struct MuscleReflex {
     std::string name;
     std::shared_ptr<const ReflexLaw> law;
     SimTK::MobilizedBody joint; ///< a pin (one q, one u); an empty handle if the law reads none
-    /// The law's inputs delayed (simbody/ReflexSensor.h: one Measure_<double>::Delay per
-    /// ReflexSignal, in its order), or none: the law reads the present state.
-    std::vector<SimTK::Measure_<double>> delayed_signals;
+    /// The law's inputs delayed (simbody/ReflexSensor.h: a Measure_<double>::Delay for each
+    /// input the law reads), or none: the law reads the present state.
+    struct DelayedInput {
+        ReflexInput input;
+        SimTK::Measure_<double> value;
+    };
+    std::vector<DelayedInput> delayed_inputs;
     /// > 0: the law's output passes through a first-order lag with this time constant [s], a
     /// continuous state e with de/dt = (law − e)/τ whose value is the reflex's excitation.
     double lag_s = 0.0;

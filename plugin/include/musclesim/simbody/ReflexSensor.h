@@ -17,28 +17,12 @@ fiber-length state as well as on q and u.
 
 namespace musclesim {
 
-/// What a ReflexSensor reads, in the order of ReflexInputs' fields.
-enum class ReflexSignal {
-    MtuLength,           ///< L [m]
-    MtuLengtheningSpeed, ///< dL/dt [m/s]
-    FiberLength,         ///< l [m]
-    FiberVelocity,       ///< dl/dt [m/s]
-    TendonForce,         ///< T [N]
-    TendonForceRate,     ///< dT/dt [N/s] (0 for a rigid tendon)
-    JointAngle,          ///< q [rad] of the reflex's pin
-    JointSpeed,          ///< u [rad/s]
-};
-constexpr int kNumReflexSignals = 8;
-
-/// A Measure of `signal` (depends on Stage::Dynamics) in `subsystem`; `joint` may be an empty
-/// handle for the muscle's own signals.
+/// A Measure of `input` (depends on Stage::Dynamics) in `subsystem`, which must be the muscle's
+/// GeneralForceSubsystem; `joint` may be an empty handle for the muscle's own signals.
 SimTK::Measure_<double> makeReflexSensor(SimTK::Subsystem& subsystem, const MuscleForce& muscle,
-                                         ReflexSignal signal, const SimTK::MobilizedBody& joint);
+                                         ReflexInput input, const SimTK::MobilizedBody& joint);
 
 /// dT/dt [N/s] from a solution: tendon stiffness × tendon velocity, 0 for a rigid tendon.
 double calcTendonForceRate(const MuscleOutputs& outputs);
-
-/// Sets `inputs`' field for `signal` to `value`.
-void setReflexInput(ReflexInputs& inputs, ReflexSignal signal, double value);
 
 } // namespace musclesim

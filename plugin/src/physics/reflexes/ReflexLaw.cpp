@@ -25,6 +25,35 @@ const std::string& ReflexLaw::getCoordinate() const {
     return kNoCoordinate;
 }
 
+void setReflexInput(ReflexInputs& inputs, ReflexInput input, double value) {
+    switch (input) {
+    case ReflexInput::MtuLength:
+        inputs.mtu_length_m = value;
+        break;
+    case ReflexInput::MtuLengtheningSpeed:
+        inputs.mtu_lengthening_speed_mps = value;
+        break;
+    case ReflexInput::FiberLength:
+        inputs.fiber_length_m = value;
+        break;
+    case ReflexInput::FiberVelocity:
+        inputs.fiber_velocity_mps = value;
+        break;
+    case ReflexInput::TendonForce:
+        inputs.tendon_force_N = value;
+        break;
+    case ReflexInput::TendonForceRate:
+        inputs.tendon_force_rate_Nps = value;
+        break;
+    case ReflexInput::JointAngle:
+        inputs.joint_angle_rad = value;
+        break;
+    case ReflexInput::JointSpeed:
+        inputs.joint_speed_radps = value;
+        break;
+    }
+}
+
 ToyReflexLaw::ToyReflexLaw(double gain) : m_gain(gain) {
     requireParameter(std::isfinite(gain) && gain >= 0.0, "ToyReflexController", "gain", gain,
                      "a finite gain >= 0");
@@ -34,6 +63,10 @@ double ToyReflexLaw::calcExcitation(const ReflexInputs& inputs, const MuscleScal
     // OpenSim writes it as gain · ½(|v| + v) / v_max: the same for every v.
     return m_gain * std::max(0.0, inputs.mtu_lengthening_speed_mps) /
            (scales.optimal_fiber_length_m * scales.max_contraction_velocity);
+}
+
+bool ToyReflexLaw::readsInput(ReflexInput input) const {
+    return input == ReflexInput::MtuLengtheningSpeed;
 }
 
 std::unique_ptr<ReflexLaw> ToyReflexLaw::clone() const {
@@ -62,6 +95,11 @@ double StretchThresholdLaw::calcExcitation(const ReflexInputs& inputs, const Mus
     const double stretch = m_p.stretch_sign * (inputs.joint_angle_rad - m_p.threshold_rad);
     const double stretch_speed = m_p.stretch_sign * inputs.joint_speed_radps;
     return m_p.gain * std::max(0.0, stretch + m_p.velocity_sensitivity_s * stretch_speed);
+}
+
+bool StretchThresholdLaw::readsInput(ReflexInput input) const {
+    return input == ReflexInput::JointAngle ||
+           (input == ReflexInput::JointSpeed && m_p.velocity_sensitivity_s != 0.0);
 }
 
 std::unique_ptr<ReflexLaw> StretchThresholdLaw::clone() const {
@@ -95,6 +133,12 @@ double MuscleReflexLaw::calcExcitation(const ReflexInputs& inputs,
            m_p.KV * term(V - m_p.V0, m_p.allow_neg_V) + m_p.KF * term(F - m_p.F0, m_p.allow_neg_F);
 }
 
+bool MuscleReflexLaw::readsInput(ReflexInput input) const {
+    return (input == ReflexInput::FiberLength && m_p.KL != 0.0) ||
+           (input == ReflexInput::FiberVelocity && m_p.KV != 0.0) ||
+           (input == ReflexInput::TendonForce && m_p.KF != 0.0);
+}
+
 std::unique_ptr<ReflexLaw> MuscleReflexLaw::clone() const {
     return std::make_unique<MuscleReflexLaw>(*this);
 }
@@ -126,6 +170,11 @@ double ForceFeedbackLaw::calcExcitation(const ReflexInputs& inputs,
     const double rate = inputs.tendon_force_rate_Nps / scales.max_isometric_force_N;
     return m_p.force_gain * force * smoothSwitch(force - m_p.force_threshold) +
            m_p.rate_gain * rate * smoothSwitch(rate - m_p.rate_threshold_per_s);
+}
+
+bool ForceFeedbackLaw::readsInput(ReflexInput input) const {
+    return (input == ReflexInput::TendonForce && m_p.force_gain != 0.0) ||
+           (input == ReflexInput::TendonForceRate && m_p.rate_gain != 0.0);
 }
 
 std::unique_ptr<ReflexLaw> ForceFeedbackLaw::clone() const {

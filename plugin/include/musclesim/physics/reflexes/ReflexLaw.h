@@ -27,6 +27,23 @@ struct ReflexInputs {
     double joint_speed_radps = 0.0;
 };
 
+/// One field of ReflexInputs: what a sensor reads, and what a law says it reads (so a delayed
+/// reflex gets delay lines for those only).
+enum class ReflexInput {
+    MtuLength,
+    MtuLengtheningSpeed,
+    FiberLength,
+    FiberVelocity,
+    TendonForce,
+    TendonForceRate,
+    JointAngle,
+    JointSpeed,
+};
+constexpr int kNumReflexInputs = 8;
+
+/// Sets the field of `inputs` that `input` names.
+void setReflexInput(ReflexInputs& inputs, ReflexInput input, double value);
+
 /// The muscle's own scales the laws normalize by.
 struct MuscleScales {
     double optimal_fiber_length_m;   ///< l_o
@@ -45,8 +62,8 @@ public:
     virtual std::string describe() const = 0;
     /// The coordinate whose angle and speed the law reads, "" if none.
     virtual const std::string& getCoordinate() const;
-    /// Whether the law reads dT/dt (which a rigid tendon does not have).
-    virtual bool readsTendonForceRate() const { return false; }
+    /// Whether the law's output depends on `input` (dT/dt, for one, a rigid tendon lacks).
+    virtual bool readsInput(ReflexInput input) const = 0;
 };
 
 /// OpenSim 4.5.2's example ToyReflexController (opensim-core
@@ -61,6 +78,7 @@ public:
     double calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const override;
     std::unique_ptr<ReflexLaw> clone() const override;
     std::string describe() const override;
+    bool readsInput(ReflexInput input) const override;
     double getGain() const { return m_gain; }
 
 private:
@@ -88,6 +106,7 @@ public:
     std::unique_ptr<ReflexLaw> clone() const override;
     std::string describe() const override;
     const std::string& getCoordinate() const override { return m_p.coordinate; }
+    bool readsInput(ReflexInput input) const override;
     const Parameters& getParameters() const { return m_p; }
 
 private:
@@ -114,6 +133,7 @@ public:
     double calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const override;
     std::unique_ptr<ReflexLaw> clone() const override;
     std::string describe() const override;
+    bool readsInput(ReflexInput input) const override; ///< a term's input if its gain is not 0
     const Parameters& getParameters() const { return m_p; }
 
 private:
@@ -137,7 +157,7 @@ public:
     double calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const override;
     std::unique_ptr<ReflexLaw> clone() const override;
     std::string describe() const override;
-    bool readsTendonForceRate() const override { return m_p.rate_gain != 0.0; }
+    bool readsInput(ReflexInput input) const override; ///< a term's input if its gain is not 0
     const Parameters& getParameters() const { return m_p; }
 
 private:
