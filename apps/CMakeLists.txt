@@ -5,9 +5,12 @@ add_executable(musclesim
     musclesim/main.cpp
     musclesim/DemoCommand.cpp
     musclesim/ModelCommand.cpp
+    musclesim/ModelOptions.cpp
     musclesim/Outputs.cpp
     musclesim/Provenance.cpp
     musclesim/RunCommand.cpp
+    musclesim/StretchCommand.cpp
+    musclesim/StretchReport.cpp
     musclesim/StudyCommand.cpp
     musclesim/SweepCommand.cpp)
 target_compile_definitions(musclesim PRIVATE

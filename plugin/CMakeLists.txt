@@ -10,6 +10,7 @@ add_library(musclesim_physics
     src/physics/CoordinateLimit.cpp
     src/physics/Excitation.cpp
     src/physics/reflexes/ReflexLaw.cpp
+    src/physics/motions/RampAndHold.cpp
     src/physics/functions/FunctionData.cpp
     src/physics/functions/PiecewiseFunctions.cpp
     src/physics/functions/SimmSpline.cpp
@@ -53,6 +54,7 @@ add_library(musclesim_plugin
     src/simbody/MuscleForce.cpp
     src/simbody/ReflexSensor.cpp
     src/simbody/MusclePath.cpp
+    src/simbody/PrescribedAngleMotion.cpp
     src/model/ModelSpec.cpp
     src/model/ArmModels.cpp
     src/model/BuiltModel.cpp
@@ -63,6 +65,7 @@ add_library(musclesim_plugin
     src/integrators/SystemEvaluator.cpp
     src/simulation/Simulation.cpp
     src/simulation/Stepper.cpp
+    src/simulation/StretchTest.cpp
     src/simulation/Trajectory.cpp
     src/simulation/TrajectoryColumns.cpp
     src/simulation/TrajectoryStatistics.cpp

@@ -30,7 +30,8 @@ endfunction()
 
 foreach(test ActivationDynamicsTest ExcitationTest CurveReferenceTest CurveInvariantsTest
         CurveParameterValidationTest SegmentedQuinticBezierCurveTest MillardMuscleReferenceTest
-        MillardMuscleTest EquilibriumGridTest FunctionsTest CoordinateLimitTest ReflexLawTest)
+        MillardMuscleTest EquilibriumGridTest FunctionsTest CoordinateLimitTest ReflexLawTest
+        RampAndHoldTest)
     musclesim_add_physics_test(${test})
 endforeach()
 # Every public physics header compiles on its own against musclesim::physics alone.
@@ -49,6 +50,7 @@ target_link_libraries(musclesim_physics_headers_check PRIVATE musclesim::physics
 musclesim_add_test(simbody MuscleForceTest)
 musclesim_add_test(simbody CoordinateLimitForceTest)
 musclesim_add_test(simbody DelayedSensorTest)
+musclesim_add_test(simbody PrescribedAngleMotionTest)
 musclesim_add_test(model ModelSpecTest)
 musclesim_add_test(integrators BogackiShampineIntegratorTest)
 musclesim_add_test(integrators IntegratorChoiceTest)
@@ -57,6 +59,7 @@ musclesim_add_test(integrators StiffnessSwitchingPolicyTest)
 musclesim_add_test(simulation ArmSimulationReferenceTest)
 musclesim_add_test(simulation ArmEquationsTest)
 musclesim_add_test(simulation ReflexSimulationTest)
+musclesim_add_test(simulation StretchTestTest)
 musclesim_add_test(simulation RobustnessSweepTest)
 musclesim_add_test(simulation FlexorExtensorTest)
 musclesim_add_test(io OsimReaderTest)

@@ -4,11 +4,8 @@
 #include "Provenance.h"
 #include "musclesim/io/Animation.h"
 #include "musclesim/io/AtomicFile.h"
-#include "musclesim/io/ExcitationText.h"
 #include "musclesim/io/Motion.h"
-#include "musclesim/io/OsimReader.h"
 #include "musclesim/io/Plot.h"
-#include "musclesim/io/ReflexText.h"
 #include "musclesim/io/ResultTable.h"
 
 #include <algorithm>
@@ -42,22 +39,7 @@ std::vector<std::size_t> evenlySpreadFrames(const io::Animation& animation) {
 }
 
 int runModel(const RunOptions& options) {
-    std::vector<io::PropertySetting> settings;
-    for (const std::string& text : options.settings) {
-        settings.push_back(io::parsePropertySetting(text));
-    }
-    ModelSpec spec = io::readOsimFile(options.model_path, settings);
-    for (const std::string& excitation : options.excitations) {
-        io::applyExcitationText(spec, excitation, "--excitation", options.model_path);
-    }
-    for (const std::string& reflex : options.reflexes) {
-        io::applyReflexText(spec, reflex, "--reflex");
-    }
-    spec.setEveryExcitationClamp(parseExcitationClamp(options.excitation_clamp));
-    if (options.activation_formulation) {
-        spec.setEveryActivationFormulation(*options.activation_formulation);
-    }
-    spec.validate(); // the reflexes' coordinates, and what they need of their muscles
+    const ModelSpec spec = loadModel(options);
     // Where the results go is checked before spending time on the run.
     if (options.output_path) {
         io::requireWritableTablePath(*options.output_path, "--out");

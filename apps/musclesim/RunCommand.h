@@ -1,6 +1,7 @@
 #pragma once
 // `musclesim run MODEL.osim`: OpenSim's scripted forward-simulation workflow on one model file.
 
+#include "ModelOptions.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <optional>
@@ -9,19 +10,14 @@
 
 namespace musclesim::app {
 
-struct RunOptions {
-    std::string model_path;
+/// The model (ModelOptions: file, --set, --excitation, --reflex, ...) and what to do with it.
+struct RunOptions : ModelOptions {
     SimulationOptions simulation;              // t_end, output interval, accuracy, integrator, ...
-    std::vector<std::string> excitations;      // "[MUSCLE=]FORM" (io/ExcitationText.h), in order
-    std::vector<std::string> settings;         // "COMPONENT.PROPERTY=VALUE"
-    std::vector<std::string> reflexes;         // "[MUSCLE=]LAW:KEY=VALUE,..." (io/ReflexText.h)
     std::optional<std::string> output_path;    // .sto or .csv
     std::optional<std::string> plot_path;      // .png
     std::optional<std::string> motion_path;    // .mot (joint angles in degrees, for OpenSim's GUI)
     std::optional<std::string> animation_path; // .gif
     std::optional<std::string> stills_path;    // .png: five frames of the animation
-    std::optional<ActivationFormulation> activation_formulation; // every muscle's, if given
-    std::string excitation_clamp = "none"; // none | unit | controls (model/ModelSpec.h)
 };
 
 /// Throws std::invalid_argument unless `path` ends in `extension`, its folder exists and `spec`

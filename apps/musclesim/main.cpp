@@ -8,6 +8,7 @@
 #include "ModelCommand.h"
 #include "Provenance.h"
 #include "RunCommand.h"
+#include "StretchCommand.h"
 #include "StudyCommand.h"
 #include "SweepCommand.h"
 
@@ -177,6 +178,75 @@ void addSweepCommand(CLI::App& app, musclesim::app::SweepCommandOptions& options
         "Every run's excitation unless its row gives one: [MUSCLE=]FORM as run's --excitation");
 }
 
+const CLI::Validator kNonNegativeSeconds =
+    numberRule([](double v) { return v >= 0.0 && std::isfinite(v); }, ">= 0 s");
+const CLI::Validator kFiniteDegrees =
+    numberRule([](double v) { return std::isfinite(v); }, "a finite angle in degrees");
+
+void addStretchCommand(CLI::App& app, musclesim::app::StretchCommandOptions& options,
+                       SharedSimulationOptions& shared) {
+    CLI::App* cmd = app.add_subcommand(
+        "stretch",
+        "The virtual clinical stretch test: a motor moves the relaxed joint from --from to --to "
+        "at each of --speeds (ramp-and-hold with smooth corners), once with the model's "
+        "reflexes removed (passive) and once with them; writes per speed the table of outputs "
+        "and torques, a summary (onset angle, peak and plateau reflex torque per speed, and the "
+        "onset angle regressed on speed: TSRT and mu) and figures into --out-dir. The arm moves "
+        "in a horizontal plane (gravity off) unless --gravity");
+    cmd->add_option("MODEL", options.model_path, "The .osim model file")->required();
+    addSetOption(*cmd, options.settings);
+    cmd->add_option("--reflex", options.reflexes, musclesim::io::reflexTextHelp())
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    cmd->add_option("--excitation", options.excitations,
+                    "A background excitation, repeatable: [MUSCLE=]FORM as run's --excitation "
+                    "(with it every muscle keeps the model's control, those given replaced; "
+                    "without, every muscle is relaxed: excitation 0)")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    cmd->add_option("--clamp-excitation", options.excitation_clamp,
+                    "Bound each muscle's summed excitation: none, unit ([0, 1]) or controls")
+        ->capture_default_str();
+    cmd->add_option("--speeds", options.speeds_degps,
+                    "Stretch speeds [deg/s], comma-separated, each > 0")
+        ->capture_default_str();
+    cmd->add_option("--from", options.from_deg, "The angle held first [deg]")
+        ->check(kFiniteDegrees)
+        ->capture_default_str();
+    cmd->add_option("--to", options.to_deg, "The angle held last [deg] (the stretched end)")
+        ->check(kFiniteDegrees)
+        ->capture_default_str();
+    cmd->add_option("--coordinate", options.coordinate,
+                    "The coordinate moved (default: the model's only unlocked one)");
+    cmd->add_option("--hold-before", options.hold_before_s, "Time held at --from first [s]")
+        ->check(kNonNegativeSeconds)
+        ->capture_default_str();
+    cmd->add_option("--hold-after", options.hold_after_s, "Time held at --to after the move [s]")
+        ->check(kNonNegativeSeconds)
+        ->capture_default_str();
+    cmd->add_option("--corner", options.corner_s,
+                    "Duration of each smooth corner of the ramp [s] (speed follows 3x^2 - 2x^3)")
+        ->check(kPositiveSeconds)
+        ->capture_default_str();
+    cmd->add_flag("--gravity", options.gravity,
+                  "Keep the model's gravity (default: off, a horizontal-plane test)");
+    cmd->add_option("--onset-threshold", options.onset_threshold,
+                    "Summed reflex excitation that marks the reflex onset, as an EMG threshold")
+        ->check(numberRule([](double v) { return v > 0.0 && std::isfinite(v); }, "> 0"))
+        ->capture_default_str();
+    cmd->add_option("--out-dir", options.output_directory, "Folder for the tables and figures")
+        ->capture_default_str();
+    cmd->add_option("--format", options.format, "The per-speed tables: csv or sto")
+        ->capture_default_str();
+    options.simulation.output_interval_s = 0.005;
+    cmd->add_option("--output-interval", options.simulation.output_interval_s,
+                    "Sampling interval of outputs [s]")
+        ->check(kPositiveSeconds)
+        ->capture_default_str();
+    options.simulation.accuracy = 1e-7; // as run's default
+    addAccuracyAndIntegrator(*cmd, options.simulation.accuracy, shared);
+}
+
 /// Applies the shared options that are not SimulationOptions fields.
 std::optional<musclesim::ActivationFormulation>
 activationFormulationOf(const SharedSimulationOptions& shared) {
@@ -206,6 +276,10 @@ int main(int argc, char** argv) {
     musclesim::app::SweepCommandOptions sweep_options;
     SharedSimulationOptions sweep_shared;
     addSweepCommand(app, sweep_options, sweep_shared);
+
+    musclesim::app::StretchCommandOptions stretch_options;
+    SharedSimulationOptions stretch_shared;
+    addStretchCommand(app, stretch_options, stretch_shared);
 
     musclesim::app::StudyOptions study_options;
     SharedSimulationOptions study_shared;
@@ -246,6 +320,12 @@ int main(int argc, char** argv) {
                 musclesim::parseIntegratorKind(sweep_shared.integrator);
             sweep_options.sweep.activation_formulation = activationFormulationOf(sweep_shared);
             return musclesim::app::runSweepCommand(sweep_options);
+        }
+        if (app.got_subcommand("stretch")) {
+            stretch_options.simulation.integrator =
+                musclesim::parseIntegratorKind(stretch_shared.integrator);
+            stretch_options.activation_formulation = activationFormulationOf(stretch_shared);
+            return musclesim::app::runStretchCommand(stretch_options);
         }
         if (study->parsed()) {
             study_options.integrator = musclesim::parseIntegratorKind(study_shared.integrator);

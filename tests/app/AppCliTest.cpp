@@ -5,6 +5,7 @@
 #include "support/CsvTable.h"
 #include "support/TempFolder.h"
 
+#include "musclesim/io/Plot.h"
 #include "musclesim/io/Sto.h"
 #include "musclesim/physics/NumberText.h"
 
@@ -724,7 +725,9 @@ TEST_F(AppCli, ReflexesFromTheCommandLineActAsFromTheModelFile) {
 
     // Bad reflexes: exit 1, nothing run, the message names the form and what is allowed.
     const std::vector<std::pair<std::string, std::string>> bad = {
-        {"spindle:gain=1", "unknown reflex law 'spindle' (allowed: toy, tsrt, muscle, falisse)"},
+        {"spindel:gain=1",
+         "unknown reflex law 'spindel' (allowed: toy, tsrt, muscle, falisse, spindle)"},
+        {"spindle:exponent=2", "velocity_exponent = 2 is out of range"},
         {"toy:lag_ms=-1", "lag_ms = -1; allowed: a time constant >= 0 ms"},
         {"toy:gian=2", "unknown key 'gian' (allowed: delay_ms, gain, lag_ms, name)"},
         {"toy:delay_ms=-5", "delay_ms = -5; allowed: a delay >= 0 ms"},
@@ -787,6 +790,59 @@ TEST_F(AppCli, AStoSaysWhatProducedItAndItsCommandReproducesIt) {
     std::ofstream(copy, std::ios::app) << "\n<!-- edited -->\n";
     ASSERT_EQ(run("run " + copy + " --t-end 0.1 --out " + path("q.sto")).exit_code, 0);
     EXPECT_NE(io::readSto(path("q.sto")).getMetadata("musclesim_model_fnv1a64"), hash);
+}
+
+TEST_F(AppCli, StretchTestsTheArmAndWritesTablesSummaryAndFigures) {
+    const std::string models = MUSCLESIM_MODELS_DIR;
+    const std::string out = path("stretch");
+    const Invocation r =
+        run("stretch " + models + "/study_arm.osim --speeds 60,240 --hold-after 0.2 " +
+            "--reflex tsrt:threshold_deg=40,stretch=decreasing,mu_s=0.25,delay_ms=30 " +
+            "--out-dir " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // The summary: onset angles λ − thr/g + (μ − d)·V = 40° − 0.57° + 0.22 s·V (StretchTest.h).
+    EXPECT_TRUE(contains(r.output, "| 60 | ")) << r.output;
+    EXPECT_TRUE(contains(r.output, "TSRT 39.43°, slope μ 0.2200 s")) << r.output;
+    for (const char* file :
+         {"stretch_60dps.csv", "stretch_240dps.csv", "stretch_summary.md", "stretch_summary.csv"}) {
+        EXPECT_TRUE(fs::exists(fs::path(out) / file)) << file;
+    }
+    const auto summary = test::CsvTable::read(out + "/stretch_summary.csv");
+    const auto onset = summary.getColumn("onset_angle_deg");
+    EXPECT_NEAR(onset[0], 40.0 - 0.01 * 180.0 / M_PI + 0.22 * 60.0, 1e-9);
+    EXPECT_NEAR(onset[1], 40.0 - 0.01 * 180.0 / M_PI + 0.22 * 240.0, 1e-9);
+    // A per-speed table: the outputs and, beside them, the torques of both runs.
+    const auto table = test::CsvTable::read(out + "/stretch_240dps.csv");
+    const auto resistance = table.getColumn("resistance_torque");
+    const auto passive = table.getColumn("passive_resistance_torque");
+    const auto reflex = table.getColumn("reflex_torque");
+    for (std::size_t k = 0; k < reflex.size(); ++k) {
+        ASSERT_NEAR(reflex[k], resistance[k] - passive[k], 1e-12);
+    }
+    if (io::isGnuplotAvailable()) {
+        for (const char* figure :
+             {"stretch_torque_angle.png", "stretch_onset_speed.png", "stretch_peak_speed.png"}) {
+            EXPECT_GT(fs::file_size(fs::path(out) / figure), 10000u) << figure;
+        }
+    }
+
+    // Bad input: exit 1 and a message naming the option.
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"--speeds 0", "--speeds 0: '0' is not a speed > 0 deg/s"},
+        {"--speeds 30,fast", "'fast' is not a speed > 0 deg/s"},
+        {"--speeds 5000", "speed [deg/s] = 5000 is out of range"},
+        {"--to 120", "to [deg] = 120 is out of range; allowed: finite and != from = 120"},
+        {"--coordinate knee", "has no coordinate 'knee'"},
+        {"--format xml", "--format xml: allowed: csv or sto"},
+        {"--hold-after -1", "--hold-after: -1 is not allowed; it must be >= 0 s"},
+        {"--onset-threshold 0", "it must be > 0"},
+    };
+    for (const auto& [options, message] : bad) {
+        const Invocation b =
+            run("stretch " + models + "/study_arm.osim " + options + " --out-dir " + out + "2");
+        EXPECT_EQ(b.exit_code, 1) << options << ": " << b.output;
+        EXPECT_TRUE(contains(b.output, message)) << options << ": " << b.output;
+    }
 }
 
 } // namespace

@@ -164,5 +164,55 @@ TEST(ReflexLaws, RefuseBadParametersNamingThem) {
     EXPECT_THROW(MuscleReflexLaw{m}, InvalidParameterError);
 }
 
+TEST(SpindleTendonOrganLaw, SpindleDriveLessTendonOrganInhibitionClampedToTheUnitRange) {
+    SpindleTendonOrganLaw::Parameters p;
+    p.velocity_gain = 2.0;
+    p.velocity_exponent = 0.5;
+    p.length_gain = 3.0;
+    p.length_threshold = 1.1;
+    p.force_gain = 4.0;
+    p.force_threshold = 0.1;
+    const SpindleTendonOrganLaw law(p);
+    const double scale_mps = kBiceps.optimal_fiber_length_m * kBiceps.max_contraction_velocity;
+    ReflexInputs in;
+    in.fiber_velocity_mps = 0.04 * scale_mps;                  // v̂ = 0.04: sqrt 0.2
+    in.fiber_length_m = 1.15 * kBiceps.optimal_fiber_length_m; // 0.05 past l₀
+    in.tendon_force_N = 0.12 * kBiceps.max_isometric_force_N;  // 0.02 past F₀
+    // 2·0.2 + 3·0.05 − 4·0.02 = 0.4 + 0.15 − 0.08
+    EXPECT_NEAR(law.calcExcitation(in, kBiceps), 0.47, 1e-14);
+    ReflexInputs shortening = in;
+    shortening.fiber_velocity_mps = -in.fiber_velocity_mps; // spindles silent when shortening
+    EXPECT_NEAR(law.calcExcitation(shortening, kBiceps), 0.15 - 0.08, 1e-14);
+    ReflexInputs short_fiber = in;
+    short_fiber.fiber_length_m = 1.0 * kBiceps.optimal_fiber_length_m; // below l₀: no length term
+    EXPECT_NEAR(law.calcExcitation(short_fiber, kBiceps), 0.4 - 0.08, 1e-14);
+    ReflexInputs low_force = in;
+    low_force.tendon_force_N = 0.05 * kBiceps.max_isometric_force_N; // below F₀: no inhibition
+    EXPECT_NEAR(law.calcExcitation(low_force, kBiceps), 0.55, 1e-14);
+    ReflexInputs high_force = in;
+    high_force.tendon_force_N = 0.3 * kBiceps.max_isometric_force_N; // inhibition 0.8 > drive
+    EXPECT_EQ(law.calcExcitation(high_force, kBiceps), 0.0);
+    ReflexInputs fast = low_force;
+    fast.fiber_velocity_mps = 0.5 * scale_mps; // 2·0.707 + 0.15 > 1
+    EXPECT_EQ(law.calcExcitation(fast, kBiceps), 1.0);
+    EXPECT_TRUE(law.readsInput(ReflexInput::FiberVelocity));
+    EXPECT_TRUE(law.readsInput(ReflexInput::TendonForce));
+    EXPECT_FALSE(law.readsInput(ReflexInput::MtuLengtheningSpeed));
+    p.length_gain = 0.0;
+    EXPECT_FALSE(SpindleTendonOrganLaw(p).readsInput(ReflexInput::FiberLength));
+    p.velocity_exponent = 1.5;
+    try {
+        SpindleTendonOrganLaw bad(p);
+        FAIL() << "accepted an exponent of 1.5";
+    } catch (const InvalidParameterError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "spindle and tendon-organ reflex: velocity_exponent = 1.5 is out of range; "
+                  "allowed: 0 < velocity_exponent <= 1");
+    }
+    p.velocity_exponent = 0.5;
+    p.force_gain = -1.0;
+    EXPECT_THROW(SpindleTendonOrganLaw{p}, InvalidParameterError);
+}
+
 } // namespace
 } // namespace musclesim

@@ -150,7 +150,17 @@ std::shared_ptr<const ReflexLaw> makeLaw(const std::string& law, KeyValues& keys
         p.switch_sharpness = keys.number("sharpness", p.switch_sharpness);
         return std::make_shared<ForceFeedbackLaw>(p);
     }
-    keys.fail("unknown reflex law '" + law + "' (allowed: toy, tsrt, muscle, falisse)");
+    if (law == "spindle") {
+        SpindleTendonOrganLaw::Parameters p;
+        p.velocity_gain = keys.number("velocity_gain", p.velocity_gain);
+        p.velocity_exponent = keys.number("exponent", p.velocity_exponent);
+        p.length_gain = keys.number("length_gain", p.length_gain);
+        p.length_threshold = keys.number("length_threshold", p.length_threshold);
+        p.force_gain = keys.number("force_gain", p.force_gain);
+        p.force_threshold = keys.number("force_threshold", p.force_threshold);
+        return std::make_shared<SpindleTendonOrganLaw>(p);
+    }
+    keys.fail("unknown reflex law '" + law + "' (allowed: toy, tsrt, muscle, falisse, spindle)");
 }
 
 } // namespace
@@ -206,17 +216,23 @@ void applyReflexText(ModelSpec& spec, const std::string& text, const std::string
 
 const char* reflexTextHelp() {
     return "Add a reflex to the excitation, repeatable: [MUSCLE=]LAW:KEY=VALUE,... (without "
-           "MUSCLE, "
-           "every muscle's), LAW one of toy (OpenSim's ToyReflexController: gain=1), tsrt "
-           "(Feldman and Levin's stretch threshold: threshold_deg= the joint angle where a slow "
-           "stretch starts it, stretch=increasing|decreasing the way that stretches the muscle "
-           "(an elbow flexor: decreasing), mu_s=0, gain_per_rad=1, coordinate= (the one "
-           "unlocked)), "
-           "muscle (SCONE's MuscleReflex: C0=0, KL=0, L0=1, KV=0, V0=0, KF=0, F0=0, "
-           "allow_neg_L=true, allow_neg_V=false, allow_neg_F=true; L, V, F normalized by l_o, "
-           "l_o/s, F_o); each also delay_ms=0 (a pure transmission delay of what it senses, e.g. "
-           "30) "
-           "and name=";
+           "MUSCLE, every muscle's). LAW one of: toy (OpenSim's ToyReflexController: gain=1, "
+           "per l_o*v_max of lengthening speed); tsrt (Feldman and Levin's stretch threshold, "
+           "u = gain*max(0, s(q - threshold) + mu*s*dq/dt): threshold_deg= the joint angle "
+           "where a slow stretch starts it, stretch=increasing|decreasing the way of the "
+           "coordinate that stretches the muscle (an elbow flexor: decreasing), mu_s=0, "
+           "gain_per_rad=1, coordinate= (default: the one unlocked)); muscle (SCONE's "
+           "MuscleReflex: C0=0, KL=0, L0=1, KV=0, V0=0, KF=0, F0=0, allow_neg_L=true, "
+           "allow_neg_V=false, allow_neg_F=true; L, V, F normalized by l_o, l_o/s, F_o); falisse "
+           "(Falisse 2018 force feedback: force_gain=0, force_threshold=0 [F_o], rate_gain=0 "
+           "[per F_o/s], rate_threshold_per_s=0, sharpness=100 of the tanh switch); spindle "
+           "(spindle with tendon-organ inhibition, our Hidler-Schmit-like reconstruction, "
+           "u = clamp01(velocity_gain*max(0, v)^exponent + length_gain*max(0, l - "
+           "length_threshold) - force_gain*max(0, F - force_threshold)), v the fiber's "
+           "lengthening speed / (l_o*v_max), l / l_o, F / F_o: velocity_gain=0, exponent=0.5, "
+           "length_gain=0, length_threshold=1, force_gain=0, force_threshold=0). Each also "
+           "delay_ms=0 (a pure transmission delay of what it senses, e.g. 30), lag_ms=0 (a "
+           "first-order lag on its output, Falisse's 30) and name= (default: the law's)";
 }
 
 } // namespace musclesim::io

@@ -1,5 +1,6 @@
 #include "musclesim/model/BuiltModel.h"
 
+#include "musclesim/simbody/PrescribedAngleMotion.h"
 #include "musclesim/simbody/ReflexSensor.h"
 
 #include <algorithm>
@@ -58,9 +59,14 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
             if (joint.locked) {
                 Motion::Steady(pin, 0.0);
             }
+            const bool prescribed = joint.prescribed_angle != nullptr;
+            if (prescribed) {
+                addPrescribedAngleMotion(pin, joint.prescribed_angle);
+            }
             m_bodies.emplace(joint.child_body, pin);
             m_coordinates.push_back({joint.name, joint.coordinate_name, pin, joint.locked,
-                                     joint.default_value_rad, joint.default_speed_radps});
+                                     prescribed, joint.default_value_rad,
+                                     joint.default_speed_radps});
             added[k] = true;
             --remaining;
         }
@@ -137,6 +143,7 @@ State BuiltModel::makeInitialState(bool equilibrate,
     for (const BuiltCoordinate& coordinate : m_coordinates) {
         coordinate.body.setOneU(state, 0, coordinate.locked ? 0.0 : coordinate.default_speed_radps);
     }
+    m_system.prescribe(state); // prescribed angles at their initial value and speed
     m_system.realize(state, Stage::Velocity);
     if (equilibrate) {
         for (const MuscleForce& muscle : m_muscles) {
@@ -162,6 +169,15 @@ State BuiltModel::makeInitialState(bool equilibrate,
     }
     m_system.realize(state, Stage::Velocity);
     return state;
+}
+
+bool BuiltModel::hasTimeVaryingMotion() const {
+    for (const BuiltCoordinate& coordinate : m_coordinates) {
+        if (coordinate.prescribed) {
+            return true;
+        }
+    }
+    return false;
 }
 
 double BuiltModel::getShortestReflexDelay() const {

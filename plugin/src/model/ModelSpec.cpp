@@ -123,6 +123,10 @@ void ModelSpec::validate() const {
         if (!std::isfinite(j.default_value_rad) || !std::isfinite(j.default_speed_radps)) {
             fail(element, "coordinate default value and speed must be finite");
         }
+        if (j.locked && j.prescribed_angle) {
+            fail(element, "coordinate '" + j.coordinate_name +
+                              "' is locked and has a prescribed angle; it can have only one");
+        }
         if (!isFinite(j.parent_frame.translation_m) || !isFinite(j.parent_frame.orientation_rad) ||
             !isFinite(j.child_frame.translation_m) || !isFinite(j.child_frame.orientation_rad)) {
             fail(element, "offset frames must be finite");

@@ -179,8 +179,8 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     SimulationOptions stepping = options;
     const double shortest_delay_s = model.getShortestReflexDelay();
     stepping.max_step_s = std::min(options.max_step_s, shortest_delay_s / 4.0);
-    std::unique_ptr<detail::Stepper> stepper =
-        detail::makeStepper(system, stepping, std::isfinite(shortest_delay_s));
+    std::unique_ptr<detail::Stepper> stepper = detail::makeStepper(
+        system, stepping, {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion()});
 
     std::vector<bool> clamp_reported(model.getMuscles().size(), false);
     auto checkClamps = [&](const State& state) {

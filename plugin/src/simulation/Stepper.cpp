@@ -111,11 +111,11 @@ template <class OwnIntegrator> IntegratorStatistics countsOf(const OwnIntegrator
 
 class BogackiShampineStepper final : public Stepper {
 public:
-    BogackiShampineStepper(const System& system, const SimulationOptions& options)
+    BogackiShampineStepper(const System& system, const SimulationOptions& options,
+                           const SystemTraits& traits)
         : m_integrator(system) {
         m_integrator.setAccuracy(options.accuracy);
-        // A BuiltModel's only prescribed motion is Motion::Steady on its locked coordinates.
-        m_integrator.setPrescribedMotionIsSteady(true);
+        m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
         if (std::isfinite(options.max_step_s)) {
             m_integrator.setMaximumStepSize(options.max_step_s);
         }
@@ -141,14 +141,14 @@ private:
 class StiffnessSwitchingStepper final : public Stepper {
 public:
     StiffnessSwitchingStepper(const System& system, const SimulationOptions& options,
-                              bool state_has_history)
+                              const SystemTraits& traits)
         : m_integrator(system) {
         m_integrator.setAccuracy(options.accuracy);
-        m_integrator.setPrescribedMotionIsSteady(true); // as BogackiShampineStepper
+        m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
         if (std::isfinite(options.max_step_s)) {
             m_integrator.setMaximumStepSize(options.max_step_s);
         }
-        m_integrator.setStateHasHistory(state_has_history);
+        m_integrator.setStateHasHistory(traits.state_has_history);
     }
     void advanceTo(double t_report_s,
                    const std::function<void(const State&)>& after_step) override {
@@ -170,12 +170,12 @@ private:
 } // namespace
 
 std::unique_ptr<Stepper> makeStepper(const System& system, const SimulationOptions& options,
-                                     bool state_has_history) {
+                                     const SystemTraits& traits) {
     if (options.integrator == IntegratorKind::BogackiShampine) {
-        return std::make_unique<BogackiShampineStepper>(system, options);
+        return std::make_unique<BogackiShampineStepper>(system, options, traits);
     }
     if (options.integrator == IntegratorKind::BogackiShampineRosenbrock) {
-        return std::make_unique<StiffnessSwitchingStepper>(system, options, state_has_history);
+        return std::make_unique<StiffnessSwitchingStepper>(system, options, traits);
     }
     return std::make_unique<SimbodyStepper>(options.integrator, system, options);
 }

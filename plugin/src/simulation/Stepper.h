@@ -38,9 +38,17 @@ private:
     IntegratorStatistics m_earlier_segments;
 };
 
-/// `state_has_history`: the state carries auto-update discrete variables (delayed sensors) that
-/// a report interpolated inside a step must read as the integrator has them.
+/// What the stepper must know of the system besides its options.
+struct SystemTraits {
+    /// The state carries auto-update discrete variables (delayed sensors) that a report
+    /// interpolated inside a step must read as the integrator has them.
+    bool state_has_history = false;
+    /// Every prescribed motion is Motion::Steady (locked coordinates), so musclesim's own
+    /// integrators need not re-prescribe q and u at each evaluation.
+    bool motion_is_steady = true;
+};
+
 std::unique_ptr<Stepper> makeStepper(const SimTK::System& system, const SimulationOptions& options,
-                                     bool state_has_history);
+                                     const SystemTraits& traits);
 
 } // namespace musclesim::detail

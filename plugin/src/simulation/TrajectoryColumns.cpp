@@ -1,5 +1,7 @@
 #include "musclesim/simulation/TrajectoryColumns.h"
 
+#include "musclesim/simbody/PrescribedAngleMotion.h"
+
 namespace musclesim {
 
 using SimTK::State;
@@ -160,6 +162,13 @@ Trajectory makeTrajectory(const BuiltModel& model) {
                         "/forceset/" + m.getName() + "|reflex_" + reflex);
         }
     }
+    // The torque a prescribed angle's motor applies (musclesim's, OpenSim has no such output).
+    for (const BuiltCoordinate* c : coordinates) {
+        if (c->prescribed) {
+            columns.add(c->joint_name + "_motion_torque",
+                        "/jointset/" + c->joint_name + "/" + c->coordinate_name + "|motion_torque");
+        }
+    }
     return Trajectory(columns.names, columns.labels);
 }
 
@@ -183,6 +192,11 @@ std::vector<double> sampleRow(const BuiltModel& model, const State& state) {
     for (const MuscleForce& m : model.getMuscles()) {
         for (int k = 0; k < m.getNumReflexes(); ++k) {
             row.push_back(m.getReflexExcitation(state, k));
+        }
+    }
+    for (const BuiltCoordinate* c : coordinates) {
+        if (c->prescribed) {
+            row.push_back(calcPrescribedMotionTorque(c->body, state));
         }
     }
     return row;

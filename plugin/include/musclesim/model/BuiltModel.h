@@ -2,7 +2,8 @@
 /** @file
 Builds a Simbody system from a ModelSpec: one MobilizedBody::Pin per joint (X_PF and X_BM from the
 offset frames), a locked coordinate held by a prescribed zero speed (Motion::Steady — exact and
-cheaper than a constraint), gravity, and one MuscleForce per muscle.
+cheaper than a constraint), a prescribed angle by a position-level Motion
+(simbody/PrescribedAngleMotion.h), gravity, and one MuscleForce per muscle.
 */
 
 #include "musclesim/model/ModelSpec.h"
@@ -24,6 +25,7 @@ struct BuiltCoordinate {
     std::string coordinate_name; ///< e.g. "elbow_coord_0"
     SimTK::MobilizedBody body;   ///< the pin's mobilized body (its single q and u)
     bool locked;
+    bool prescribed; ///< its angle follows PinJointSpec::prescribed_angle
     double default_value_rad;
     double default_speed_radps;
 };
@@ -45,6 +47,9 @@ public:
     const std::vector<CoordinateLimitForce>& getCoordinateLimits() const {
         return m_coordinate_limits;
     }
+    /// Whether a coordinate's angle is prescribed as a function of time (locked ones are not:
+    /// their Motion::Steady never changes).
+    bool hasTimeVaryingMotion() const;
     /// The shortest reflex delay [s] of any muscle, +inf if no reflex is delayed.
     double getShortestReflexDelay() const;
 

@@ -16,6 +16,7 @@ ground, parameters in range) and throws InvalidModelError naming the element and
 #include "musclesim/physics/CoordinateLimit.h"
 #include "musclesim/physics/Excitation.h"
 #include "musclesim/physics/MillardMuscle.h"
+#include "musclesim/physics/motions/PrescribedAngle.h"
 #include "musclesim/physics/reflexes/ReflexLaw.h"
 
 #include <array>
@@ -58,6 +59,9 @@ struct PinJointSpec {
     double default_value_rad = 0.0;   ///< initial angle
     double default_speed_radps = 0.0; ///< initial angular speed
     bool locked = false;              ///< held at default_value_rad (speed 0)
+    /// Non-null: the angle follows this function of time exactly (a motor moves the joint;
+    /// default_value_rad and default_speed_radps are then unused). Not with `locked`.
+    std::shared_ptr<const PrescribedAngle> prescribed_angle;
 };
 
 struct PathPointSpec {

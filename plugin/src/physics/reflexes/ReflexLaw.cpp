@@ -188,4 +188,51 @@ std::string ForceFeedbackLaw::describe() const {
            formatNumber(m_p.switch_sharpness);
 }
 
+SpindleTendonOrganLaw::SpindleTendonOrganLaw(const Parameters& p) : m_p(p) {
+    const char* c = "spindle and tendon-organ reflex";
+    requireParameter(std::isfinite(p.velocity_gain) && p.velocity_gain >= 0.0, c, "velocity_gain",
+                     p.velocity_gain, "finite, >= 0");
+    requireParameter(std::isfinite(p.velocity_exponent) && p.velocity_exponent > 0.0 &&
+                         p.velocity_exponent <= 1.0,
+                     c, "velocity_exponent", p.velocity_exponent, "0 < velocity_exponent <= 1");
+    requireParameter(std::isfinite(p.length_gain) && p.length_gain >= 0.0, c, "length_gain",
+                     p.length_gain, "finite, >= 0");
+    requireFinite(p.length_threshold, c, "length_threshold");
+    requireParameter(std::isfinite(p.force_gain) && p.force_gain >= 0.0, c, "force_gain",
+                     p.force_gain, "finite, >= 0");
+    requireParameter(std::isfinite(p.force_threshold) && p.force_threshold >= 0.0, c,
+                     "force_threshold", p.force_threshold, "finite, >= 0");
+}
+
+double SpindleTendonOrganLaw::calcExcitation(const ReflexInputs& inputs,
+                                             const MuscleScales& scales) const {
+    const double l_o = scales.optimal_fiber_length_m;
+    const double speed = inputs.fiber_velocity_mps / (l_o * scales.max_contraction_velocity);
+    const double length = inputs.fiber_length_m / l_o;
+    const double force = inputs.tendon_force_N / scales.max_isometric_force_N;
+    const double spindle =
+        m_p.velocity_gain * std::pow(std::max(0.0, speed), m_p.velocity_exponent) +
+        m_p.length_gain * std::max(0.0, length - m_p.length_threshold);
+    const double inhibition = m_p.force_gain * std::max(0.0, force - m_p.force_threshold);
+    return std::clamp(spindle - inhibition, 0.0, 1.0);
+}
+
+bool SpindleTendonOrganLaw::readsInput(ReflexInput input) const {
+    return (input == ReflexInput::FiberVelocity && m_p.velocity_gain != 0.0) ||
+           (input == ReflexInput::FiberLength && m_p.length_gain != 0.0) ||
+           (input == ReflexInput::TendonForce && m_p.force_gain != 0.0);
+}
+
+std::unique_ptr<ReflexLaw> SpindleTendonOrganLaw::clone() const {
+    return std::make_unique<SpindleTendonOrganLaw>(*this);
+}
+
+std::string SpindleTendonOrganLaw::describe() const {
+    return "spindle (velocity gain " + formatNumber(m_p.velocity_gain) + ", exponent " +
+           formatNumber(m_p.velocity_exponent) + "; length gain " + formatNumber(m_p.length_gain) +
+           " above " + formatNumber(m_p.length_threshold) +
+           ") with tendon-organ inhibition (gain " + formatNumber(m_p.force_gain) + " above " +
+           formatNumber(m_p.force_threshold) + "), our Hidler-Schmit-like reconstruction";
+}
+
 } // namespace musclesim

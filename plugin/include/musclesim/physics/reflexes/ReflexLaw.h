@@ -164,4 +164,36 @@ private:
     Parameters m_p;
 };
 
+/// Spindle excitation with Golgi-tendon-organ inhibition: a Hidler-Schmit-like law, OUR
+/// RECONSTRUCTION (SPASTICITY.md A6.2). Hidler & Schmit 2004 (IEEE Trans Neural Syst Rehabil Eng
+/// 12:166) explained the force plateau of spastic elbow flexors by an inhibitory force-feedback
+/// pathway beside the spindle's stretch reflex; their equations are not available, so this is a
+/// form with the properties they describe, not theirs:
+///     u = clamp[0,1]( g_v·max(0, v̂)^p + g_l·max(0, l̂ − l₀) − g_F·max(0, F̂ − F₀) )
+/// v̂ the fiber's lengthening speed / (l_o·v_max), l̂ the fiber length / l_o, F̂ the tendon force
+/// / F_o. The spindle's drive grows as a fractional power p of the stretch speed (their
+/// observation); the inhibition grows with force, so the force settles where drive and
+/// inhibition balance, at a plateau that rises with speed where without it (g_F = 0) the force
+/// keeps rising.
+class SpindleTendonOrganLaw : public ReflexLaw {
+public:
+    struct Parameters {
+        double velocity_gain = 0.0;     ///< g_v [normalized excitation], >= 0
+        double velocity_exponent = 0.5; ///< p, in (0, 1] (our default)
+        double length_gain = 0.0;       ///< g_l [per optimal fiber length], >= 0
+        double length_threshold = 1.0;  ///< l₀ [optimal fiber lengths]
+        double force_gain = 0.0;        ///< g_F [per max isometric force], >= 0
+        double force_threshold = 0.0;   ///< F₀ [max isometric forces], >= 0
+    };
+    explicit SpindleTendonOrganLaw(const Parameters& parameters);
+    double calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const override;
+    std::unique_ptr<ReflexLaw> clone() const override;
+    std::string describe() const override;
+    bool readsInput(ReflexInput input) const override; ///< a term's input if its gain is not 0
+    const Parameters& getParameters() const { return m_p; }
+
+private:
+    Parameters m_p;
+};
+
 } // namespace musclesim

@@ -1,0 +1,29 @@
+#include "ModelOptions.h"
+
+#include "musclesim/io/ExcitationText.h"
+#include "musclesim/io/OsimReader.h"
+#include "musclesim/io/ReflexText.h"
+
+namespace musclesim::app {
+
+ModelSpec loadModel(const ModelOptions& options) {
+    std::vector<io::PropertySetting> settings;
+    for (const std::string& text : options.settings) {
+        settings.push_back(io::parsePropertySetting(text));
+    }
+    ModelSpec spec = io::readOsimFile(options.model_path, settings);
+    for (const std::string& excitation : options.excitations) {
+        io::applyExcitationText(spec, excitation, "--excitation", options.model_path);
+    }
+    for (const std::string& reflex : options.reflexes) {
+        io::applyReflexText(spec, reflex, "--reflex");
+    }
+    spec.setEveryExcitationClamp(parseExcitationClamp(options.excitation_clamp));
+    if (options.activation_formulation) {
+        spec.setEveryActivationFormulation(*options.activation_formulation);
+    }
+    spec.validate(); // the reflexes' coordinates, and what they need of their muscles
+    return spec;
+}
+
+} // namespace musclesim::app

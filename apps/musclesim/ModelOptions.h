@@ -1,0 +1,27 @@
+#pragma once
+// What `run` and `stretch` (and any command that simulates one model file) take to make the model:
+// the file, --set settings, --excitation and --reflex forms, --clamp-excitation and
+// --activation-formulation, applied in that order and validated as a whole.
+
+#include "musclesim/model/ModelSpec.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace musclesim::app {
+
+struct ModelOptions {
+    std::string model_path;
+    std::vector<std::string> settings;     // "COMPONENT.PROPERTY=VALUE"
+    std::vector<std::string> excitations;  // "[MUSCLE=]FORM" (io/ExcitationText.h), in order
+    std::vector<std::string> reflexes;     // "[MUSCLE=]LAW:KEY=VALUE,..." (io/ReflexText.h)
+    std::string excitation_clamp = "none"; // none | unit | controls (model/ModelSpec.h)
+    std::optional<ActivationFormulation> activation_formulation; // every muscle's, if given
+};
+
+/// The model the options describe; throws std::invalid_argument (or the reader's errors) naming
+/// the file, option or form that is wrong.
+ModelSpec loadModel(const ModelOptions& options);
+
+} // namespace musclesim::app

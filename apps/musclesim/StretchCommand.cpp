@@ -1,0 +1,110 @@
+#include "StretchCommand.h"
+
+#include "StretchReport.h"
+#include "musclesim/io/AtomicFile.h"
+#include "musclesim/physics/NumberText.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace musclesim::app {
+
+namespace {
+constexpr double kDegToRad = M_PI / 180.0;
+} // namespace
+
+std::vector<double> parseSpeedList(const std::string& text, const std::string& option) {
+    std::vector<double> speeds_radps;
+    std::size_t start = 0;
+    while (true) {
+        const auto comma = text.find(',', start);
+        const std::string item = text.substr(start, comma - start);
+        const std::optional<double> value = parseNumber(item);
+        if (!value || !std::isfinite(*value) || *value <= 0.0) {
+            throw std::invalid_argument(option + " " + text + ": '" + item +
+                                        "' is not a speed > 0 deg/s (a speed of zero never "
+                                        "stretches); give speeds like 15,30,60");
+        }
+        speeds_radps.push_back(*value * kDegToRad);
+        if (comma == std::string::npos) {
+            return speeds_radps;
+        }
+        start = comma + 1;
+    }
+}
+
+int runStretchCommand(const StretchCommandOptions& options) {
+    const ModelSpec spec = loadModel(options);
+    if (options.format != "csv" && options.format != "sto") {
+        throw std::invalid_argument("--format " + options.format + ": allowed: csv or sto");
+    }
+
+    StretchTestOptions test;
+    test.coordinate = options.coordinate;
+    test.from_rad = options.from_deg * kDegToRad;
+    test.to_rad = options.to_deg * kDegToRad;
+    test.speeds_radps = parseSpeedList(options.speeds_degps, "--speeds");
+    test.hold_before_s = options.hold_before_s;
+    test.hold_after_s = options.hold_after_s;
+    test.corner_s = options.corner_s;
+    test.keep_gravity = options.gravity;
+    test.keep_excitations = !options.excitations.empty();
+    test.onset_threshold = options.onset_threshold;
+    test.simulation = options.simulation;
+    int reflexes = 0;
+    for (const MuscleSpec& muscle : spec.muscles) {
+        for (const ReflexSpec& reflex : muscle.reflexes) {
+            std::printf("musclesim: %s reflex '%s': %s, delay %g ms, lag %g ms\n",
+                        muscle.name.c_str(), reflex.name.c_str(), reflex.law->describe().c_str(),
+                        reflex.delay_s * 1000.0, reflex.lag_s * 1000.0);
+            ++reflexes;
+        }
+    }
+    if (reflexes == 0) {
+        std::printf("musclesim: the model has no reflex (add one with --reflex): the test "
+                    "measures the passive resistance only\n");
+    }
+
+    const std::filesystem::path directory(options.output_directory);
+    std::filesystem::create_directories(directory);
+    io::requireOutputFolder((directory / "stretch_summary.md").string(), "--out-dir");
+    const bool terminal = isatty(fileno(stderr)) != 0;
+    test.progress = [terminal](std::size_t k, std::size_t n, const char* which) {
+        // One line per run, so a log (or a scheduler's) shows where a long test is.
+        std::fprintf(stderr,
+                     terminal ? "\r  speed %zu of %zu, %s run   " : "  speed %zu of %zu, %s run\n",
+                     k + 1, n, which);
+        std::fflush(stderr);
+    };
+    const StretchTestResult result = runStretchTest(spec, test);
+    if (terminal) {
+        std::fprintf(stderr, "\r%*s\r", 40, "");
+    }
+
+    const std::string title = "Stretch test of " + spec.name + " (" + options.model_path + ")";
+    const StretchReportFiles files =
+        writeStretchReport(result, directory, "stretch", options.format, title);
+    std::printf("\n%s\n", formatStretchSummary(result, title).c_str());
+    for (const std::string& path : files.written) {
+        std::printf("wrote %s\n", path.c_str());
+    }
+    if (!result.completed()) {
+        for (const StretchTrial& trial : result.trials) {
+            for (const SimulationResult* run : {&trial.passive, &trial.reflex}) {
+                if (!run->completed) {
+                    std::fprintf(stderr, "musclesim: error: at %g deg/s (%s run): %s\n",
+                                 trial.speed_radps / kDegToRad,
+                                 run == &trial.passive ? "passive" : "reflex",
+                                 run->failure_message.c_str());
+                }
+            }
+        }
+        return 3;
+    }
+    return 0;
+}
+
+} // namespace musclesim::app
