@@ -82,8 +82,9 @@ io::Figure torqueAngleFigure(const StretchTestResult& result, const std::string&
     figure.title = title + ": torque against angle";
     figure.x_label = result.joint + " angle [deg] (the motor moves it from the first held angle "
                                     "to the last)";
-    figure.panels = {
-        {"resistance torque [N m]", {}}, {"reflex torque [N m]", {}}, {"reflex excitation", {}}};
+    figure.panels = {{"resistance torque [N m]", {}},
+                     {"reflex torque [N m]", {}},
+                     {"reflex excitation (before any clamp)", {}}};
     for (const StretchTrial& trial : result.trials) {
         const std::size_t rows = rowsOfTheMove(trial);
         std::vector<double> angle = trial.reflex.trajectory.getColumn(result.joint + "_angle");
@@ -106,7 +107,7 @@ io::Figure onsetSpeedFigure(const StretchTestResult& result, const std::string& 
     io::Figure figure;
     figure.title = title + ": reflex onset angle against stretch speed";
     figure.x_label = "stretch speed [deg/s]";
-    io::PlotSeries onsets{"onset (catch) angle", {}, {}};
+    io::PlotSeries onsets{"onset (catch) angle", {}, {}, true};
     for (const StretchTrial& trial : result.trials) {
         if (trial.onset_in_constant_speed) {
             onsets.x.push_back(trial.speed_radps * kRadToDeg);
@@ -133,8 +134,8 @@ io::Figure peakSpeedFigure(const StretchTestResult& result, const std::string& t
     io::Figure figure;
     figure.title = title + ": reflex torque against stretch speed";
     figure.x_label = "stretch speed [deg/s]";
-    io::PlotSeries peak{"peak reflex torque", {}, {}},
-        plateau{"plateau (mean over the second half of the stretch)", {}, {}};
+    io::PlotSeries peak{"peak reflex torque", {}, {}, true},
+        plateau{"plateau (mean over the second half of the stretch)", {}, {}, true};
     for (const StretchTrial& trial : result.trials) {
         peak.x.push_back(trial.speed_radps * kRadToDeg);
         peak.y.push_back(trial.peak_reflex_torque_Nm);

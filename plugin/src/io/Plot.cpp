@@ -46,9 +46,10 @@ std::string script(const Figure& figure, const std::string& png_path) {
                  : std::string("unset xlabel\n");
         s += "plot ";
         for (std::size_t k = 0; k < panel.series.size(); ++k) {
-            s += (k ? ", " : "") + std::string("$data") + std::to_string(block++) +
-                 " using 1:2 with lines linewidth 2 title " +
-                 detail::gnuplotQuoted(panel.series[k].label);
+            s += (k ? ", " : "") + std::string("$data") + std::to_string(block++) + " using 1:2 " +
+                 (panel.series[k].points ? "with points pointtype 7 pointsize 1.5"
+                                         : "with lines linewidth 2") +
+                 " title " + detail::gnuplotQuoted(panel.series[k].label);
         }
         s += "\n";
     }

@@ -123,9 +123,20 @@ std::vector<double> summedReflexExcitation(const Trajectory& trajectory, std::si
     return sum;
 }
 
+/// The longest transmission delay of any reflex of the model [s], 0 if none.
+double longestReflexDelay(const ModelSpec& spec) {
+    double longest_s = 0.0;
+    for (const MuscleSpec& muscle : spec.muscles) {
+        for (const ReflexSpec& reflex : muscle.reflexes) {
+            longest_s = std::max(longest_s, reflex.delay_s);
+        }
+    }
+    return longest_s;
+}
+
 void findOnset(StretchTrial& trial, const std::vector<double>& times,
                const std::vector<double>& reflex_excitation, double threshold,
-               const RampAndHold& motion) {
+               const RampAndHold& motion, double longest_delay_s) {
     for (std::size_t r = 0; r < times.size(); ++r) {
         if (reflex_excitation[r] > threshold) {
             double t = times[r];
@@ -149,8 +160,11 @@ void findOnset(StretchTrial& trial, const std::vector<double>& times,
             trial.has_onset = true;
             trial.onset_time_s = t;
             trial.onset_angle_rad = motion.calcAngle(t);
+            // What the reflexes sensed then (up to the longest delay earlier) was in the
+            // constant-speed stretch too, not in the first corner.
             trial.onset_in_constant_speed =
-                t >= motion.getConstantSpeedStart() && t <= motion.getConstantSpeedEnd();
+                t - longest_delay_s >= motion.getConstantSpeedStart() &&
+                t <= motion.getConstantSpeedEnd();
             return;
         }
     }
@@ -312,7 +326,8 @@ StretchTestResult runStretchTest(const ModelSpec& model, const StretchTestOption
                 trial.reflex_resistance_Nm[r] - trial.passive_resistance_Nm[r];
         }
         trial.reflex_excitation = summedReflexExcitation(trial.reflex.trajectory, rows);
-        findOnset(trial, times, trial.reflex_excitation, options.onset_threshold, *motion);
+        findOnset(trial, times, trial.reflex_excitation, options.onset_threshold, *motion,
+                  longestReflexDelay(base));
         summarizeTorques(trial, times, *motion);
         result.trials.push_back(std::move(trial));
     }

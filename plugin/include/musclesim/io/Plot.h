@@ -14,6 +14,7 @@ struct PlotSeries {
     std::string label;
     std::vector<double> x;
     std::vector<double> y;
+    bool points = false; ///< marks at the data points (measurements), not a line
 };
 
 struct PlotPanel {

@@ -24,7 +24,9 @@ Choices, where the clinical protocols leave it open (written here so the numbers
   (where Hidler and Schmit's force plateau is read); peak torque: the largest reflex torque of the
   trial.
 - Regression (Levin and Feldman's method, A6.1): onset angle against stretch speed over the trials
-  whose onset falls in the constant-speed stretch, by least squares. Its intercept is the tonic
+  whose onset falls in the constant-speed stretch, by least squares (and what the reflexes sensed
+  then, up to the model's longest reflex delay earlier, too: a reflex that still senses the first
+  corner's lower speed starts later than the law's line). Its intercept is the tonic
   stretch reflex threshold (TSRT, the angle a slow stretch starts the reflex at) and its slope, in
   seconds, the clinic's μ, positive when the reflex starts earlier in the stretch at higher speed.
   With a TSRT law u = g·max(0, s(q − λ) + μ·s·q̇) delayed by d, stretched at speed V in its
@@ -78,7 +80,9 @@ struct StretchTrial {
     std::vector<double> reflex_excitation;
     bool has_onset = false;
     double onset_time_s = NAN, onset_angle_rad = NAN;
-    bool onset_in_constant_speed = false; ///< used by the regression
+    /// The onset, and what the reflexes sensed then, in the constant-speed stretch: used by the
+    /// regression.
+    bool onset_in_constant_speed = false;
     double peak_reflex_torque_Nm = 0.0, peak_reflex_torque_angle_rad = NAN;
     double plateau_reflex_torque_Nm = 0.0; ///< mean over the constant-speed stretch's 2nd half
     /// The largest resistance over the constant-speed stretch (the corners' inertial torque
