@@ -7,6 +7,7 @@ add_executable(musclesim
     musclesim/ModelCommand.cpp
     musclesim/ModelOptions.cpp
     musclesim/Outputs.cpp
+    musclesim/PendulumCommand.cpp
     musclesim/Provenance.cpp
     musclesim/RunCommand.cpp
     musclesim/StretchCommand.cpp

@@ -17,3 +17,8 @@ add_executable(musclesim_robustness_sweep RobustnessSweep.cpp)
 target_link_libraries(musclesim_robustness_sweep PRIVATE musclesim::plugin)
 target_include_directories(musclesim_robustness_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 musclesim_set_warnings(musclesim_robustness_sweep)
+
+# What a reflex, and its transmission delay, cost in a stretch-test run.
+add_executable(musclesim_reflex_benchmark ReflexBenchmark.cpp)
+target_link_libraries(musclesim_reflex_benchmark PRIVATE musclesim::plugin benchmark::benchmark)
+musclesim_set_warnings(musclesim_reflex_benchmark)

@@ -66,6 +66,7 @@ add_library(musclesim_plugin
     src/simulation/Simulation.cpp
     src/simulation/Stepper.cpp
     src/simulation/StretchTest.cpp
+    src/simulation/PendulumTest.cpp
     src/simulation/Trajectory.cpp
     src/simulation/TrajectoryColumns.cpp
     src/simulation/TrajectoryStatistics.cpp

@@ -1,8 +1,11 @@
 #include "ModelOptions.h"
 
+#include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/ExcitationText.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/ReflexText.h"
+
+#include <stdexcept>
 
 namespace musclesim::app {
 
@@ -24,6 +27,16 @@ ModelSpec loadModel(const ModelOptions& options) {
     }
     spec.validate(); // the reflexes' coordinates, and what they need of their muscles
     return spec;
+}
+
+std::filesystem::path prepareOutputFolder(const ClinicalTestOptions& options) {
+    if (options.format != "csv" && options.format != "sto") {
+        throw std::invalid_argument("--format " + options.format + ": allowed: csv or sto");
+    }
+    const std::filesystem::path directory(options.output_directory);
+    std::filesystem::create_directories(directory);
+    io::requireOutputFolder((directory / "summary.md").string(), "--out-dir");
+    return directory;
 }
 
 } // namespace musclesim::app

@@ -4,6 +4,9 @@
 // --activation-formulation, applied in that order and validated as a whole.
 
 #include "musclesim/model/ModelSpec.h"
+#include "musclesim/simulation/Simulation.h"
+
+#include <filesystem>
 
 #include <optional>
 #include <string>
@@ -19,6 +22,19 @@ struct ModelOptions {
     std::string excitation_clamp = "none"; // none | unit | controls (model/ModelSpec.h)
     std::optional<ActivationFormulation> activation_formulation; // every muscle's, if given
 };
+
+/// What the virtual clinical tests (`stretch`, `pendulum`) share besides the model: the moved
+/// coordinate, where the results go and how the runs are integrated and sampled.
+struct ClinicalTestOptions : ModelOptions {
+    std::string coordinate; // "" for the model's only unlocked one
+    std::string output_directory;
+    std::string format = "csv";   // of the per-run tables: csv or sto
+    SimulationOptions simulation; // accuracy, integrator, output interval
+};
+
+/// Checks the format and creates (or checks) the output folder, before any run; throws
+/// std::invalid_argument naming the option.
+std::filesystem::path prepareOutputFolder(const ClinicalTestOptions& options);
 
 /// The model the options describe; throws std::invalid_argument (or the reader's errors) naming
 /// the file, option or form that is wrong.

@@ -38,9 +38,7 @@ std::vector<double> parseSpeedList(const std::string& text, const std::string& o
 
 int runStretchCommand(const StretchCommandOptions& options) {
     const ModelSpec spec = loadModel(options);
-    if (options.format != "csv" && options.format != "sto") {
-        throw std::invalid_argument("--format " + options.format + ": allowed: csv or sto");
-    }
+    const std::filesystem::path directory = prepareOutputFolder(options);
 
     StretchTestOptions test;
     test.coordinate = options.coordinate;
@@ -68,9 +66,6 @@ int runStretchCommand(const StretchCommandOptions& options) {
                     "measures the passive resistance only\n");
     }
 
-    const std::filesystem::path directory(options.output_directory);
-    std::filesystem::create_directories(directory);
-    io::requireOutputFolder((directory / "stretch_summary.md").string(), "--out-dir");
     const bool terminal = isatty(fileno(stderr)) != 0;
     test.progress = [terminal](std::size_t k, std::size_t n, const char* which) {
         // One line per run, so a log (or a scheduler's) shows where a long test is.

@@ -13,16 +13,13 @@ namespace musclesim::app {
 
 /// The model (ModelOptions: with --excitation the muscles keep a background contraction; without,
 /// they are relaxed) and the test's settings.
-struct StretchCommandOptions : ModelOptions {
+struct StretchCommandOptions : ClinicalTestOptions {
+    StretchCommandOptions() { output_directory = "stretch_results"; }
     std::string speeds_degps = "15,30,60,90,120,180,240";
     double from_deg = 120.0, to_deg = 20.0;
-    std::string coordinate;
     double hold_before_s = 0.5, hold_after_s = 1.0, corner_s = 0.05;
     bool gravity = false;
     double onset_threshold = 0.01;
-    std::string output_directory = "stretch_results";
-    std::string format = "csv";
-    SimulationOptions simulation; // accuracy, integrator, output interval
 };
 
 /// Exit codes: 0 success; 1 bad input; 3 a run stopped early (what was computed is written).

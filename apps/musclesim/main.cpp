@@ -6,6 +6,7 @@
 
 #include "DemoCommand.h"
 #include "ModelCommand.h"
+#include "PendulumCommand.h"
 #include "Provenance.h"
 #include "RunCommand.h"
 #include "StretchCommand.h"
@@ -183,6 +184,40 @@ const CLI::Validator kNonNegativeSeconds =
 const CLI::Validator kFiniteDegrees =
     numberRule([](double v) { return std::isfinite(v); }, "a finite angle in degrees");
 
+/// What stretch and pendulum share: the model (--set, --reflex, a background --excitation,
+/// --clamp-excitation), the moved coordinate, the output folder and format, sampling and
+/// integration.
+void addClinicalTestOptions(CLI::App& cmd, musclesim::app::ClinicalTestOptions& options,
+                            SharedSimulationOptions& shared) {
+    cmd.add_option("MODEL", options.model_path, "The .osim model file")->required();
+    addSetOption(cmd, options.settings);
+    cmd.add_option("--reflex", options.reflexes, musclesim::io::reflexTextHelp())
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    cmd.add_option("--excitation", options.excitations,
+                   "A background excitation, repeatable: [MUSCLE=]FORM as run's --excitation "
+                   "(with it every muscle keeps the model's control, those given replaced; "
+                   "without, every muscle is relaxed: excitation 0)")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    cmd.add_option("--clamp-excitation", options.excitation_clamp,
+                   "Bound each muscle's summed excitation: none, unit ([0, 1]) or controls")
+        ->capture_default_str();
+    cmd.add_option("--coordinate", options.coordinate,
+                   "The coordinate moved (default: the model's only unlocked one)");
+    cmd.add_option("--out-dir", options.output_directory, "Folder for the tables and figures")
+        ->capture_default_str();
+    cmd.add_option("--format", options.format, "The runs' tables: csv or sto")
+        ->capture_default_str();
+    options.simulation.output_interval_s = 0.005;
+    cmd.add_option("--output-interval", options.simulation.output_interval_s,
+                   "Sampling interval of outputs [s]")
+        ->check(kPositiveSeconds)
+        ->capture_default_str();
+    options.simulation.accuracy = 1e-7; // as run's default
+    addAccuracyAndIntegrator(cmd, options.simulation.accuracy, shared);
+}
+
 void addStretchCommand(CLI::App& app, musclesim::app::StretchCommandOptions& options,
                        SharedSimulationOptions& shared) {
     CLI::App* cmd = app.add_subcommand(
@@ -193,20 +228,7 @@ void addStretchCommand(CLI::App& app, musclesim::app::StretchCommandOptions& opt
         "and torques, a summary (onset angle, peak and plateau reflex torque per speed, and the "
         "onset angle regressed on speed: TSRT and mu) and figures into --out-dir. The arm moves "
         "in a horizontal plane (gravity off) unless --gravity");
-    cmd->add_option("MODEL", options.model_path, "The .osim model file")->required();
-    addSetOption(*cmd, options.settings);
-    cmd->add_option("--reflex", options.reflexes, musclesim::io::reflexTextHelp())
-        ->expected(1)
-        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    cmd->add_option("--excitation", options.excitations,
-                    "A background excitation, repeatable: [MUSCLE=]FORM as run's --excitation "
-                    "(with it every muscle keeps the model's control, those given replaced; "
-                    "without, every muscle is relaxed: excitation 0)")
-        ->expected(1)
-        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    cmd->add_option("--clamp-excitation", options.excitation_clamp,
-                    "Bound each muscle's summed excitation: none, unit ([0, 1]) or controls")
-        ->capture_default_str();
+    addClinicalTestOptions(*cmd, options, shared);
     cmd->add_option("--speeds", options.speeds_degps,
                     "Stretch speeds [deg/s], comma-separated, each > 0")
         ->capture_default_str();
@@ -216,8 +238,6 @@ void addStretchCommand(CLI::App& app, musclesim::app::StretchCommandOptions& opt
     cmd->add_option("--to", options.to_deg, "The angle held last [deg] (the stretched end)")
         ->check(kFiniteDegrees)
         ->capture_default_str();
-    cmd->add_option("--coordinate", options.coordinate,
-                    "The coordinate moved (default: the model's only unlocked one)");
     cmd->add_option("--hold-before", options.hold_before_s, "Time held at --from first [s]")
         ->check(kNonNegativeSeconds)
         ->capture_default_str();
@@ -234,17 +254,28 @@ void addStretchCommand(CLI::App& app, musclesim::app::StretchCommandOptions& opt
                     "Summed reflex excitation that marks the reflex onset, as an EMG threshold")
         ->check(numberRule([](double v) { return v > 0.0 && std::isfinite(v); }, "> 0"))
         ->capture_default_str();
-    cmd->add_option("--out-dir", options.output_directory, "Folder for the tables and figures")
-        ->capture_default_str();
-    cmd->add_option("--format", options.format, "The per-speed tables: csv or sto")
-        ->capture_default_str();
-    options.simulation.output_interval_s = 0.005;
-    cmd->add_option("--output-interval", options.simulation.output_interval_s,
-                    "Sampling interval of outputs [s]")
+}
+
+void addPendulumCommand(CLI::App& app, musclesim::app::PendulumCommandOptions& options,
+                        SharedSimulationOptions& shared) {
+    CLI::App* cmd = app.add_subcommand(
+        "pendulum",
+        "The pendulum (drop) test: the joint let go at rest from --release under the model's "
+        "gravity with the muscles relaxed, once with the model's reflexes removed and once with "
+        "them; writes both runs, a summary (first swing, number of swings, resting angle) and a "
+        "figure into --out-dir. Pose the other joints with --set (e.g. the study arm's upper arm "
+        "horizontal: --set /jointset/shoulder/shoulder_coord_0.default_value=-1.5708)");
+    addClinicalTestOptions(*cmd, options, shared);
+    cmd->add_option("--release", options.release_deg, "The angle let go from [deg]")
+        ->check(kFiniteDegrees)
+        ->required();
+    cmd->add_option("--duration", options.duration_s, "Simulated time after the release [s]")
         ->check(kPositiveSeconds)
         ->capture_default_str();
-    options.simulation.accuracy = 1e-7; // as run's default
-    addAccuracyAndIntegrator(*cmd, options.simulation.accuracy, shared);
+    cmd->add_option("--swing-threshold", options.swing_threshold_deg,
+                    "Smallest half-swing counted [deg]")
+        ->check(numberRule([](double v) { return v > 0.0 && std::isfinite(v); }, "> 0"))
+        ->capture_default_str();
 }
 
 /// Applies the shared options that are not SimulationOptions fields.
@@ -280,6 +311,10 @@ int main(int argc, char** argv) {
     musclesim::app::StretchCommandOptions stretch_options;
     SharedSimulationOptions stretch_shared;
     addStretchCommand(app, stretch_options, stretch_shared);
+
+    musclesim::app::PendulumCommandOptions pendulum_options;
+    SharedSimulationOptions pendulum_shared;
+    addPendulumCommand(app, pendulum_options, pendulum_shared);
 
     musclesim::app::StudyOptions study_options;
     SharedSimulationOptions study_shared;
@@ -326,6 +361,12 @@ int main(int argc, char** argv) {
                 musclesim::parseIntegratorKind(stretch_shared.integrator);
             stretch_options.activation_formulation = activationFormulationOf(stretch_shared);
             return musclesim::app::runStretchCommand(stretch_options);
+        }
+        if (app.got_subcommand("pendulum")) {
+            pendulum_options.simulation.integrator =
+                musclesim::parseIntegratorKind(pendulum_shared.integrator);
+            pendulum_options.activation_formulation = activationFormulationOf(pendulum_shared);
+            return musclesim::app::runPendulumCommand(pendulum_options);
         }
         if (study->parsed()) {
             study_options.integrator = musclesim::parseIntegratorKind(study_shared.integrator);

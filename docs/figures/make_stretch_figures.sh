@@ -6,7 +6,10 @@
 #   the summary docs/figures/stretch_summary.md;
 # - our Hidler-Schmit-like spindle reflex (velocity gain 2, exponent 0.5, 30 ms delay) without and
 #   with tendon-organ inhibition (gain 4 above 0.05 F_o), 120 to 60 degrees, plateau (and peak)
-#   reflex torque against speed: docs/figures/stretch_inhibition.png.
+#   reflex torque against speed: docs/figures/stretch_inhibition.png;
+# - the pendulum test of the same spastic biceps (TSRT 100 degrees, mu 0.25 s, 30 ms delay), the
+#   upper arm horizontal, the forearm let go at 120 degrees: docs/figures/pendulum.png and
+#   docs/figures/pendulum_summary.md.
 #   bash docs/figures/make_stretch_figures.sh [BUILD_DIR]
 set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -42,4 +45,9 @@ plot "${work}/spindle_0/stretch_summary.csv" every ::1 using 1:7 with linespoint
      "${work}/spindle_4/stretch_summary.csv" every ::1 using 1:5 with points pt 6 ps 1.5 \
          title "peak, with inhibition"
 GNUPLOT
-echo "wrote docs/figures/stretch_*.png and docs/figures/stretch_summary.md"
+"${app}" pendulum models/study_arm.osim --release 120 \
+    --set /jointset/shoulder/shoulder_coord_0.default_value=-1.5707963267948966 \
+    --reflex tsrt:threshold_deg=100,stretch=decreasing,mu_s=0.25,gain_per_rad=1,delay_ms=30 \
+    --out-dir "${work}/pendulum" > /dev/null
+cp "${work}/pendulum/pendulum.png" "${work}/pendulum/pendulum_summary.md" docs/figures/
+echo "wrote docs/figures/stretch_*.png, pendulum.png and their summaries"

@@ -845,5 +845,31 @@ TEST_F(AppCli, StretchTestsTheArmAndWritesTablesSummaryAndFigures) {
     }
 }
 
+TEST_F(AppCli, PendulumDropsTheArmWithAndWithoutReflexes) {
+    const std::string models = MUSCLESIM_MODELS_DIR;
+    const std::string out = path("pendulum");
+    const std::string posed = models + "/study_arm.osim --set " +
+                              "/jointset/shoulder/shoulder_coord_0.default_value=-1.5707963267948966";
+    const Invocation r = run("pendulum " + posed + " --release 120 --duration 2 " +
+                             "--reflex tsrt:threshold_deg=100,stretch=decreasing,mu_s=0.25," +
+                             "delay_ms=30 --out-dir " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "| reflexes off (passive) | 52.6")) << r.output;
+    for (const char* file : {"pendulum_passive.csv", "pendulum_reflex.csv", "pendulum_summary.md"}) {
+        EXPECT_TRUE(fs::exists(fs::path(out) / file)) << file;
+    }
+    // The passive run is a plain run of the relaxed arm released at 120°: the same rows.
+    const auto passive = test::CsvTable::read(out + "/pendulum_passive.csv");
+    EXPECT_DOUBLE_EQ(passive.getColumn("elbow_angle").front(), 120.0 * M_PI / 180.0);
+    EXPECT_EQ(passive.getColumn("excitation").back(), 0.0);
+    const Invocation missing = run("pendulum " + posed + " --out-dir " + out);
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_TRUE(contains(missing.output, "--release is required")) << missing.output;
+    const Invocation locked =
+        run("pendulum " + posed + " --release 30 --coordinate shoulder_coord_0 --out-dir " + out);
+    EXPECT_EQ(locked.exit_code, 1);
+    EXPECT_TRUE(contains(locked.output, "coordinate 'shoulder_coord_0' is locked")) << locked.output;
+}
+
 } // namespace
 } // namespace musclesim

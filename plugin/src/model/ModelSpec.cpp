@@ -236,4 +236,42 @@ void ModelSpec::setEveryActivationFormulation(ActivationFormulation formulation)
     }
 }
 
+void ModelSpec::relaxEveryMuscle() {
+    setEveryExcitation(std::make_shared<const ConstantExcitation>(0.0));
+    for (MuscleSpec& muscle : muscles) {
+        MillardMuscleParameters& p = muscle.parameters;
+        p.default_activation = ActivationDynamics(p.activation).calcSteadyStateActivation(0.0);
+    }
+}
+
+PinJointSpec& ModelSpec::findUnlockedJoint(const std::string& coordinate,
+                                           const std::string& context) {
+    PinJointSpec* found = nullptr;
+    int matching = 0;
+    for (PinJointSpec& joint : joints) {
+        if (coordinate.empty() ? !joint.locked : joint.coordinate_name == coordinate) {
+            found = found ? found : &joint;
+            ++matching;
+        }
+    }
+    if (coordinate.empty() && matching != 1) {
+        throw InvalidModelError(context + ": model '" + name + "' has " + std::to_string(matching) +
+                                " unlocked coordinates; name the one to move");
+    }
+    if (!found) {
+        std::string known;
+        for (const PinJointSpec& joint : joints) {
+            known += (known.empty() ? "" : ", ") + joint.coordinate_name;
+        }
+        throw InvalidModelError(context + ": model '" + name + "' has no coordinate '" +
+                                coordinate + "'; it has: " + known);
+    }
+    if (found->locked) {
+        throw InvalidModelError(context + ": coordinate '" + found->coordinate_name +
+                                "' is locked; a locked joint cannot be moved (unlock it with "
+                                "--set)");
+    }
+    return *found;
+}
+
 } // namespace musclesim

@@ -1,5 +1,6 @@
 #include "musclesim/simulation/StretchTest.h"
 
+#include "ReflexesOffAndOn.h"
 #include "musclesim/physics/ParameterError.h"
 
 #include <algorithm>
@@ -16,38 +17,6 @@ constexpr double kDegreesPerRadian = 180.0 / M_PI;
 /// reads 120, not 119.99999999999999.
 double inDegrees(double radians) {
     return std::stod(formatNumber(radians * kDegreesPerRadian, 12));
-}
-
-/// The joint whose coordinate the motor moves: the named one, or the model's only unlocked one.
-PinJointSpec& findStretchedJoint(ModelSpec& spec, const std::string& coordinate) {
-    PinJointSpec* found = nullptr;
-    int unlocked = 0;
-    for (PinJointSpec& joint : spec.joints) {
-        if (coordinate.empty() ? !joint.locked : joint.coordinate_name == coordinate) {
-            found = found ? found : &joint;
-            ++unlocked;
-        }
-    }
-    if (coordinate.empty() && unlocked != 1) {
-        throw InvalidModelError(std::string(kComponent) + ": model '" + spec.name + "' has " +
-                                std::to_string(unlocked) +
-                                " unlocked coordinates; name the one to stretch");
-    }
-    if (!found) {
-        std::string known;
-        for (const PinJointSpec& joint : spec.joints) {
-            known += (known.empty() ? "" : ", ") + joint.coordinate_name;
-        }
-        throw InvalidModelError(std::string(kComponent) + ": model '" + spec.name +
-                                "' has no coordinate '" + coordinate + "'; it has: " + known);
-    }
-    if (found->locked) {
-        throw InvalidModelError(std::string(kComponent) + ": coordinate '" +
-                                found->coordinate_name +
-                                "' is locked; a locked joint cannot be "
-                                "stretched (unlock it with --set)");
-    }
-    return *found;
 }
 
 void validateOptions(const StretchTestOptions& options) {
@@ -162,9 +131,8 @@ void findOnset(StretchTrial& trial, const std::vector<double>& times,
             trial.onset_angle_rad = motion.calcAngle(t);
             // What the reflexes sensed then (up to the longest delay earlier) was in the
             // constant-speed stretch too, not in the first corner.
-            trial.onset_in_constant_speed =
-                t - longest_delay_s >= motion.getConstantSpeedStart() &&
-                t <= motion.getConstantSpeedEnd();
+            trial.onset_in_constant_speed = t - longest_delay_s >= motion.getConstantSpeedStart() &&
+                                            t <= motion.getConstantSpeedEnd();
             return;
         }
     }
@@ -250,19 +218,14 @@ bool StretchTestResult::completed() const {
 StretchTestResult runStretchTest(const ModelSpec& model, const StretchTestOptions& options) {
     validateOptions(options);
     ModelSpec base = model;
-    PinJointSpec& stretched = findStretchedJoint(base, options.coordinate);
+    PinJointSpec& stretched = base.findUnlockedJoint(options.coordinate, kComponent);
     if (!options.keep_gravity) {
         base.gravity_mps2 = {0.0, 0.0, 0.0};
     }
     if (!options.keep_excitations) {
-        base.setEveryExcitation(std::make_shared<const ConstantExcitation>(0.0));
-        // Relaxed from the start: activation at the steady state of excitation 0 (a_min), not
-        // the file's default_activation, whose decay would lengthen the fibers in the first hold
-        // and set off any velocity-sensing reflex before the motor moves.
-        for (MuscleSpec& muscle : base.muscles) {
-            MillardMuscleParameters& p = muscle.parameters;
-            p.default_activation = ActivationDynamics(p.activation).calcSteadyStateActivation(0.0);
-        }
+        // Relaxed from the start (the file's default_activation decaying would lengthen the
+        // fibers in the first hold and set off any velocity-sensing reflex before the motor moves).
+        base.relaxEveryMuscle();
     }
     stretched.default_value_rad = options.from_rad;
     stretched.default_speed_radps = 0.0;
@@ -284,19 +247,9 @@ StretchTestResult runStretchTest(const ModelSpec& model, const StretchTestOption
         const auto motion = std::make_shared<const RampAndHold>(ramp);
         stretched.prescribed_angle = motion;
 
-        ModelSpec passive_spec = base;
-        for (MuscleSpec& muscle : passive_spec.muscles) {
-            muscle.reflexes.clear();
-        }
-        const BuiltModel reflex_model(base);
-        const BuiltModel passive_model(passive_spec);
-
-        SimulationOptions simulation = options.simulation;
+        const detail::ReflexesOffAndOn models(base);
+        SimulationOptions simulation = models.stepAlike(options.simulation);
         simulation.t_end_s = motion->getMoveEnd() + options.hold_after_s;
-        // The passive run steps as the reflex run must (simulate() caps a delayed reflex's
-        // steps), so the two differ only by what the reflexes do.
-        simulation.max_step_s =
-            std::min(simulation.max_step_s, reflex_model.getShortestReflexDelay() / 4.0);
 
         StretchTrial trial;
         trial.speed_radps = ramp.speed_radps;
@@ -306,11 +259,11 @@ StretchTestResult runStretchTest(const ModelSpec& model, const StretchTestOption
         if (options.progress) {
             options.progress(k, n, "passive");
         }
-        trial.passive = simulate(passive_model, simulation);
+        trial.passive = simulate(models.without_reflexes, simulation);
         if (options.progress) {
             options.progress(k, n, "reflex");
         }
-        trial.reflex = simulate(reflex_model, simulation);
+        trial.reflex = simulate(models.with_reflexes, simulation);
 
         const std::size_t rows =
             std::min(trial.passive.trajectory.getNumRows(), trial.reflex.trajectory.getNumRows());

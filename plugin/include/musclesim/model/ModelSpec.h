@@ -126,6 +126,13 @@ struct ModelSpec {
     void setEveryExcitation(const std::shared_ptr<const ExcitationSource>& excitation);
     /// Bounds every muscle's summed excitation so (what `--clamp-excitation` does).
     void setEveryExcitationClamp(ExcitationClamp clamp);
+    /// Relaxes every muscle: excitation 0 and activation starting at that excitation's steady
+    /// state (a_min), not default_activation, so nothing moves at rest (what the virtual clinical
+    /// tests do).
+    void relaxEveryMuscle();
+    /// The joint of `coordinate`, or with "" the model's only unlocked one; throws
+    /// InvalidModelError beginning with `context` if there is none, several, or it is locked.
+    PinJointSpec& findUnlockedJoint(const std::string& coordinate, const std::string& context);
     /// Gives every muscle this activation formulation (what `--activation-formulation` does).
     void setEveryActivationFormulation(ActivationFormulation formulation);
 };

@@ -1,0 +1,56 @@
+#pragma once
+/** @file
+The pendulum (drop) test (SPASTICITY.md A6.5, A7 item 6b; Wartenberg's test, Feng and Mak 2002
+for the elbow): the limb is held at a release angle, let go under gravity with the muscles relaxed,
+and left to swing; once with the model's reflexes removed and once with them. A spastic reflex
+brakes the first swing, shortens and damps the swings, and may shift where the limb comes to rest.
+
+What is measured, per run (choices written here so the numbers can be read):
+- first swing: the angle travelled from the release to the first reversal of the motion
+  [rad, >= 0], and that reversal angle;
+- swings: the number of half-swings (the motion between successive reversals, the drop from the
+  release the first, the last one up to the run's end) that travel at least
+  `swing_threshold_rad`;
+- resting angle: the mean angle over the last 10 % of the run.
+*/
+
+#include "musclesim/model/ModelSpec.h"
+#include "musclesim/simulation/Simulation.h"
+
+#include <string>
+
+namespace musclesim {
+
+struct PendulumTestOptions {
+    std::string coordinate;        ///< "" for the model's only unlocked one
+    double release_rad = 0.0;      ///< the angle let go from (at rest)
+    double duration_s = 5.0;       ///< > 0
+    bool keep_excitations = false; ///< false: every muscle relaxed (StretchTest.h)
+    double swing_threshold_rad = 2.0 * M_PI / 180.0; ///< > 0: smaller motions are not swings
+    SimulationOptions simulation; ///< integrator, accuracy, sampling (t_end = duration)
+};
+
+struct PendulumRun {
+    SimulationResult result;
+    double first_swing_rad = 0.0;
+    double first_reversal_angle_rad = NAN; ///< NaN if the motion never reversed
+    int num_swings = 0;
+    double resting_angle_rad = NAN;
+};
+
+struct PendulumTestResult {
+    std::string coordinate, joint;
+    PendulumRun passive; ///< the model's reflexes removed
+    PendulumRun reflex;  ///< with them
+};
+
+/// The measures of one run of `coordinate`'s joint angle column `<joint>_angle`.
+PendulumRun measurePendulumRun(SimulationResult result, const std::string& joint,
+                               double release_rad, double swing_threshold_rad);
+
+/// Runs the test on `model` under its own gravity. Throws InvalidModelError /
+/// InvalidParameterError naming the option for bad input (an unknown or locked coordinate, a
+/// duration or threshold <= 0, a non-finite angle, a model without gravity).
+PendulumTestResult runPendulumTest(const ModelSpec& model, const PendulumTestOptions& options);
+
+} // namespace musclesim
