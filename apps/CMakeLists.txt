@@ -13,6 +13,7 @@ add_executable(musclesim
     musclesim/StretchCommand.cpp
     musclesim/StretchReport.cpp
     musclesim/StudyCommand.cpp
+    musclesim/StudySpasticity.cpp
     musclesim/SweepCommand.cpp)
 target_compile_definitions(musclesim PRIVATE
     MUSCLESIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"

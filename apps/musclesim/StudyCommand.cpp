@@ -2,6 +2,7 @@
 
 #include "Outputs.h"
 #include "Provenance.h"
+#include "StudySpasticity.h"
 #include "musclesim/io/Animation.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/OsimReader.h"
@@ -68,7 +69,7 @@ void printSummary(const RunSummary& s, const SimulationResult& result) {
 }
 
 void writeMarkdownSummary(const std::vector<RunSummary>& runs, const std::filesystem::path& path,
-                          const StudyOptions& options) {
+                          const StudyOptions& options, const std::string& appendix) {
     std::ostringstream out;
     char line[512];
     out << "# The study's three simulations, musclesim (OpenSim 4.5.2 physics)\n\n";
@@ -111,6 +112,7 @@ void writeMarkdownSummary(const std::vector<RunSummary>& runs, const std::filesy
     out << "\nThe study states neither its angle convention nor its frames, and a 109 N muscle "
            "that reaches only 9.4 N cannot be recovered from the parameters it gives, so these "
            "runs reproduce the study as described, not as reported (see the README).\n";
+    out << appendix;
     io::writeTextFileAtomically(path.string(), out.str());
 }
 
@@ -233,10 +235,19 @@ int runStudy(const StudyOptions& options) {
     if (trajectories.size() == 3) {
         io::renderPng(combinedFigure(trajectories), (directory / "study_combined.png").string());
     }
-    writeMarkdownSummary(summaries, directory / "study_summary.md", options);
+    // The spasticity section: the study's closing proposal, a patient with spasticity.
+    const SpasticityReport spasticity = runStudySpasticity(arm, options, directory);
+    std::printf("%s\n", spasticity.markdown.c_str());
+    if (!spasticity.completed) {
+        std::fprintf(stderr, "musclesim: a spasticity run stopped early (see study_summary.md)\n");
+        exit_code = 3;
+    }
+    writeMarkdownSummary(summaries, directory / "study_summary.md", options, spasticity.markdown);
     if (exit_code == 0) {
         std::printf("Wrote into %s/: study_sim{1,2,3}.{sto,csv,png}, study_combined.png, "
-                    "study_sim1.gif (the arm moving), study_sim1_frames.png, study_summary.md\n",
+                    "study_sim1.gif (the arm moving), study_sim1_frames.png, study_summary.md, "
+                    "and for spasticity: study_sim1_{healthy,spastic}.csv, study_spasticity.png, "
+                    "study_stretch_* (the stretch test: tables, summary, figures)\n",
                     directory.c_str());
     } else {
         std::printf("Wrote into %s/: study_sim{1,2,3}.{sto,csv} (a stopped run's rows so far), "

@@ -5,6 +5,7 @@
 #   docs/figures/flexor_extensor.png         excitations, elbow angle, fiber forces
 #   docs/figures/flexor_extensor_stills.png  five frames of `run --animate`
 #   docs/figures/study_sim1_frames.png       five frames of results/study_sim1.gif
+#   docs/figures/study_spasticity.png        the study's simulation 1, healthy and spastic biceps
 #   bash docs/figures/make_flexor_extensor_figures.sh [BUILD_DIR]
 set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -16,3 +17,4 @@ study_dir="$(mktemp -d)"
 trap 'rm -rf "${study_dir}"' EXIT
 "${app}" study --out-dir "${study_dir}" > /dev/null
 cp "${study_dir}/study_sim1_frames.png" docs/figures/study_sim1_frames.png
+cp "${study_dir}/study_spasticity.png" docs/figures/study_spasticity.png

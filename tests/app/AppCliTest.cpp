@@ -378,6 +378,31 @@ TEST_F(AppCli, StudyFillsTheResultsFolder) {
     EXPECT_TRUE(contains(text, "What the study reports")) << text;
     // Every run's last row is at 10 s.
     EXPECT_EQ(test::CsvTable::read(path("results/study_sim3.csv")).getColumn("time").back(), 10.0);
+
+    // The spasticity section: a healthy biceps, its reflex threshold outside the joint's range,
+    // runs simulation 1 as without any reflex (to the integrators' accuracy: its 30 ms delay caps
+    // the steps, so the runs step differently); the spastic one catches the arm's first drop.
+    for (const char* file : {"study_sim1_healthy.csv", "study_sim1_spastic.csv",
+                             "study_spasticity.png", "study_stretch_summary.md",
+                             "study_stretch_torque_angle.png", "study_stretch_60dps.csv"}) {
+        EXPECT_TRUE(fs::exists(path("results/") + file)) << file;
+    }
+    EXPECT_TRUE(contains(text, "## Spasticity: simulation 1 with a healthy and a spastic biceps"));
+    EXPECT_TRUE(contains(text, "TSRT 84.43°, slope μ 0.2200 s")) << text; // 85° less thr/g
+    const auto plain =
+        test::CsvTable::read(path("results/study_sim1.csv")).getColumn("elbow_angle");
+    const auto healthy =
+        test::CsvTable::read(path("results/study_sim1_healthy.csv")).getColumn("elbow_angle");
+    const auto spastic =
+        test::CsvTable::read(path("results/study_sim1_spastic.csv")).getColumn("elbow_angle");
+    ASSERT_EQ(healthy.size(), plain.size());
+    double largest_difference_rad = 0.0;
+    for (std::size_t k = 0; k < plain.size(); ++k) {
+        largest_difference_rad = std::max(largest_difference_rad, std::abs(healthy[k] - plain[k]));
+    }
+    EXPECT_LT(largest_difference_rad, 3e-7); // measured 2.6e-8 rad (bs23-rosw at 1e-7); ~10x
+    EXPECT_GT(*std::min_element(spastic.begin(), spastic.end()),
+              *std::min_element(plain.begin(), plain.end()) + 3.0 * M_PI / 180.0); // 84.4 vs 79.4
 }
 
 TEST_F(AppCli, AStudyWhoseRunStopsSaysSoAndExitsAsRunDoes) {
@@ -848,14 +873,16 @@ TEST_F(AppCli, StretchTestsTheArmAndWritesTablesSummaryAndFigures) {
 TEST_F(AppCli, PendulumDropsTheArmWithAndWithoutReflexes) {
     const std::string models = MUSCLESIM_MODELS_DIR;
     const std::string out = path("pendulum");
-    const std::string posed = models + "/study_arm.osim --set " +
-                              "/jointset/shoulder/shoulder_coord_0.default_value=-1.5707963267948966";
+    const std::string posed =
+        models + "/study_arm.osim --set " +
+        "/jointset/shoulder/shoulder_coord_0.default_value=-1.5707963267948966";
     const Invocation r = run("pendulum " + posed + " --release 120 --duration 2 " +
                              "--reflex tsrt:threshold_deg=100,stretch=decreasing,mu_s=0.25," +
                              "delay_ms=30 --out-dir " + out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "| reflexes off (passive) | 52.6")) << r.output;
-    for (const char* file : {"pendulum_passive.csv", "pendulum_reflex.csv", "pendulum_summary.md"}) {
+    for (const char* file :
+         {"pendulum_passive.csv", "pendulum_reflex.csv", "pendulum_summary.md"}) {
         EXPECT_TRUE(fs::exists(fs::path(out) / file)) << file;
     }
     // The passive run is a plain run of the relaxed arm released at 120°: the same rows.
@@ -868,7 +895,8 @@ TEST_F(AppCli, PendulumDropsTheArmWithAndWithoutReflexes) {
     const Invocation locked =
         run("pendulum " + posed + " --release 30 --coordinate shoulder_coord_0 --out-dir " + out);
     EXPECT_EQ(locked.exit_code, 1);
-    EXPECT_TRUE(contains(locked.output, "coordinate 'shoulder_coord_0' is locked")) << locked.output;
+    EXPECT_TRUE(contains(locked.output, "coordinate 'shoulder_coord_0' is locked"))
+        << locked.output;
 }
 
 } // namespace
