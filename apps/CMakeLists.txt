@@ -28,7 +28,7 @@ endif()
 include(GNUInstallDirs)
 install(TARGETS musclesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/models/readme_arm.osim ${PROJECT_SOURCE_DIR}/models/study_arm.osim
-        ${PROJECT_SOURCE_DIR}/models/flexor_extensor_arm.osim
+        ${PROJECT_SOURCE_DIR}/models/flexor_extensor_arm.osim ${PROJECT_SOURCE_DIR}/models/spastic_arm.osim
         DESTINATION ${CMAKE_INSTALL_DATADIR}/musclesim/models)
 
 # The embedding example (docs/EMBEDDING.md): the library used from a plain Simbody program.

@@ -5,6 +5,7 @@
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/ReflexText.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace musclesim::app {
@@ -27,6 +28,23 @@ ModelSpec loadModel(const ModelOptions& options) {
     }
     spec.validate(); // the reflexes' coordinates, and what they need of their muscles
     return spec;
+}
+
+int printWhatDrivesTheMuscles(const ModelSpec& spec, bool with_excitations) {
+    int reflexes = 0;
+    for (const MuscleSpec& muscle : spec.muscles) {
+        if (with_excitations) {
+            std::printf("musclesim: %s excitation: %s\n", muscle.name.c_str(),
+                        muscle.excitation ? muscle.excitation->describe().c_str() : "constant 0");
+        }
+        for (const ReflexSpec& reflex : muscle.reflexes) {
+            std::printf("musclesim: %s reflex '%s': %s, delay %g ms, lag %g ms\n",
+                        muscle.name.c_str(), reflex.name.c_str(), reflex.law->describe().c_str(),
+                        reflex.delay_s * 1000.0, reflex.lag_s * 1000.0);
+            ++reflexes;
+        }
+    }
+    return reflexes;
 }
 
 std::filesystem::path prepareOutputFolder(const ClinicalTestOptions& options) {

@@ -36,6 +36,10 @@ struct ClinicalTestOptions : ModelOptions {
 /// std::invalid_argument naming the option.
 std::filesystem::path prepareOutputFolder(const ClinicalTestOptions& options);
 
+/// Prints each muscle's reflexes (and with `with_excitations` its prescribed excitation first),
+/// a line each; returns the number of reflexes.
+int printWhatDrivesTheMuscles(const ModelSpec& spec, bool with_excitations);
+
 /// The model the options describe; throws std::invalid_argument (or the reader's errors) naming
 /// the file, option or form that is wrong.
 ModelSpec loadModel(const ModelOptions& options);

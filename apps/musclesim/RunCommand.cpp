@@ -57,14 +57,7 @@ int runModel(const RunOptions& options) {
         requireAnimationPath(*options.stills_path, ".png", "--stills", spec);
     }
     const BuiltModel model(spec);
-    for (const MuscleSpec& muscle : spec.muscles) { // what drives each muscle, and from where
-        std::printf("musclesim: %s excitation: %s\n", muscle.name.c_str(),
-                    muscle.excitation ? muscle.excitation->describe().c_str() : "constant 0");
-        for (const ReflexSpec& reflex : muscle.reflexes) {
-            std::printf("musclesim: %s reflex '%s': %s\n", muscle.name.c_str(), reflex.name.c_str(),
-                        reflex.law->describe().c_str());
-        }
-    }
+    printWhatDrivesTheMuscles(spec, true);
 
     SimulationOptions simulation = options.simulation;
     const bool terminal = isatty(fileno(stderr)) != 0;

@@ -52,15 +52,7 @@ int runStretchCommand(const StretchCommandOptions& options) {
     test.keep_excitations = !options.excitations.empty();
     test.onset_threshold = options.onset_threshold;
     test.simulation = options.simulation;
-    int reflexes = 0;
-    for (const MuscleSpec& muscle : spec.muscles) {
-        for (const ReflexSpec& reflex : muscle.reflexes) {
-            std::printf("musclesim: %s reflex '%s': %s, delay %g ms, lag %g ms\n",
-                        muscle.name.c_str(), reflex.name.c_str(), reflex.law->describe().c_str(),
-                        reflex.delay_s * 1000.0, reflex.lag_s * 1000.0);
-            ++reflexes;
-        }
-    }
+    const int reflexes = printWhatDrivesTheMuscles(spec, false);
     if (reflexes == 0) {
         std::printf("musclesim: the model has no reflex (add one with --reflex): the test "
                     "measures the passive resistance only\n");

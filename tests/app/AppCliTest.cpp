@@ -738,6 +738,18 @@ TEST_F(AppCli, ReflexesFromTheCommandLineActAsFromTheModelFile) {
     const auto reflex = table.getColumn("reflex_reflex");
     EXPECT_GT(*std::max_element(reflex.begin(), reflex.end()), 0.01); // it acted
 
+    // models/spastic_arm.osim, musclesim's own MusclesimReflex element in the ControllerSet, is
+    // the same reflex given on the command line.
+    const Invocation spastic_file =
+        run("run " + models + "/spastic_arm.osim --t-end 2 --out " + path("spastic_file.csv"));
+    ASSERT_EQ(spastic_file.exit_code, 0) << spastic_file.output;
+    const Invocation spastic_cli =
+        run("run " + models + "/study_arm.osim --t-end 2 --out " + path("spastic_cli.csv") +
+            " --reflex biceps=tsrt:threshold_deg=85,stretch=decreasing,mu_s=0.25,gain_per_rad=1," +
+            "delay_ms=30,name=spastic");
+    ASSERT_EQ(spastic_cli.exit_code, 0) << spastic_cli.output;
+    EXPECT_EQ(fileText(path("spastic_file.csv")), fileText(path("spastic_cli.csv")));
+
     // Two laws on one muscle, each with its column; the total is the excitation column.
     const Invocation two =
         run("run " + models + "/study_arm.osim --t-end 1 --reflex toy " +

@@ -575,5 +575,63 @@ TEST(OsimReflexes, BadToyReflexControllersAreRefusedWithTheLine) {
         << errorOf(text);
 }
 
+/// The study file with a MusclesimReflex (its inner XML `inner`) after its PrescribedController.
+std::string studyOsimWithMusclesimReflex(const std::string& inner) {
+    return studyOsimWith("</PrescribedController>",
+                         "</PrescribedController><MusclesimReflex name=\"spastic\">" + inner +
+                             "</MusclesimReflex>");
+}
+
+TEST(OsimReflexes, AMusclesimReflexTakesAnyLawWithTheCommandLinesKeys) {
+    const ModelSpec model = io::parseOsimText(
+        studyOsimWithMusclesimReflex(
+            "<socket_actuators>/forceset/biceps</socket_actuators><law>tsrt</law>"
+            "<parameters>threshold_deg=85,stretch=decreasing,mu_s=0.25</parameters>"
+            "<delay>0.03</delay><lag>0.01</lag>"),
+        "arm.osim");
+    ASSERT_EQ(model.muscles[0].reflexes.size(), 1u);
+    const ReflexSpec& reflex = model.muscles[0].reflexes[0];
+    EXPECT_EQ(reflex.name, "spastic");
+    EXPECT_EQ(reflex.delay_s, 0.03);
+    EXPECT_EQ(reflex.lag_s, 0.01);
+    const auto& law = dynamic_cast<const StretchThresholdLaw&>(*reflex.law);
+    EXPECT_EQ(law.getParameters().threshold_rad, 85.0 * M_PI / 180.0);
+    EXPECT_EQ(law.getParameters().velocity_sensitivity_s, 0.25);
+    EXPECT_EQ(law.getCoordinate(), "elbow_coord_0"); // the model's one unlocked coordinate
+    const ModelSpec spindle = io::parseOsimText(
+        studyOsimWithMusclesimReflex("<actuator_list>biceps</actuator_list><law>spindle</law>"
+                                     "<parameters>velocity_gain=2,force_gain=4</parameters>"),
+        "arm.osim");
+    EXPECT_EQ(dynamic_cast<const SpindleTendonOrganLaw&>(*spindle.muscles[0].reflexes[0].law)
+                  .getParameters()
+                  .force_gain,
+              4.0);
+}
+
+TEST(OsimReflexes, BadMusclesimReflexesAreRefusedWithTheLine) {
+    const std::string actuator = "<socket_actuators>/forceset/biceps</socket_actuators>";
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {actuator, "MusclesimReflex 'spastic' has no <law> (allowed: toy, tsrt, muscle, falisse, "
+                   "spindle)"},
+        {actuator + "<law>reflexy</law>",
+         "unknown reflex law 'reflexy' (allowed: toy, tsrt, muscle, falisse, spindle)"},
+        {actuator + "<law>tsrt</law><parameters>stretch=decreasing</parameters>",
+         "MusclesimReflex 'spastic': 'threshold_deg' is required"},
+        {actuator + "<law>toy</law><parameters>gain=1,delay_ms=30</parameters>",
+         "unknown key 'delay_ms' (allowed: gain)"},
+        {actuator + "<law>toy</law><delay>-0.01</delay>", "delay = -0.01; allowed: a delay >= 0 s"},
+        {actuator + "<law>toy</law><lag>-1</lag>", "lag = -1; allowed: a time constant >= 0 s"},
+        {"<law>toy</law>", "MusclesimReflex 'spastic' names no actuator: it controls nothing"},
+        {"<socket_actuators>/forceset/triceps</socket_actuators><law>toy</law>",
+         "names actuator 'triceps', which is not a muscle of the model"},
+    };
+    for (const auto& [inner, message] : bad) {
+        const std::string text = studyOsimWithMusclesimReflex(inner);
+        const std::string error = errorOf(text);
+        EXPECT_EQ(error.rfind("arm.osim:", 0), 0u) << error;
+        EXPECT_NE(error.find(message), std::string::npos) << inner << "\n" << error;
+    }
+}
+
 } // namespace
 } // namespace musclesim

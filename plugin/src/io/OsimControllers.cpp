@@ -3,6 +3,7 @@
 #include "OsimFunctions.h"
 
 #include "musclesim/io/ControlsFile.h"
+#include "musclesim/io/ReflexText.h"
 #include "musclesim/physics/NumberText.h"
 #include "musclesim/physics/ParameterError.h"
 #include "musclesim/support/Log.h"
@@ -193,6 +194,55 @@ void readToyReflexController(ElementReader r, ReflexesByMuscle& reflexes) {
     r.finish();
 }
 
+/// musclesim's own reflex element (OpenSim 4.5.2 does not load it; docs/REFLEXES.md): any law
+/// of physics/reflexes/ReflexLaw.h with the --reflex form's keys, a delay and a lag in seconds.
+///     <MusclesimReflex name="spastic">
+///         <actuator_list>biceps</actuator_list>
+///         <law>tsrt</law>
+///         <parameters>threshold_deg=85,stretch=decreasing,mu_s=0.25</parameters>
+///         <delay>0.03</delay>
+///         <lag>0</lag>
+///     </MusclesimReflex>
+void readMusclesimReflex(ElementReader r, const ModelSpec& model, ReflexesByMuscle& reflexes) {
+    if (!r.flag("enabled", true)) {
+        return;
+    }
+    const std::vector<std::string> actuators = actuatorsNamedBy(r);
+    const XMLElement* law_element = r.element()->FirstChildElement("law");
+    const auto law_name = r.text("law");
+    if (!law_name) {
+        r.fail(r.element(), describe(r.element()) +
+                                " has no <law> (allowed: toy, tsrt, muscle, falisse, spindle)");
+    }
+    const XMLElement* parameters_element = r.element()->FirstChildElement("parameters");
+    const std::string parameters = r.text("parameters").value_or("");
+    std::shared_ptr<const ReflexLaw> law;
+    try {
+        law = makeReflexLaw(*law_name, parameters, model, describe(r.element()));
+    } catch (const std::invalid_argument& e) {
+        r.fail(parameters_element ? parameters_element : law_element, e.what());
+    }
+    const XMLElement* delay_element = r.element()->FirstChildElement("delay");
+    const double delay_s = r.number("delay", 0.0);
+    if (!(delay_s >= 0.0) || !std::isfinite(delay_s)) {
+        r.fail(delay_element, describe(r.element()) + ": delay = " + formatNumber(delay_s) +
+                                  "; allowed: a delay >= 0 s");
+    }
+    const XMLElement* lag_element = r.element()->FirstChildElement("lag");
+    const double lag_s = r.number("lag", 0.0);
+    if (!(lag_s >= 0.0) || !std::isfinite(lag_s)) {
+        r.fail(lag_element, describe(r.element()) + ": lag = " + formatNumber(lag_s) +
+                                "; allowed: a time constant >= 0 s");
+    }
+    if (actuators.empty()) {
+        r.fail(r.element(), describe(r.element()) + " names no actuator: it controls nothing");
+    }
+    for (const std::string& actuator : actuators) {
+        reflexes[actuator].push_back({{r.name(), law, delay_s, lag_s}, r.element()});
+    }
+    r.finish();
+}
+
 } // namespace
 
 void readControllerSet(const XMLElement* set, const OsimContext& context,
@@ -209,10 +259,13 @@ void readControllerSet(const XMLElement* set, const OsimContext& context,
                 readControlSetController(ElementReader(e, context), controls);
             } else if (type == "ToyReflexController") {
                 readToyReflexController(ElementReader(e, context), reflexes);
+            } else if (type == "MusclesimReflex") {
+                readMusclesimReflex(ElementReader(e, context), model, reflexes);
             } else {
                 set_reader.fail(e, "unsupported controller " + describe(e) +
                                        " (musclesim reads PrescribedController, "
-                                       "ControlSetController and ToyReflexController)");
+                                       "ControlSetController, ToyReflexController and its own "
+                                       "MusclesimReflex)");
             }
         }
         set_reader.finish();

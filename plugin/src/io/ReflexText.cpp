@@ -214,6 +214,19 @@ void applyReflexText(ModelSpec& spec, const std::string& text, const std::string
     }
 }
 
+std::shared_ptr<const ReflexLaw> makeReflexLaw(const std::string& law, const std::string& keys,
+                                               const ModelSpec& spec, const std::string& context) {
+    KeyValues values(keys, context);
+    std::shared_ptr<const ReflexLaw> made;
+    try {
+        made = makeLaw(law, values, spec);
+    } catch (const InvalidParameterError& e) {
+        values.fail(e.what());
+    }
+    values.finish();
+    return made;
+}
+
 const char* reflexTextHelp() {
     return "Add a reflex to the excitation, repeatable: [MUSCLE=]LAW:KEY=VALUE,... (without "
            "MUSCLE, every muscle's). LAW one of: toy (OpenSim's ToyReflexController: gain=1, "
