@@ -10,6 +10,7 @@ option(MUSCLESIM_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVE
 option(MUSCLESIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(MUSCLESIM_BUILD_APPS "Build the musclesim command-line app" ${PROJECT_IS_TOP_LEVEL})
 option(MUSCLESIM_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(MUSCLESIM_BUILD_PYTHON "Build the Python module (needs pybind11)" ${PROJECT_IS_TOP_LEVEL})
 
 if(PROJECT_IS_TOP_LEVEL)
     if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -59,6 +60,10 @@ endif()
 
 if(MUSCLESIM_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
+endif()
+
+if(MUSCLESIM_BUILD_PYTHON AND MUSCLESIM_BUILD_APPS)
+    add_subdirectory(python)
 endif()
 
 if(MUSCLESIM_BUILD_FUZZERS)

@@ -58,8 +58,19 @@ function(musclesim_prepare_static_app result)
         foreach(property IMPORTED_LINK_INTERFACE_LIBRARIES_RELEASE INTERFACE_LINK_LIBRARIES)
             get_target_property(libraries ${simbody_target} ${property})
             if(libraries)
+                # A shared object (the Python module) cannot take the non-PIC archives: a target
+                # with the property MUSCLESIM_SHARED_MATH gets the shared libraries instead.
+                set(shared_math ${libraries})
+                list(FILTER shared_math INCLUDE REGEX "/lib(blas|lapack)\\.so$")
                 list(FILTER libraries EXCLUDE REGEX "/lib(blas|lapack)\\.so$")
-                list(APPEND libraries ${static_math})
+                foreach(library ${static_math})
+                    list(APPEND libraries
+                         "$<$<NOT:$<BOOL:$<TARGET_PROPERTY:MUSCLESIM_SHARED_MATH>>>:${library}>")
+                endforeach()
+                foreach(library ${shared_math})
+                    list(APPEND libraries
+                         "$<$<BOOL:$<TARGET_PROPERTY:MUSCLESIM_SHARED_MATH>>:${library}>")
+                endforeach()
                 set_target_properties(${simbody_target} PROPERTIES ${property} "${libraries}")
             endif()
         endforeach()

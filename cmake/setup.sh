@@ -39,6 +39,10 @@ required_packages=(
     libtinyxml2-dev  # tinyxml2: reading OpenSim .osim model files (keeps line numbers)
     gnuplot-nox      # gnuplot: the study's figures (PNG through its cairo terminal)
     locales          # locale sources: the test that numbers are locale-independent builds one
+    pybind11-dev     # pybind11: the Python module (python/)
+    python3-dev      # Python's headers, for the module
+    python3-numpy    # NumPy: the module's arrays
+    python3-pytest   # pytest: the module's tests
 )
 
 # Non-interactive sudo (-n): a set-up in CI or a script fails with a message rather than waiting
@@ -272,6 +276,11 @@ as a static library (seconds)" build_static_tinyxml2 "${tinyxml2_version}" "${ti
         -DSimbody_DIR="$(dirname "$(find "${simbody_prefix}" -name SimbodyConfig.cmake | head -n 1)")"
         -Dtinyxml2_DIR="${tinyxml2_dir}")
 fi
+
+# The Python module is built for Debian's python3, the interpreter whose NumPy and pytest the
+# packages above install (another python3 may come first on PATH, e.g. pyenv's).
+debian_python="$(dpkg -L python3-minimal | grep '/bin/python3$' | head -n 1)"
+cmake_args+=(-DPython_EXECUTABLE="${debian_python}")
 
 echo "musclesim set-up: configuring (Release) in ${build_dir}"
 cmake -S "${repo_dir}" -B "${build_dir}" "${cmake_args[@]}" >/dev/null

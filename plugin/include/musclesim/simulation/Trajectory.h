@@ -29,6 +29,8 @@ public:
         return m_values[row * m_names.size() + column];
     }
     std::vector<double> getColumn(const std::string& name) const;
+    /// Every value, row after row (getNumRows() × getNumColumns()), for views without a copy.
+    const std::vector<double>& getValues() const { return m_values; }
     /// Appends one row; throws std::invalid_argument if its size is not the number of columns.
     void appendRow(const std::vector<double>& row);
 

@@ -1,0 +1,56 @@
+"""musclesim: Millard 2012 equilibrium muscles with first-order activation dynamics on Simbody,
+matching OpenSim 4.5.2 (the musclesim app's physics, from Python)."""
+
+from typing import Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+class InputError(ValueError):
+    """Bad input: a model file, property, value, excitation or option musclesim refuses; the
+    message is the app's."""
+
+class SimulationError(RuntimeError):
+    """A run that stopped early; `result` holds the rows computed so far."""
+    result: "Result"
+
+class Model:
+    """An OpenSim model file (.osim) as musclesim reads it."""
+    def __init__(self, path: str) -> None: ...
+    def set(self, name: str, value: Union[float, int, bool, str, Sequence[float]]) -> None:
+        """Sets a property as `musclesim run --set NAME=VALUE` does."""
+    def get(self, name: str) -> Union[float, str]:
+        """The property's value as `musclesim model` lists it."""
+    @property
+    def properties(self) -> str: ...
+    @property
+    def path(self) -> str: ...
+    def simulate(
+        self,
+        t_end: float = 10.0,
+        excitation: Union[None, str, Tuple[Sequence[float], Sequence[float]]] = None,
+        reflexes: Sequence[str] = (),
+        integrator: str = "bs23-rosw",
+        accuracy: float = 1e-7,
+        output_interval: float = 0.01,
+        clamp_excitation: str = "none",
+    ) -> "Result":
+        """Simulates as `musclesim run` does, muscles equilibrated at t = 0; the GIL is released
+        while it runs."""
+
+class Result:
+    """A run's outputs, every sample; columns are read-only NumPy views (no copy)."""
+    @property
+    def columns(self) -> list[str]: ...
+    @property
+    def opensim_labels(self) -> list[str]: ...
+    @property
+    def time(self) -> npt.NDArray[np.float64]: ...
+    def __getitem__(self, column: str) -> npt.NDArray[np.float64]: ...
+    def __len__(self) -> int: ...
+    @property
+    def completed(self) -> bool: ...
+    @property
+    def failure_message(self) -> str: ...
+    def write(self, path: str) -> None: ...
+    def to_pandas(self) -> "pandas.DataFrame": ...  # type: ignore[name-defined]

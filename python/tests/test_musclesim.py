@@ -1,0 +1,141 @@
+"""The Python module against the app: the same model, settings and run give the same numbers to
+the bit; every call; the app's messages as Python exceptions; the GIL released while it runs."""
+
+import os
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import musclesim
+
+MODELS = os.environ["MUSCLESIM_MODELS_DIR"]
+APP = os.environ["MUSCLESIM_APP"]
+STUDY_ARM = os.path.join(MODELS, "study_arm.osim")
+
+
+def app_csv(tmp_path, *arguments):
+    """Runs `musclesim run` and reads its .csv: (header, rows as float64)."""
+    out = tmp_path / "app.csv"
+    subprocess.run([APP, "run", STUDY_ARM, "--out", str(out), *arguments], check=True,
+                   capture_output=True)
+    header = out.read_text().splitlines()[0].split(",")
+    return header, np.loadtxt(out, delimiter=",", skiprows=1)
+
+
+def test_a_run_is_the_apps_run_bit_for_bit(tmp_path):
+    model = musclesim.Model(STUDY_ARM)
+    model.set("biceps.max_isometric_force", 150)
+    result = model.simulate(t_end=2, excitation="step:0.5,1,0.2,0.8")
+    header, rows = app_csv(tmp_path, "--t-end", "2", "--excitation", "step:0.5,1,0.2,0.8",
+                           "--set", "biceps.max_isometric_force=150")
+    assert result.columns == header
+    for k, name in enumerate(header):
+        np.testing.assert_array_equal(result[name], rows[:, k], err_msg=name)
+
+
+def test_excitation_as_arrays_is_a_piecewise_linear_control(tmp_path):
+    model = musclesim.Model(STUDY_ARM)
+    result = model.simulate(t_end=1, excitation=([0.0, 0.5, 1.0], [0.1, 0.6, 0.3]))
+    header, rows = app_csv(tmp_path, "--t-end", "1", "--excitation", "linear:0,0.1;0.5,0.6;1,0.3")
+    np.testing.assert_array_equal(result["excitation"], rows[:, header.index("excitation")])
+    assert result["excitation"][50] == pytest.approx(0.6, abs=1e-15)  # t = 0.5 s
+
+
+def test_columns_labels_and_views():
+    result = musclesim.Model(STUDY_ARM).simulate(t_end=0.5)
+    assert result.columns[:4] == ["time", "excitation", "activation", "elbow_angle"]
+    assert result.opensim_labels[3] == "/jointset/elbow/elbow_coord_0/value"
+    assert len(result) == 51
+    angle = result["elbow_angle"]
+    assert angle.dtype == np.float64 and angle.shape == (51,)
+    assert not angle.flags.writeable  # a view of the run's own record
+    assert angle.base is not None  # no copy
+    np.testing.assert_array_equal(result.time, np.arange(51) * 0.01)
+    assert result.completed and result.failure_message == ""
+
+
+def test_get_reads_what_set_wrote():
+    model = musclesim.Model(STUDY_ARM)
+    assert model.get("biceps.max_isometric_force") == 109.0
+    model.set("biceps.max_isometric_force", 150)
+    assert model.get("biceps.max_isometric_force") == 150.0
+    assert "biceps.max_isometric_force = 150" in model.properties
+
+
+def test_write_gives_the_apps_files(tmp_path):
+    result = musclesim.Model(STUDY_ARM).simulate(t_end=1)
+    result.write(str(tmp_path / "py.sto"))
+    assert (tmp_path / "py.sto").read_text().count("/jointset/elbow/elbow_coord_0/value") == 1
+    with pytest.raises(musclesim.InputError, match="xlsx"):
+        result.write(str(tmp_path / "out.xlsx"))
+
+
+def test_reflexes_and_clamp_as_in_the_app(tmp_path):
+    form = "tsrt:threshold_deg=100,stretch=decreasing,mu_s=0.25,delay_ms=30"
+    result = musclesim.Model(STUDY_ARM).simulate(t_end=1, reflexes=[form],
+                                                 clamp_excitation="unit")
+    header, rows = app_csv(tmp_path, "--t-end", "1", "--reflex", form,
+                           "--clamp-excitation", "unit")
+    np.testing.assert_array_equal(result["reflex_tsrt"], rows[:, header.index("reflex_tsrt")])
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda m: m.set("biceps.max_isometric_forse", 1), "max_isometric_forse"),
+    (lambda m: m.set("biceps.max_isometric_force", "lots"), "lots"),
+    (lambda m: m.simulate(excitation="stepp:1,2,0,1"), "stepp"),
+    (lambda m: m.simulate(integrator="euler"), "euler"),
+    (lambda m: m.simulate(reflexes=["toy:gain=-1"]), "gain = -1 is out of range"),
+    (lambda m: m.get("biceps.colour"), "has no property 'biceps.colour'"),
+])
+def test_bad_input_raises_the_apps_message(call, message):
+    model = musclesim.Model(STUDY_ARM)
+    with pytest.raises(musclesim.InputError, match=message):
+        call(model)
+    assert model.get("biceps.max_isometric_force") == 109.0  # a refused setting changes nothing
+
+
+def test_a_missing_file_is_an_input_error():
+    with pytest.raises(musclesim.InputError, match="no_such.osim"):
+        musclesim.Model("no_such.osim")
+    assert issubclass(musclesim.InputError, ValueError)
+
+
+def test_the_gil_is_released_while_a_run_goes_on():
+    model = musclesim.Model(STUDY_ARM)
+    ticks = []
+    stop = threading.Event()
+
+    def ticker():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=ticker)
+    thread.start()
+    time.sleep(0.01)
+    before = len(ticks)
+    start = time.perf_counter()
+    for _ in range(5):
+        model.simulate(t_end=10, accuracy=1e-9)  # ~0.1 s each
+    elapsed = time.perf_counter() - start
+    stop.set()
+    thread.join()
+    during = len(ticks) - before
+    # A thread that ticks every ~1 ms ticks about elapsed/1 ms times if it can run; with the GIL
+    # held by simulate it would tick ~0 times. A tenth of the ideal count leaves room for a busy
+    # machine.
+    assert during > 0.1 * elapsed / 0.001, (during, elapsed)
+
+
+def test_a_run_that_stops_raises_with_its_rows_so_far(tmp_path):
+    # An absurd excitation from 0.5 s on overflows the activation state: the run cannot go on.
+    model = musclesim.Model(STUDY_ARM)
+    with pytest.raises(musclesim.SimulationError, match="integration stopped at t = 0.5 s") as e:
+        model.simulate(t_end=2, excitation="step:0.5,0.6,0.3,1e300")
+    partial = e.value.result
+    assert not partial.completed
+    assert len(partial) == 51  # 0, 0.01, ..., 0.5 s, as the app writes them
+    assert partial.time[-1] == pytest.approx(0.5)
