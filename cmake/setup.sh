@@ -43,6 +43,7 @@ required_packages=(
     python3-dev      # Python's headers, for the module
     python3-numpy    # NumPy: the module's arrays
     python3-pytest   # pytest: the module's tests
+    python3-matplotlib # matplotlib: the Python examples' figures (python/examples/)
 )
 
 # Non-interactive sudo (-n): a set-up in CI or a script fails with a message rather than waiting

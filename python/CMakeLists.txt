@@ -15,7 +15,7 @@ set_target_properties(musclesim_python PROPERTIES
     OUTPUT_NAME musclesim
     MUSCLESIM_SHARED_MATH ON # LAPACK and BLAS as shared libraries (cmake/StaticApp.cmake)
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(musclesim_python PRIVATE musclesim::plugin musclesim::io)
+target_link_libraries(musclesim_python PRIVATE musclesim::sweep musclesim::plugin musclesim::io)
 musclesim_set_warnings(musclesim_python)
 install(FILES musclesim.pyi DESTINATION ${Python_SITEARCH})
 install(TARGETS musclesim_python LIBRARY DESTINATION ${Python_SITEARCH})

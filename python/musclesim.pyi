@@ -54,3 +54,18 @@ class Result:
     def failure_message(self) -> str: ...
     def write(self, path: str) -> None: ...
     def to_pandas(self) -> "pandas.DataFrame": ...  # type: ignore[name-defined]
+
+def sweep(
+    model: Model,
+    grid: dict[str, Union[Tuple[float, float, float], Sequence[float]]],
+    t_end: float = 10.0,
+    excitation: Optional[str] = None,
+    threads: int = 1,
+    integrator: str = "bs23-rosw",
+    accuracy: float = 1e-7,
+    output_interval: float = 0.01,
+    out_dir: Optional[str] = None,
+) -> dict[str, Union[npt.NDArray[np.float64], list[str]]]:
+    """Runs the model over a grid of --set values (the first name slowest) on `threads` threads,
+    the GIL released; the summary as arrays by name: run, completed, each grid name, min_angle,
+    max_angle, final_angle [rad], max_fiber_force [N], message."""

@@ -9,11 +9,16 @@
 #include "musclesim/io/ReflexText.h"
 #include "musclesim/io/ResultTable.h"
 #include "musclesim/simulation/Simulation.h"
+#include "musclesim/sweep/SweepPlan.h"
+#include "musclesim/sweep/SweepRunner.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
+#include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -73,6 +78,15 @@ public:
     }
 
     std::string listing() const { return io::listModelProperties(m_spec); }
+    /// The settings made so far, as a sweep run's (--set name, value) pairs.
+    std::vector<std::pair<std::string, std::string>> settingPairs() const {
+        std::vector<std::pair<std::string, std::string>> pairs;
+        for (const io::PropertySetting& setting : m_settings) {
+            const auto equals = setting.text.find('=');
+            pairs.emplace_back(setting.text.substr(0, equals), setting.text.substr(equals + 1));
+        }
+        return pairs;
+    }
     const std::string& path() const { return m_path; }
     const ModelSpec& spec() const { return m_spec; }
 
@@ -148,6 +162,120 @@ std::shared_ptr<Result> simulateModel(const Model& model, double t_end,
         throw py::error_already_set();
     }
     return result;
+}
+
+/// One grid axis: (start, stop, count) as `sweep --grid NAME=START:STOP:COUNT`, or a list of
+/// values.
+sweep::SweepGrid gridAxis(const std::string& name, const py::handle& axis) {
+    if (py::isinstance<py::tuple>(axis) && py::len(axis) == 3) {
+        const auto t = axis.cast<std::tuple<double, double, double>>();
+        char text[256];
+        std::snprintf(text, sizeof text, "%s=%.17g:%.17g:%.17g", name.c_str(), std::get<0>(t),
+                      std::get<1>(t), std::get<2>(t));
+        return sweep::parseSweepGrid(text);
+    }
+    sweep::SweepGrid grid{name, {}};
+    for (const py::handle value : axis) {
+        grid.values.push_back(py::str(value));
+    }
+    if (grid.values.empty()) {
+        throw std::invalid_argument("grid '" + name + "': no values");
+    }
+    return grid;
+}
+
+py::dict runPythonSweep(const Model& model, const py::dict& grid, double t_end,
+                        const std::optional<std::string>& excitation, int threads,
+                        const std::string& integrator, double accuracy, double output_interval,
+                        const std::optional<std::string>& out_dir) {
+    std::vector<sweep::SweepGrid> axes;
+    for (const auto& item : grid) {
+        axes.push_back(gridAxis(py::str(item.first), item.second));
+    }
+    // The cross product, the first axis slowest (as `musclesim sweep --grid` orders it).
+    std::vector<sweep::SweepRun> runs(1);
+    for (const sweep::SweepGrid& axis : axes) {
+        std::vector<sweep::SweepRun> crossed;
+        for (const sweep::SweepRun& run : runs) {
+            for (const std::string& value : axis.values) {
+                sweep::SweepRun next = run;
+                next.settings.emplace_back(axis.name, value);
+                crossed.push_back(next);
+            }
+        }
+        runs = std::move(crossed);
+    }
+    const auto base = model.settingPairs();
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        runs[k].number = k + 1;
+        runs[k].settings.insert(runs[k].settings.begin(), base.begin(), base.end());
+    }
+    sweep::SweepOptions options;
+    options.model_path = model.path();
+    options.simulation.t_end_s = t_end;
+    options.simulation.integrator = parseIntegratorKind(integrator);
+    options.simulation.accuracy = accuracy;
+    options.simulation.output_interval_s = output_interval;
+    options.excitation = excitation;
+    options.threads = threads;
+    const bool temporary = !out_dir;
+    options.output_directory =
+        out_dir
+            ? *out_dir
+            : (std::filesystem::temp_directory_path() /
+               ("musclesim-sweep-" + std::to_string(reinterpret_cast<std::uintptr_t>(&options))))
+                  .string();
+    std::vector<sweep::SweepOutcome> outcomes;
+    {
+        py::gil_scoped_release release;
+        outcomes = sweep::runSweep(runs, options);
+        if (temporary) {
+            std::error_code ignored;
+            std::filesystem::remove_all(options.output_directory, ignored);
+        }
+    }
+    const std::vector<std::string> muscles = sweep::readSweepMuscleNames(model.path());
+    const std::size_t n = outcomes.size();
+    py::dict summary;
+    auto column = [&](const std::string& name, auto value_of) {
+        py::array_t<double> values(static_cast<py::ssize_t>(n));
+        auto out = values.mutable_unchecked<1>();
+        for (std::size_t k = 0; k < n; ++k) {
+            out(static_cast<py::ssize_t>(k)) = value_of(k);
+        }
+        summary[py::str(name)] = values;
+    };
+    column("run", [&](std::size_t k) { return static_cast<double>(outcomes[k].run_number); });
+    column("completed", [&](std::size_t k) { return outcomes[k].completed ? 1.0 : 0.0; });
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+        const std::size_t setting = base.size() + a;
+        column(axes[a].name,
+               [&](std::size_t k) { return std::stod(runs[k].settings[setting].second); });
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    column("min_angle", [&](std::size_t k) {
+        return outcomes[k].has_angle ? outcomes[k].angle_rad.minimum : nan;
+    });
+    column("max_angle", [&](std::size_t k) {
+        return outcomes[k].has_angle ? outcomes[k].angle_rad.maximum : nan;
+    });
+    column("final_angle", [&](std::size_t k) {
+        return outcomes[k].has_angle ? outcomes[k].final_angle_rad : nan;
+    });
+    for (std::size_t m = 0; m < muscles.size(); ++m) {
+        column((muscles.size() > 1 ? muscles[m] + "." : std::string()) + "max_fiber_force",
+               [&](std::size_t k) {
+                   return m < outcomes[k].fiber_force_N.size()
+                              ? outcomes[k].fiber_force_N[m].maximum
+                              : nan;
+               });
+    }
+    py::list messages;
+    for (const sweep::SweepOutcome& outcome : outcomes) {
+        messages.append(outcome.message);
+    }
+    summary["message"] = messages;
+    return summary;
 }
 
 } // namespace
@@ -250,4 +378,17 @@ PYBIND11_MODULE(musclesim, m) {
              "clamp_excitation: none, unit or controls.\n\n"
              "The GIL is released while it runs. Raises InputError for bad input and "
              "SimulationError (its `result` the rows so far) for a run that stops early.");
+
+    m.def("sweep", &runPythonSweep, py::arg("model"), py::arg("grid"), py::arg("t_end") = 10.0,
+          py::arg("excitation") = py::none(), py::arg("threads") = 1,
+          py::arg("integrator") = "bs23-rosw", py::arg("accuracy") = 1e-7,
+          py::arg("output_interval") = 0.01, py::arg("out_dir") = py::none(),
+          "Runs the model over a grid of --set values on `threads` threads, as `musclesim sweep "
+          "--grid` does, the GIL released; returns the summary as NumPy arrays by name: run, "
+          "completed (1/0), each grid name's values, min_angle, max_angle, final_angle [rad], "
+          "max_fiber_force [N] (per muscle, '<muscle>.' prefixed when several), and message "
+          "(why a run failed).\n\n"
+          "grid: {name: (start, stop, count)} or {name: [values]}, the first name slowest; "
+          "excitation: every run's, a form of run's --excitation; out_dir: keep each run's "
+          "run_<n>.csv there (None: not kept). The model's own settings apply to every run.");
 }

@@ -139,3 +139,28 @@ def test_a_run_that_stops_raises_with_its_rows_so_far(tmp_path):
     assert not partial.completed
     assert len(partial) == 51  # 0, 0.01, ..., 0.5 s, as the app writes them
     assert partial.time[-1] == pytest.approx(0.5)
+
+
+def test_a_sweep_summarizes_each_run_as_simulate_does():
+    model = musclesim.Model(STUDY_ARM)
+    model.set("biceps.max_isometric_force", 150)  # every run of the sweep starts from this
+    grid = {"biceps.activation_time_constant": (0.01, 0.03, 2),
+            "biceps.deactivation_time_constant": [0.04, 0.08]}
+    summary = musclesim.sweep(model, grid, t_end=1, excitation="step:0.2,0.4,0.1,0.9", threads=2)
+    assert list(summary["run"]) == [1, 2, 3, 4]
+    assert list(summary["biceps.activation_time_constant"]) == [0.01, 0.01, 0.03, 0.03]
+    assert list(summary["biceps.deactivation_time_constant"]) == [0.04, 0.08, 0.04, 0.08]
+    assert all(summary["completed"] == 1)
+    # Run 3, alone: the same extremes, to the bit (one Simbody system per run, whatever thread).
+    model.set("biceps.activation_time_constant", 0.03)
+    model.set("biceps.deactivation_time_constant", 0.04)
+    alone = model.simulate(t_end=1, excitation="step:0.2,0.4,0.1,0.9")
+    assert summary["min_angle"][2] == alone["elbow_angle"].min()
+    assert summary["final_angle"][2] == alone["elbow_angle"][-1]
+    assert summary["max_fiber_force"][2] == alone["fiber_force"].max()
+
+
+def test_a_sweep_refuses_a_bad_grid():
+    model = musclesim.Model(STUDY_ARM)
+    with pytest.raises(musclesim.InputError, match="COUNT"):
+        musclesim.sweep(model, {"biceps.max_isometric_force": (100, 200, 0.5)}, t_end=1)
