@@ -69,3 +69,37 @@ def sweep(
     """Runs the model over a grid of --set values (the first name slowest) on `threads` threads,
     the GIL released; the summary as arrays by name: run, completed, each grid name, min_angle,
     max_angle, final_angle [rad], max_fiber_force [N], message."""
+
+def stretch_test(
+    model: Model,
+    speeds_degps: Sequence[float] = (15, 30, 60, 90, 120, 180, 240),
+    from_deg: float = 120.0,
+    to_deg: float = 20.0,
+    reflexes: Sequence[str] = (),
+    hold_before: float = 0.5,
+    hold_after: float = 1.0,
+    corner: float = 0.05,
+    gravity: bool = False,
+    onset_threshold: float = 0.01,
+    integrator: str = "bs23-rosw",
+    accuracy: float = 1e-7,
+    output_interval: float = 0.005,
+    clamp_excitation: str = "none",
+) -> dict:
+    """The virtual clinical stretch test, as `musclesim stretch` runs it: per-speed arrays
+    (onset_angle_deg, peak_reflex_torque, plateau_reflex_torque, ...), the regression (tsrt_deg,
+    slope_s, r_squared) and each speed's runs under 'trials'."""
+
+def pendulum_test(
+    model: Model,
+    release_deg: float,
+    duration: float = 5.0,
+    reflexes: Sequence[str] = (),
+    swing_threshold_deg: float = 2.0,
+    integrator: str = "bs23-rosw",
+    accuracy: float = 1e-7,
+    output_interval: float = 0.005,
+    clamp_excitation: str = "none",
+) -> dict:
+    """The pendulum (drop) test, as `musclesim pendulum` runs it: 'passive' and 'reflex', each
+    with first_swing_deg, first_reversal_deg, swings, resting_angle_deg and its Result."""

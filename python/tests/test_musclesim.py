@@ -164,3 +164,36 @@ def test_a_sweep_refuses_a_bad_grid():
     model = musclesim.Model(STUDY_ARM)
     with pytest.raises(musclesim.InputError, match="COUNT"):
         musclesim.sweep(model, {"biceps.max_isometric_force": (100, 200, 0.5)}, t_end=1)
+
+
+TSRT = "tsrt:threshold_deg=40,stretch=decreasing,mu_s=0.25,delay_ms=30"
+
+
+def test_the_stretch_test_is_the_apps(tmp_path):
+    model = musclesim.Model(STUDY_ARM)
+    test = musclesim.stretch_test(model, speeds_degps=[60, 240], hold_after=0.2, reflexes=[TSRT])
+    subprocess.run([APP, "stretch", STUDY_ARM, "--speeds", "60,240", "--hold-after", "0.2",
+                    "--reflex", TSRT, "--out-dir", str(tmp_path)], check=True,
+                   capture_output=True)
+    app = np.genfromtxt(tmp_path / "stretch_summary.csv", delimiter=",", names=True)
+    np.testing.assert_array_equal(test["onset_angle_deg"], app["onset_angle_deg"])
+    np.testing.assert_array_equal(test["peak_reflex_torque"], app["peak_reflex_torque_Nm"])
+    # λ − thr/g and μ − d, as the law implies (StretchTest.h).
+    assert test["tsrt_deg"] == pytest.approx(40 - np.degrees(0.01), abs=1e-12)
+    assert test["slope_s"] == pytest.approx(0.22, abs=1e-14)
+    trial = test["trials"][1]
+    np.testing.assert_allclose(trial["reflex_torque"],
+                               trial["resistance"] - trial["passive_resistance"], atol=1e-12)
+    assert trial["reflex"].completed
+
+
+def test_the_pendulum_test_brakes_with_a_spastic_reflex():
+    model = musclesim.Model(STUDY_ARM)
+    model.set("/jointset/shoulder/shoulder_coord_0.default_value", -np.pi / 2)
+    test = musclesim.pendulum_test(
+        model, release_deg=120, duration=2,
+        reflexes=["tsrt:threshold_deg=100,stretch=decreasing,mu_s=0.25,delay_ms=30"])
+    assert test["passive"]["first_swing_deg"] == pytest.approx(52.62, abs=0.01)  # the app's
+    assert test["reflex"]["first_swing_deg"] < 0.5 * test["passive"]["first_swing_deg"]
+    with pytest.raises(musclesim.InputError, match=r"duration \[s\] = 0 is out of range"):
+        musclesim.pendulum_test(model, release_deg=120, duration=0)
