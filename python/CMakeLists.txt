@@ -17,8 +17,14 @@ set_target_properties(musclesim_python PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(musclesim_python PRIVATE musclesim::sweep musclesim::plugin musclesim::io)
 musclesim_set_warnings(musclesim_python)
-install(FILES musclesim.pyi DESTINATION ${Python_SITEARCH})
-install(TARGETS musclesim_python LIBRARY DESTINATION ${Python_SITEARCH})
+# Relative to the install prefix, so `cmake --install --prefix DIR` keeps it under DIR: with the
+# default prefix /usr/local that is where Debian's python3 imports local packages from.
+set(MUSCLESIM_PYTHON_INSTALL_DIR
+    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where the Python module goes, relative to CMAKE_INSTALL_PREFIX")
+install(FILES musclesim.pyi DESTINATION ${MUSCLESIM_PYTHON_INSTALL_DIR} COMPONENT python)
+install(TARGETS musclesim_python LIBRARY DESTINATION ${MUSCLESIM_PYTHON_INSTALL_DIR}
+        COMPONENT python)
 # The type hints beside the module in the build tree too, for editors pointed at it.
 configure_file(musclesim.pyi ${PROJECT_BINARY_DIR}/python/musclesim.pyi COPYONLY)
 
@@ -26,6 +32,12 @@ if(MUSCLESIM_BUILD_TESTS)
     add_test(NAME python.pytest
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    # `cmake --install` puts an importable module under the prefix given, and nowhere else.
+    set(install_dir ${PROJECT_BINARY_DIR}/python-install-test)
+    add_test(NAME python.install
+             COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${install_dir}
+                     -DSITE=${install_dir}/${MUSCLESIM_PYTHON_INSTALL_DIR}
+                     -DPYTHON=${Python_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallTest.cmake)
     set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MUSCLESIM_APP=$<TARGET_FILE:musclesim>;MUSCLESIM_MODELS_DIR=${PROJECT_SOURCE_DIR}/models")
 endif()
