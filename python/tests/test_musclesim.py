@@ -197,3 +197,12 @@ def test_the_pendulum_test_brakes_with_a_spastic_reflex():
     assert test["reflex"]["first_swing_deg"] < 0.5 * test["passive"]["first_swing_deg"]
     with pytest.raises(musclesim.InputError, match=r"duration \[s\] = 0 is out of range"):
         musclesim.pendulum_test(model, release_deg=120, duration=0)
+
+
+def test_to_pandas_holds_every_column():
+    pandas = pytest.importorskip("pandas")  # the set-up installs Debian's python3-pandas
+    result = musclesim.Model(STUDY_ARM).simulate(t_end=0.5)
+    frame = result.to_pandas()
+    assert isinstance(frame, pandas.DataFrame)
+    assert list(frame.columns) == result.columns
+    np.testing.assert_array_equal(frame["fiber_force"].to_numpy(), result["fiber_force"])
