@@ -4,6 +4,7 @@
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/Plot.h"
 #include "musclesim/io/ResultTable.h"
+#include "musclesim/simulation/TrajectoryColumns.h"
 
 #include <cmath>
 #include <cstdio>
@@ -55,15 +56,10 @@ io::Figure pendulumFigure(const PendulumTestResult& result, const std::string& t
         }
         const auto time = t.getColumn("time");
         figure.panels[0].series.push_back({name, time, angle});
-        for (std::size_t c = 0; c < t.getNumColumns(); ++c) { // every muscle's total excitation
-            const std::string& column = t.getColumnNames()[c];
-            if (column == "excitation" ||
-                (column.size() > 11 &&
-                 column.compare(column.size() - 11, 11, ".excitation") == 0)) {
-                figure.panels[1].series.push_back(
-                    {std::string(name) + (column == "excitation" ? "" : ", " + column), time,
-                     t.getColumn(column)});
-            }
+        for (const std::string& column : findMuscleColumns(t, "excitation")) { // each muscle's
+            figure.panels[1].series.push_back(
+                {std::string(name) + (column == "excitation" ? "" : ", " + column), time,
+                 t.getColumn(column)});
         }
     }
     return figure;
@@ -73,7 +69,6 @@ io::Figure pendulumFigure(const PendulumTestResult& result, const std::string& t
 
 int runPendulumCommand(const PendulumCommandOptions& options) {
     const ModelSpec spec = loadModel(options);
-    const std::filesystem::path directory = prepareOutputFolder(options);
     PendulumTestOptions test;
     test.coordinate = options.coordinate;
     test.release_rad = options.release_deg / kRadToDeg;
@@ -82,6 +77,8 @@ int runPendulumCommand(const PendulumCommandOptions& options) {
     test.swing_threshold_rad = options.swing_threshold_deg / kRadToDeg;
     test.simulation = options.simulation;
 
+    checkPendulumTest(spec, test); // bad input refused before anything is written
+    const std::filesystem::path directory = prepareOutputFolder(options);
     const PendulumTestResult result = runPendulumTest(spec, test);
 
     const std::string title = "Pendulum test of " + spec.name + " (" + options.model_path + ")";

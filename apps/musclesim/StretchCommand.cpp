@@ -38,7 +38,6 @@ std::vector<double> parseSpeedList(const std::string& text, const std::string& o
 
 int runStretchCommand(const StretchCommandOptions& options) {
     const ModelSpec spec = loadModel(options);
-    const std::filesystem::path directory = prepareOutputFolder(options);
 
     StretchTestOptions test;
     test.coordinate = options.coordinate;
@@ -58,6 +57,8 @@ int runStretchCommand(const StretchCommandOptions& options) {
                     "measures the passive resistance only\n");
     }
 
+    checkStretchTest(spec, test); // bad input refused before anything is written
+    const std::filesystem::path directory = prepareOutputFolder(options);
     const bool terminal = isatty(fileno(stderr)) != 0;
     test.progress = [terminal](std::size_t k, std::size_t n, const char* which) {
         // One line per run, so a log (or a scheduler's) shows where a long test is.

@@ -35,8 +35,8 @@ ModelSpec withStretchReflex(ModelSpec arm, double threshold_deg) {
 }
 
 struct Biceps {
-    const char* name;
-    double threshold_deg;
+    const char* name = "";
+    double threshold_deg = 0.0;
     SimulationResult result;
 };
 
@@ -104,8 +104,11 @@ SpasticityReport runStudySpasticity(const ModelSpec& arm, const StudyOptions& op
     if (options.activation_formulation) {
         sim1.setEveryActivationFormulation(*options.activation_formulation);
     }
-    std::vector<Biceps> runs = {{"healthy", kHealthyThreshold_deg, {}},
-                                {"spastic", kSpasticThreshold_deg, {}}};
+    std::vector<Biceps> runs(2);
+    runs[0].name = "healthy";
+    runs[0].threshold_deg = kHealthyThreshold_deg;
+    runs[1].name = "spastic";
+    runs[1].threshold_deg = kSpasticThreshold_deg;
     for (Biceps& b : runs) {
         const BuiltModel model(withStretchReflex(sim1, b.threshold_deg));
         b.result = simulate(model, simulation);

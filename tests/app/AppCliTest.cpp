@@ -846,8 +846,9 @@ TEST_F(AppCli, StretchTestsTheArmAndWritesTablesSummaryAndFigures) {
     }
     const auto summary = test::CsvTable::read(out + "/stretch_summary.csv");
     const auto onset = summary.getColumn("onset_angle_deg");
-    EXPECT_NEAR(onset[0], 40.0 - 0.01 * 180.0 / M_PI + 0.22 * 60.0, 1e-9);
-    EXPECT_NEAR(onset[1], 40.0 - 0.01 * 180.0 / M_PI + 0.22 * 240.0, 1e-9);
+    // Rounding only (StretchTestTest says why): measured 1.4e-14 deg; bound ~10x.
+    EXPECT_NEAR(onset[0], 40.0 - 0.01 * 180.0 / M_PI + 0.22 * 60.0, 2e-13);
+    EXPECT_NEAR(onset[1], 40.0 - 0.01 * 180.0 / M_PI + 0.22 * 240.0, 2e-13);
     // A per-speed table: the outputs and, beside them, the torques of both runs.
     const auto table = test::CsvTable::read(out + "/stretch_240dps.csv");
     const auto resistance = table.getColumn("resistance_torque");
@@ -873,12 +874,15 @@ TEST_F(AppCli, StretchTestsTheArmAndWritesTablesSummaryAndFigures) {
         {"--format xml", "--format xml: allowed: csv or sto"},
         {"--hold-after -1", "--hold-after: -1 is not allowed; it must be >= 0 s"},
         {"--onset-threshold 0", "it must be > 0"},
+        {"--corner 0", "--corner: 0 is not allowed; it must be > 0 s"},
+        {"--coordinate shoulder_coord_0", "coordinate 'shoulder_coord_0' is locked"},
     };
     for (const auto& [options, message] : bad) {
         const Invocation b =
             run("stretch " + models + "/study_arm.osim " + options + " --out-dir " + out + "2");
         EXPECT_EQ(b.exit_code, 1) << options << ": " << b.output;
         EXPECT_TRUE(contains(b.output, message)) << options << ": " << b.output;
+        EXPECT_FALSE(fs::exists(out + "2")) << options << ": nothing written, not even the folder";
     }
 }
 
@@ -904,11 +908,19 @@ TEST_F(AppCli, PendulumDropsTheArmWithAndWithoutReflexes) {
     const Invocation missing = run("pendulum " + posed + " --out-dir " + out);
     EXPECT_EQ(missing.exit_code, 1);
     EXPECT_TRUE(contains(missing.output, "--release is required")) << missing.output;
-    const Invocation locked =
-        run("pendulum " + posed + " --release 30 --coordinate shoulder_coord_0 --out-dir " + out);
-    EXPECT_EQ(locked.exit_code, 1);
-    EXPECT_TRUE(contains(locked.output, "coordinate 'shoulder_coord_0' is locked"))
-        << locked.output;
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"--release 30 --coordinate shoulder_coord_0", "coordinate 'shoulder_coord_0' is locked"},
+        {"--release 30 --duration 0", "--duration: 0 is not allowed; it must be > 0 s"},
+        {"--release 30 --swing-threshold 0", "--swing-threshold: 0 is not allowed"},
+        {"--release 30 --format xml", "--format xml: allowed: csv or sto"},
+        {"--release ninety", "--release"},
+    };
+    for (const auto& [options, message] : bad) {
+        const Invocation b = run("pendulum " + posed + " " + options + " --out-dir " + out + "2");
+        EXPECT_EQ(b.exit_code, 1) << options << ": " << b.output;
+        EXPECT_TRUE(contains(b.output, message)) << options << ": " << b.output;
+        EXPECT_FALSE(fs::exists(out + "2")) << options << ": nothing written, not even the folder";
+    }
 }
 
 } // namespace

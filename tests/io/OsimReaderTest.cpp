@@ -507,12 +507,16 @@ TEST(OsimRefusals, AMuscleNamedTwiceAndALimitWithLowerAboveUpper) {
 // ---- Reflexes
 // ------------------------------------------------------------------------------------
 
-/// The study file with a ToyReflexController (its inner XML `inner`) after its
+/// The study file with a controller `type` named `name` (its inner XML `inner`) after its
 /// PrescribedController.
+std::string studyOsimWithController(const std::string& type, const std::string& name,
+                                    const std::string& inner) {
+    return studyOsimWith("</PrescribedController>", "</PrescribedController><" + type + " name=\"" +
+                                                        name + "\">" + inner + "</" + type + ">");
+}
+
 std::string studyOsimWithToyReflex(const std::string& inner) {
-    return studyOsimWith("</PrescribedController>",
-                         "</PrescribedController><ToyReflexController name=\"reflex\">" + inner +
-                             "</ToyReflexController>");
+    return studyOsimWithController("ToyReflexController", "reflex", inner);
 }
 
 TEST(OsimReflexes, AToyReflexControllerAddsItsLawToEachMuscleItNames) {
@@ -575,11 +579,8 @@ TEST(OsimReflexes, BadToyReflexControllersAreRefusedWithTheLine) {
         << errorOf(text);
 }
 
-/// The study file with a MusclesimReflex (its inner XML `inner`) after its PrescribedController.
 std::string studyOsimWithMusclesimReflex(const std::string& inner) {
-    return studyOsimWith("</PrescribedController>",
-                         "</PrescribedController><MusclesimReflex name=\"spastic\">" + inner +
-                             "</MusclesimReflex>");
+    return studyOsimWithController("MusclesimReflex", "spastic", inner);
 }
 
 TEST(OsimReflexes, AMusclesimReflexTakesAnyLawWithTheCommandLinesKeys) {

@@ -163,6 +163,16 @@ std::shared_ptr<const ReflexLaw> makeLaw(const std::string& law, KeyValues& keys
     keys.fail("unknown reflex law '" + law + "' (allowed: toy, tsrt, muscle, falisse, spindle)");
 }
 
+/// makeLaw, its parameter errors reported with the form's context.
+std::shared_ptr<const ReflexLaw> makeLawNamingErrors(const std::string& law, KeyValues& keys,
+                                                     const ModelSpec& spec) {
+    try {
+        return makeLaw(law, keys, spec);
+    } catch (const InvalidParameterError& e) {
+        keys.fail(e.what());
+    }
+}
+
 } // namespace
 
 void applyReflexText(ModelSpec& spec, const std::string& text, const std::string& where) {
@@ -173,12 +183,7 @@ void applyReflexText(ModelSpec& spec, const std::string& text, const std::string
     const std::string muscle = equals == std::string::npos ? "" : head.substr(0, equals);
     const std::string law = equals == std::string::npos ? head : head.substr(equals + 1);
     KeyValues keys(colon == std::string::npos ? "" : text.substr(colon + 1), context);
-    std::shared_ptr<const ReflexLaw> made;
-    try {
-        made = makeLaw(law, keys, spec);
-    } catch (const InvalidParameterError& e) {
-        keys.fail(e.what());
-    }
+    const std::shared_ptr<const ReflexLaw> made = makeLawNamingErrors(law, keys, spec);
     const auto name = keys.text("name");
     const double delay_ms = keys.number("delay_ms", 0.0);
     if (delay_ms < 0.0) {
@@ -217,12 +222,7 @@ void applyReflexText(ModelSpec& spec, const std::string& text, const std::string
 std::shared_ptr<const ReflexLaw> makeReflexLaw(const std::string& law, const std::string& keys,
                                                const ModelSpec& spec, const std::string& context) {
     KeyValues values(keys, context);
-    std::shared_ptr<const ReflexLaw> made;
-    try {
-        made = makeLaw(law, values, spec);
-    } catch (const InvalidParameterError& e) {
-        values.fail(e.what());
-    }
+    const std::shared_ptr<const ReflexLaw> made = makeLawNamingErrors(law, values, spec);
     values.finish();
     return made;
 }

@@ -10,6 +10,24 @@ namespace musclesim {
 
 namespace {
 constexpr const char* kComponent = "pendulum test";
+
+/// The checks of the options, and the joint they release in `spec`.
+PinJointSpec& releasedJoint(ModelSpec& spec, const PendulumTestOptions& options) {
+    requireParameter(std::isfinite(options.release_rad), kComponent, "release [deg]",
+                     options.release_rad * 180.0 / M_PI, "finite");
+    requireParameter(std::isfinite(options.duration_s) && options.duration_s > 0.0, kComponent,
+                     "duration [s]", options.duration_s, "> 0");
+    requireParameter(
+        std::isfinite(options.swing_threshold_rad) && options.swing_threshold_rad > 0.0, kComponent,
+        "swing_threshold [deg]", options.swing_threshold_rad * 180.0 / M_PI, "> 0");
+    PinJointSpec& released = spec.findUnlockedJoint(options.coordinate, kComponent);
+    if (spec.gravity_mps2 == Vec3d{0.0, 0.0, 0.0}) {
+        throw InvalidModelError(std::string(kComponent) + ": model '" + spec.name +
+                                "' has no gravity; a released limb would not swing");
+    }
+    return released;
+}
+
 } // namespace
 
 PendulumRun measurePendulumRun(SimulationResult result, const std::string& joint,
@@ -53,20 +71,14 @@ PendulumRun measurePendulumRun(SimulationResult result, const std::string& joint
     return run;
 }
 
+void checkPendulumTest(const ModelSpec& model, const PendulumTestOptions& options) {
+    ModelSpec copy = model;
+    releasedJoint(copy, options);
+}
+
 PendulumTestResult runPendulumTest(const ModelSpec& model, const PendulumTestOptions& options) {
-    requireParameter(std::isfinite(options.release_rad), kComponent, "release [deg]",
-                     options.release_rad * 180.0 / M_PI, "finite");
-    requireParameter(std::isfinite(options.duration_s) && options.duration_s > 0.0, kComponent,
-                     "duration [s]", options.duration_s, "> 0");
-    requireParameter(
-        std::isfinite(options.swing_threshold_rad) && options.swing_threshold_rad > 0.0, kComponent,
-        "swing_threshold [deg]", options.swing_threshold_rad * 180.0 / M_PI, "> 0");
     ModelSpec base = model;
-    PinJointSpec& released = base.findUnlockedJoint(options.coordinate, kComponent);
-    if (base.gravity_mps2 == Vec3d{0.0, 0.0, 0.0}) {
-        throw InvalidModelError(std::string(kComponent) + ": model '" + base.name +
-                                "' has no gravity; a released limb would not swing");
-    }
+    PinJointSpec& released = releasedJoint(base, options);
     if (!options.keep_excitations) {
         base.relaxEveryMuscle();
     }

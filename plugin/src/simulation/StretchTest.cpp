@@ -215,6 +215,12 @@ bool StretchTestResult::completed() const {
     });
 }
 
+void checkStretchTest(const ModelSpec& model, const StretchTestOptions& options) {
+    validateOptions(options);
+    ModelSpec copy = model;
+    copy.findUnlockedJoint(options.coordinate, kComponent);
+}
+
 StretchTestResult runStretchTest(const ModelSpec& model, const StretchTestOptions& options) {
     validateOptions(options);
     ModelSpec base = model;

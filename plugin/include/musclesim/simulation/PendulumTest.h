@@ -48,6 +48,9 @@ struct PendulumTestResult {
 PendulumRun measurePendulumRun(SimulationResult result, const std::string& joint,
                                double release_rad, double swing_threshold_rad);
 
+/// Throws what runPendulumTest throws for bad options or coordinate, without running anything.
+void checkPendulumTest(const ModelSpec& model, const PendulumTestOptions& options);
+
 /// Runs the test on `model` under its own gravity. Throws InvalidModelError /
 /// InvalidParameterError naming the option for bad input (an unknown or locked coordinate, a
 /// duration or threshold <= 0, a non-finite angle, a model without gravity).

@@ -109,6 +109,10 @@ struct StretchTestResult {
     bool completed() const;     ///< every run reached its end
 };
 
+/// Throws what runStretchTest throws for bad options or coordinate, without running anything
+/// (so a command can refuse its input before it writes anything).
+void checkStretchTest(const ModelSpec& model, const StretchTestOptions& options);
+
 /// Runs the test on `model` (its reflexes as given; they may read any coordinate). Throws
 /// InvalidParameterError / InvalidModelError naming the option for bad input (an unknown or
 /// locked coordinate, a speed of zero, a move too short for its corners, a threshold <= 0, a
