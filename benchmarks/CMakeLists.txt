@@ -6,10 +6,12 @@ target_link_libraries(musclesim_physics_benchmark PRIVATE musclesim::plugin benc
 musclesim_set_warnings(musclesim_physics_benchmark)
 
 add_executable(musclesim_simulation_benchmark SimulationBenchmark.cpp)
-target_link_libraries(musclesim_simulation_benchmark PRIVATE musclesim::plugin benchmark::benchmark)
+target_link_libraries(musclesim_simulation_benchmark PRIVATE musclesim::plugin musclesim::io
+                      benchmark::benchmark)
 target_include_directories(musclesim_simulation_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(musclesim_simulation_benchmark PRIVATE
-    MUSCLESIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    MUSCLESIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    MUSCLESIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 musclesim_set_warnings(musclesim_simulation_benchmark)
 
 # The random robustness sweep (issue: reliability); its 200-case subset is a test.

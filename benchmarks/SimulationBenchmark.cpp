@@ -9,6 +9,7 @@
 
 #include "support/ArmEquations.h"
 
+#include "musclesim/io/OsimReader.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/simulation/Simulation.h"
 
@@ -162,6 +163,25 @@ void BM_StudySim1_Musclesim(benchmark::State& state) {
                  result.trajectory.getColumn("activation"));
 }
 
+/// What one Python `Model("models/study_arm.osim").simulate(t_end=10)` call does, in C++: the
+/// file read once, then per run the model built from a copy of its description and simulated with
+/// the app's defaults. python/benchmark_overhead.py times the Python call against this.
+void BM_StudySim1_FromOsim(benchmark::State& state) {
+    const ModelSpec file_spec =
+        io::readOsimFile(std::string(MUSCLESIM_MODELS_DIR) + "/study_arm.osim");
+    SimulationOptions options; // the app's defaults (Model.simulate's): bs23-rosw at 1e-7
+    options.integrator = parseIntegratorKind("bs23-rosw");
+    options.accuracy = 1e-7;
+    SimulationResult result;
+    for (auto _ : state) {
+        ModelSpec spec = file_spec;
+        spec.validate();
+        const BuiltModel model(spec);
+        result = simulate(model, options);
+    }
+    state.counters["evaluations"] = result.statistics.derivative_evaluations;
+}
+
 void BM_StudySim1_EquationsFloor(benchmark::State& state) {
     const double accuracy = std::pow(10.0, -static_cast<double>(state.range(0)));
     const bench::ArmEquations arm(studyArmParameters());
@@ -196,6 +216,9 @@ BENCHMARK(BM_StudySim1_Musclesim)
     ->ArgsProduct({{67}, {0}, {4, 5}})
     ->ArgsProduct({{30, 40, 50, 60, 70, 80}, {1}, {0, 1, 2, 3}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StudySim1_FromOsim)->Unit(benchmark::kMillisecond);
+// One run per repetition, for counting instructions under valgrind (python/benchmark_overhead.py).
+BENCHMARK(BM_StudySim1_FromOsim)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StudySim1_EquationsFloor)->Arg(3)->Arg(5)->Arg(7)->Unit(benchmark::kMillisecond);
 
 } // namespace

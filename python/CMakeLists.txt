@@ -16,6 +16,11 @@ set_target_properties(musclesim_python PROPERTIES
     MUSCLESIM_SHARED_MATH ON # LAPACK and BLAS as shared libraries (cmake/StaticApp.cmake)
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(musclesim_python PRIVATE musclesim::sweep musclesim::plugin musclesim::io)
+# The module exports only its init function. Without this the static archives linked into it
+# (musclesim's and Simbody's) export their ~23,000 symbols, so every call between their functions
+# goes through the procedure linkage table, as if another library could replace the callee: that
+# made a simulation ~12% slower than the same run in a program (python/benchmark_overhead.py).
+target_link_options(musclesim_python PRIVATE LINKER:--exclude-libs,ALL LINKER:-Bsymbolic)
 musclesim_set_warnings(musclesim_python)
 # Relative to the install prefix, so `cmake --install --prefix DIR` keeps it under DIR: with the
 # default prefix /usr/local that is where Debian's python3 imports local packages from.

@@ -31,6 +31,9 @@ public:
     std::vector<double> getColumn(const std::string& name) const;
     /// Every value, row after row (getNumRows() × getNumColumns()), for views without a copy.
     const std::vector<double>& getValues() const { return m_values; }
+    /// Makes room for `rows` rows, so appending them allocates once (a run knows its count: each
+    /// regrowth copies the table into memory the system must map afresh).
+    void reserveRows(std::size_t rows) { m_values.reserve(rows * m_names.size()); }
     /// Appends one row; throws std::invalid_argument if its size is not the number of columns.
     void appendRow(const std::vector<double>& row);
 
