@@ -57,7 +57,8 @@ class Result:
 
 def sweep(
     model: Model,
-    grid: dict[str, Union[Tuple[float, float, float], Sequence[float]]],
+    grid: Optional[dict[str, Union[Tuple[float, float, float], Sequence[float]]]] = None,
+    runs: Optional[Sequence[dict[str, Union[float, str]]]] = None,
     t_end: float = 10.0,
     excitation: Optional[str] = None,
     threads: int = 1,
@@ -66,9 +67,12 @@ def sweep(
     output_interval: float = 0.01,
     out_dir: Optional[str] = None,
 ) -> dict[str, Union[npt.NDArray[np.float64], list[str]]]:
-    """Runs the model over a grid of --set values (the first name slowest) on `threads` threads,
-    the GIL released; the summary as arrays by name: run, completed, each grid name, min_angle,
-    max_angle, final_angle [rad], max_fiber_force [N], message."""
+    """Runs the model over listed runs ({--set name: value, 'excitation': form, 't_end': s}, a
+    runs file's rows) crossed with a grid of --set values (the first name slowest, every run
+    slower than the grid) on `threads` threads, the GIL released; the summary as arrays by name:
+    run (from 0, as the app numbers them), completed, each varied setting (NaN where a run leaves
+    it), t_end and excitation (with runs), min_angle, max_angle, final_angle [rad],
+    max_fiber_force [N], message."""
 
 def stretch_test(
     model: Model,

@@ -160,7 +160,8 @@ void addSweepCommand(CLI::App& app, musclesim::app::SweepCommandOptions& options
     cmd->add_option("MODEL", sweep.model_path, "The .osim model file")->required();
     cmd->add_option("--runs", options.runs_file,
                     "CSV of runs: a header of --set names (e.g. biceps.max_isometric_force), "
-                    "excitation, t_end; one run per row (quote excitations: \"step:0.5,3,0.3,1\")");
+                    "excitation, t_end; one run per row (quote excitations: \"step:0.5,3,0.3,1\"); an "
+                    "empty field keeps the model's value, or --excitation's and --t-end's");
     cmd->add_option("--grid", options.grids,
                     "NAME=START:STOP:COUNT, repeatable: COUNT values of a --set name; the runs are "
                     "the cross product (with --runs, of its rows too)");

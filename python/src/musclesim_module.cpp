@@ -18,6 +18,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -186,31 +187,88 @@ sweep::SweepGrid gridAxis(const std::string& name, const py::handle& axis) {
     return grid;
 }
 
-py::dict runPythonSweep(const Model& model, const py::dict& grid, double t_end,
+/// The runs given as a list of dicts: --set names, and optionally "excitation" and "t_end", as a
+/// runs file's columns (`musclesim sweep --runs`).
+std::vector<sweep::SweepRun> listedRuns(const std::optional<py::list>& listed) {
+    if (!listed) {
+        return {sweep::SweepRun{}};
+    }
+    std::vector<sweep::SweepRun> runs;
+    for (std::size_t k = 0; k < listed->size(); ++k) {
+        const std::string where = "runs[" + std::to_string(k) + "]";
+        const py::handle item = (*listed)[k];
+        if (!py::isinstance<py::dict>(item)) {
+            throw std::invalid_argument(where + ": expected a dict of --set names (and optionally "
+                                                "excitation and t_end) to values");
+        }
+        sweep::SweepRun run;
+        for (const auto& entry : item.cast<py::dict>()) {
+            const std::string name = py::str(entry.first);
+            const std::string value = py::str(entry.second);
+            if (name == "excitation") {
+                io::checkExcitationText(value, where + ": excitation");
+                run.excitation = value;
+            } else if (name == "t_end") {
+                run.t_end_s = entry.second.cast<double>();
+            } else if (name.find('.') == std::string::npos) {
+                throw std::invalid_argument(where + ": '" + name +
+                                            "' is neither excitation, t_end nor a --set name "
+                                            "COMPONENT.PROPERTY");
+            } else {
+                run.settings.emplace_back(name, value);
+            }
+        }
+        runs.push_back(std::move(run));
+    }
+    if (runs.empty()) {
+        throw std::invalid_argument("runs: an empty list; give at least one run (or None)");
+    }
+    return runs;
+}
+
+/// A summary column of a setting: its value in each run, NaN where the run does not set it.
+py::array_t<double> settingColumn(const std::vector<sweep::SweepRun>& runs,
+                                  const std::string& name) {
+    py::array_t<double> values(static_cast<py::ssize_t>(runs.size()));
+    auto out = values.mutable_unchecked<1>();
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        double value = std::numeric_limits<double>::quiet_NaN();
+        for (const auto& [setting, text] : runs[k].settings) {
+            if (setting == name) {
+                value = std::stod(text);
+            }
+        }
+        out(static_cast<py::ssize_t>(k)) = value;
+    }
+    return values;
+}
+
+py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
+                        const std::optional<py::list>& listed, double t_end,
                         const std::optional<std::string>& excitation, int threads,
                         const std::string& integrator, double accuracy, double output_interval,
                         const std::optional<std::string>& out_dir) {
     std::vector<sweep::SweepGrid> axes;
-    for (const auto& item : grid) {
-        axes.push_back(gridAxis(py::str(item.first), item.second));
+    if (grid) {
+        for (const auto& item : *grid) {
+            axes.push_back(gridAxis(py::str(item.first), item.second));
+        }
     }
-    // The cross product, the first axis slowest (as `musclesim sweep --grid` orders it).
-    std::vector<sweep::SweepRun> runs(1);
-    for (const sweep::SweepGrid& axis : axes) {
-        std::vector<sweep::SweepRun> crossed;
-        for (const sweep::SweepRun& run : runs) {
-            for (const std::string& value : axis.values) {
-                sweep::SweepRun next = run;
-                next.settings.emplace_back(axis.name, value);
-                crossed.push_back(next);
+    // As `musclesim sweep --runs --grid` orders them: the listed runs slowest, the last axis
+    // fastest, numbered from 0.
+    std::vector<sweep::SweepRun> runs = sweep::crossWithGrids(listedRuns(listed), axes);
+    // Names whose values the summary lists: the listed runs' settings, then the grid's.
+    std::vector<std::string> varied;
+    for (const sweep::SweepRun& run : runs) {
+        for (const auto& setting : run.settings) {
+            if (std::find(varied.begin(), varied.end(), setting.first) == varied.end()) {
+                varied.push_back(setting.first);
             }
         }
-        runs = std::move(crossed);
     }
     const auto base = model.settingPairs();
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-        runs[k].number = k + 1;
-        runs[k].settings.insert(runs[k].settings.begin(), base.begin(), base.end());
+    for (sweep::SweepRun& run : runs) {
+        run.settings.insert(run.settings.begin(), base.begin(), base.end());
     }
     sweep::SweepOptions options;
     options.model_path = model.path();
@@ -249,10 +307,16 @@ py::dict runPythonSweep(const Model& model, const py::dict& grid, double t_end,
     };
     column("run", [&](std::size_t k) { return static_cast<double>(outcomes[k].run_number); });
     column("completed", [&](std::size_t k) { return outcomes[k].completed ? 1.0 : 0.0; });
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-        const std::size_t setting = base.size() + a;
-        column(axes[a].name,
-               [&](std::size_t k) { return std::stod(runs[k].settings[setting].second); });
+    for (const std::string& name : varied) {
+        summary[py::str(name)] = settingColumn(runs, name);
+    }
+    if (listed) {
+        column("t_end", [&](std::size_t k) { return runs[k].t_end_s.value_or(t_end); });
+        py::list excitations;
+        for (const sweep::SweepRun& run : runs) {
+            excitations.append(run.excitation.value_or(excitation.value_or("")));
+        }
+        summary["excitation"] = excitations;
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     column("min_angle", [&](std::size_t k) {
@@ -500,16 +564,19 @@ PYBIND11_MODULE(musclesim, m) {
              "The GIL is released while it runs. Raises InputError for bad input and "
              "SimulationError (its `result` the rows so far) for a run that stops early.");
 
-    m.def("sweep", &runPythonSweep, py::arg("model"), py::arg("grid"), py::arg("t_end") = 10.0,
-          py::arg("excitation") = py::none(), py::arg("threads") = 1,
-          py::arg("integrator") = "bs23-rosw", py::arg("accuracy") = 1e-7,
+    m.def("sweep", &runPythonSweep, py::arg("model"), py::arg("grid") = py::none(),
+          py::arg("runs") = py::none(), py::arg("t_end") = 10.0, py::arg("excitation") = py::none(),
+          py::arg("threads") = 1, py::arg("integrator") = "bs23-rosw", py::arg("accuracy") = 1e-7,
           py::arg("output_interval") = 0.01, py::arg("out_dir") = py::none(),
-          "Runs the model over a grid of --set values on `threads` threads, as `musclesim sweep "
-          "--grid` does, the GIL released; returns the summary as NumPy arrays by name: run, "
-          "completed (1/0), each grid name's values, min_angle, max_angle, final_angle [rad], "
-          "max_fiber_force [N] (per muscle, '<muscle>.' prefixed when several), and message "
-          "(why a run failed).\n\n"
+          "Runs the model over listed runs crossed with a grid of --set values on `threads` "
+          "threads, as `musclesim sweep --runs --grid` does, the GIL released; returns the "
+          "summary as NumPy arrays by name: run (from 0, as the app numbers them), completed "
+          "(1/0), each varied setting's values (NaN where a run leaves it), t_end and "
+          "excitation (with runs), min_angle, max_angle, final_angle [rad], max_fiber_force [N] "
+          "(per muscle, '<muscle>.' prefixed when several), and message (why a run failed).\n\n"
           "grid: {name: (start, stop, count)} or {name: [values]}, the first name slowest; "
+          "runs: [{name: value, 'excitation': form, 't_end': s}, ...], a runs file's rows, "
+          "crossed with the grid (each run slower than every grid name); "
           "excitation: every run's, a form of run's --excitation; out_dir: keep each run's "
           "run_<n>.csv there (None: not kept). The model's own settings apply to every run.");
 

@@ -1,6 +1,7 @@
 """The Python module against the app: the same model, settings and run give the same numbers to
 the bit; every call; the app's messages as Python exceptions; the GIL released while it runs."""
 
+import csv
 import os
 import subprocess
 import threading
@@ -147,7 +148,7 @@ def test_a_sweep_summarizes_each_run_as_simulate_does():
     grid = {"biceps.activation_time_constant": (0.01, 0.03, 2),
             "biceps.deactivation_time_constant": [0.04, 0.08]}
     summary = musclesim.sweep(model, grid, t_end=1, excitation="step:0.2,0.4,0.1,0.9", threads=2)
-    assert list(summary["run"]) == [1, 2, 3, 4]
+    assert list(summary["run"]) == [0, 1, 2, 3]  # numbered as the app's summary.csv numbers them
     assert list(summary["biceps.activation_time_constant"]) == [0.01, 0.01, 0.03, 0.03]
     assert list(summary["biceps.deactivation_time_constant"]) == [0.04, 0.08, 0.04, 0.08]
     assert all(summary["completed"] == 1)
@@ -158,6 +159,41 @@ def test_a_sweep_summarizes_each_run_as_simulate_does():
     assert summary["min_angle"][2] == alone["elbow_angle"].min()
     assert summary["final_angle"][2] == alone["elbow_angle"][-1]
     assert summary["max_fiber_force"][2] == alone["fiber_force"].max()
+
+
+def test_listed_runs_crossed_with_a_grid_are_the_apps_sweep(tmp_path):
+    runs = [{"biceps.max_isometric_force": 120, "excitation": "step:0.2,0.4,0.1,0.9"},
+            {"biceps.max_isometric_force": 180, "t_end": 0.5}]
+    grid = {"biceps.activation_time_constant": [0.01, 0.03]}
+    summary = musclesim.sweep(musclesim.Model(STUDY_ARM), grid, runs=runs, t_end=1)
+    runs_file = tmp_path / "runs.csv"
+    runs_file.write_text('biceps.max_isometric_force,excitation,t_end\n'
+                         '120,"step:0.2,0.4,0.1,0.9",1\n180,,0.5\n')
+    subprocess.run([APP, "sweep", STUDY_ARM, "--runs", str(runs_file), "--grid",
+                    "biceps.activation_time_constant=0.01:0.03:2", "--out-dir",
+                    str(tmp_path / "app")], check=True, capture_output=True)
+    with open(tmp_path / "app" / "summary.csv", newline="") as file:
+        rows = list(csv.DictReader(file))
+    app = {name: np.array([float(row[name]) for row in rows])
+           for name in ("run", "min_angle_rad", "final_angle_rad", "max_fiber_force_N")}
+    assert list(summary["run"]) == list(app["run"])
+    assert list(summary["biceps.max_isometric_force"]) == [120, 120, 180, 180]
+    assert list(summary["biceps.activation_time_constant"]) == [0.01, 0.03, 0.01, 0.03]
+    assert list(summary["t_end"]) == [1, 1, 0.5, 0.5]
+    assert summary["excitation"][0] == "step:0.2,0.4,0.1,0.9" and summary["excitation"][3] == ""
+    np.testing.assert_array_equal(summary["min_angle"], app["min_angle_rad"])
+    np.testing.assert_array_equal(summary["final_angle"], app["final_angle_rad"])
+    np.testing.assert_array_equal(summary["max_fiber_force"], app["max_fiber_force_N"])
+
+
+def test_listed_runs_refuse_what_a_runs_file_refuses():
+    model = musclesim.Model(STUDY_ARM)
+    with pytest.raises(musclesim.InputError, match=r"runs\[1\]: 'force' is neither excitation"):
+        musclesim.sweep(model, runs=[{"t_end": 1}, {"force": 100}])
+    with pytest.raises(musclesim.InputError, match=r"runs\[0\]: excitation"):
+        musclesim.sweep(model, runs=[{"excitation": "stpe:0,1,0,1"}])
+    with pytest.raises(musclesim.InputError, match="empty list"):
+        musclesim.sweep(model, runs=[])
 
 
 def test_a_sweep_refuses_a_bad_grid():

@@ -469,6 +469,23 @@ TEST_F(AppCli, SweepReadsARunsFile) {
     EXPECT_EQ(last.getColumn("excitation").back(), 0.5); // the row's excitation
 }
 
+TEST_F(AppCli, SweepRunsFileEmptyFieldsKeepTheDefaults) {
+    std::ofstream(path("runs.csv")) << "biceps.max_isometric_force,excitation,t_end\n"
+                                       ",,0.2\n"
+                                       "150,constant:0.5,\n";
+    const Invocation r = run("sweep " + model() + " --runs " + path("runs.csv") +
+                             " --t-end 0.3 --excitation constant:0.25 --out-dir " + path("out"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto first = test::CsvTable::read(path("out/run_0.csv"));
+    EXPECT_EQ(first.getColumn("time").back(), 0.2);        // the row's t_end
+    EXPECT_EQ(first.getColumn("excitation").back(), 0.25); // --excitation's
+    const auto second = test::CsvTable::read(path("out/run_1.csv"));
+    EXPECT_EQ(second.getColumn("time").back(), 0.3);       // --t-end's
+    EXPECT_EQ(second.getColumn("excitation").back(), 0.5); // the row's
+    const std::string summary = fileText(path("out") + "/summary.csv");
+    EXPECT_TRUE(contains(summary, "\n0,\"\",")) << summary; // no setting: the model's strength
+}
+
 TEST_F(AppCli, SweepRefusesBadPlans) {
     Invocation r = run("sweep " + model() + " --grid biceps.max_isometric_force=1:2");
     EXPECT_EQ(r.exit_code, 1);

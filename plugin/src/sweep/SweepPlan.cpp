@@ -69,6 +69,9 @@ std::vector<SweepRun> readSweepRunsFile(const std::string& path) {
         }
         SweepRun run;
         for (std::size_t c = 0; c < header.size(); ++c) {
+            if (fields[c].empty()) {
+                continue; // an empty field leaves the model's own value (or the sweep's option)
+            }
             if (header[c] == "excitation") {
                 run.excitation = fields[c];
                 io::checkExcitationText(fields[c], where + ": excitation");
@@ -125,16 +128,16 @@ SweepGrid parseSweepGrid(const std::string& text) {
     return grid;
 }
 
-std::vector<SweepRun> planSweep(const std::optional<std::string>& runs_file,
-                                const std::vector<std::string>& grids) {
-    std::vector<SweepRun> runs =
-        runs_file ? readSweepRunsFile(*runs_file) : std::vector<SweepRun>{SweepRun{}};
-    for (const std::string& text : grids) {
-        const SweepGrid grid = parseSweepGrid(text);
+std::vector<SweepRun> crossWithGrids(std::vector<SweepRun> runs,
+                                     const std::vector<SweepGrid>& grids) {
+    for (const SweepGrid& grid : grids) {
+        if (grid.values.empty()) {
+            throw std::invalid_argument("grid " + grid.name + ": no values");
+        }
         if (runs.size() > kMaxSweepRuns / grid.values.size()) {
             throw std::invalid_argument(
-                "--grid " + text + ": the sweep would have " + std::to_string(runs.size()) + " x " +
-                std::to_string(grid.values.size()) + " runs, more than " +
+                "grid " + grid.name + ": the sweep would have " + std::to_string(runs.size()) +
+                " x " + std::to_string(grid.values.size()) + " runs, more than " +
                 std::to_string(kMaxSweepRuns) + "; split it into several sweeps");
         }
         std::vector<SweepRun> crossed;
@@ -152,6 +155,16 @@ std::vector<SweepRun> planSweep(const std::optional<std::string>& runs_file,
         runs[k].number = k;
     }
     return runs;
+}
+
+std::vector<SweepRun> planSweep(const std::optional<std::string>& runs_file,
+                                const std::vector<std::string>& grids) {
+    std::vector<SweepGrid> parsed;
+    for (const std::string& text : grids) {
+        parsed.push_back(parseSweepGrid(text));
+    }
+    return crossWithGrids(
+        runs_file ? readSweepRunsFile(*runs_file) : std::vector<SweepRun>{SweepRun{}}, parsed);
 }
 
 Shard parseShard(const std::string& text) {

@@ -1,9 +1,10 @@
 #pragma once
 /** @file
 The runs of a sweep: the rows of a runs file (a header of `--set` names such as
-biceps.max_isometric_force, and optionally `excitation` and `t_end`; one run per row) crossed with
-every grid NAME=START:STOP:COUNT (COUNT evenly spaced values from START to STOP), numbered 0..R-1
-in that order; and the K-th of N contiguous slices of them (a shard, for job arrays).
+biceps.max_isometric_force, and optionally `excitation` and `t_end`; one run per row, an empty
+field leaving the model's value or the sweep's option) crossed with every grid
+NAME=START:STOP:COUNT (COUNT evenly spaced values from START to STOP), numbered 0..R-1 in that
+order; and the K-th of N contiguous slices of them (a shard, for job arrays).
 */
 
 #include <cstddef>
@@ -38,6 +39,12 @@ SweepGrid parseSweepGrid(const std::string& text);
 /// Reads a runs file; throws std::invalid_argument naming the file and line at the first problem
 /// (a malformed excitation is refused here, not mid-sweep).
 std::vector<SweepRun> readSweepRunsFile(const std::string& path);
+
+/// Each run crossed with every value of each grid in turn (the last grid fastest), numbered
+/// 0..R-1 in that order. Throws std::invalid_argument naming the grid when the sweep would exceed
+/// kMaxSweepRuns.
+std::vector<SweepRun> crossWithGrids(std::vector<SweepRun> runs,
+                                     const std::vector<SweepGrid>& grids);
 
 /// The runs of a sweep before sharding. Throws std::invalid_argument naming the file, line or
 /// option at the first problem, and when the sweep would exceed kMaxSweepRuns.
