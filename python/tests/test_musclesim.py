@@ -104,7 +104,17 @@ def test_a_missing_file_is_an_input_error():
     assert issubclass(musclesim.InputError, ValueError)
 
 
-def test_the_gil_is_released_while_a_run_goes_on():
+def simulate_five_times(model):
+    for _ in range(5):
+        model.simulate(t_end=10, accuracy=1e-9)  # ~0.1 s each
+
+
+def sweep_twenty_runs(model):
+    musclesim.sweep(model, {"biceps.max_isometric_force": (100, 200, 20)}, t_end=10, threads=2)
+
+
+@pytest.mark.parametrize("work", [simulate_five_times, sweep_twenty_runs])
+def test_the_gil_is_released_while_a_run_goes_on(work):
     model = musclesim.Model(STUDY_ARM)
     ticks = []
     stop = threading.Event()
@@ -119,14 +129,13 @@ def test_the_gil_is_released_while_a_run_goes_on():
     time.sleep(0.01)
     before = len(ticks)
     start = time.perf_counter()
-    for _ in range(5):
-        model.simulate(t_end=10, accuracy=1e-9)  # ~0.1 s each
+    work(model)
     elapsed = time.perf_counter() - start
     stop.set()
     thread.join()
     during = len(ticks) - before
     # A thread that ticks every ~1 ms ticks about elapsed/1 ms times if it can run; with the GIL
-    # held by simulate it would tick ~0 times. A tenth of the ideal count leaves room for a busy
+    # held by the call it would tick ~0 times. A tenth of the ideal count leaves room for a busy
     # machine.
     assert during > 0.1 * elapsed / 0.001, (during, elapsed)
 
