@@ -14,7 +14,8 @@ add_executable(musclesim
     musclesim/StretchReport.cpp
     musclesim/StudyCommand.cpp
     musclesim/StudySpasticity.cpp
-    musclesim/SweepCommand.cpp)
+    musclesim/SweepCommand.cpp
+    musclesim/SweepMergeCommand.cpp)
 target_compile_definitions(musclesim PRIVATE
     MUSCLESIM_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     MUSCLESIM_VERSION="${PROJECT_VERSION}")

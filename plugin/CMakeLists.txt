@@ -134,8 +134,11 @@ musclesim_set_warnings(musclesim_io)
 # `sweep` and anything else that drives sweeps link it.
 find_package(Threads REQUIRED)
 add_library(musclesim_sweep
+    src/sweep/SweepIdentity.cpp
+    src/sweep/SweepMerge.cpp
     src/sweep/SweepPlan.cpp
     src/sweep/SweepRunner.cpp
+    src/sweep/SweepShard.cpp
     src/sweep/SweepSummary.cpp
 )
 add_library(musclesim::sweep ALIAS musclesim_sweep)

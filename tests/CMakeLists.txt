@@ -75,6 +75,10 @@ target_compile_definitions(FuzzCorpusTest PRIVATE MUSCLESIM_SOURCE_DIR="${PROJEC
 musclesim_add_test(app AppCliTest)
 target_compile_definitions(AppCliTest PRIVATE MUSCLESIM_APP="$<TARGET_FILE:musclesim>")
 add_dependencies(AppCliTest musclesim)
+musclesim_add_test(app SweepShardsTest)
+target_link_libraries(SweepShardsTest PRIVATE musclesim::sweep)
+target_compile_definitions(SweepShardsTest PRIVATE MUSCLESIM_APP="$<TARGET_FILE:musclesim>")
+add_dependencies(SweepShardsTest musclesim)
 
 # The embedding example runs and reproduces OpenSim's initial fiber force of the study arm.
 add_test(NAME example.embed_muscle COMMAND musclesim_embed_example)

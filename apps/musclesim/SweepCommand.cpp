@@ -1,40 +1,58 @@
 #include "SweepCommand.h"
 
-#include "musclesim/sweep/SweepSummary.h"
+#include "musclesim/sweep/SweepShard.h"
 
 #include <cstdio>
-#include <filesystem>
+#include <sstream>
 
 namespace musclesim::app {
+
+namespace {
+
+std::vector<std::string> splitColumns(const std::string& text) {
+    std::vector<std::string> columns;
+    std::stringstream stream(text);
+    for (std::string column; std::getline(stream, column, ',');) {
+        if (!column.empty()) {
+            columns.push_back(column);
+        }
+    }
+    return columns;
+}
+
+/// Above this many runs with every table kept, the sweep says how much it will write.
+constexpr std::size_t kRunsBeforeAVolumeNote = 1000;
+
+} // namespace
 
 int runSweepCommand(const SweepCommandOptions& options) {
     const std::vector<sweep::SweepRun> all = sweep::planSweep(options.runs_file, options.grids);
     const sweep::Shard shard = sweep::parseShard(options.shard);
-    const std::vector<sweep::SweepRun> runs = sweep::selectShard(all, shard);
-    const std::vector<std::string> muscles = sweep::readSweepMuscleNames(options.sweep.model_path);
-
     sweep::SweepOptions sweep_options = options.sweep;
-    sweep_options.progress = [](std::size_t done, std::size_t total,
-                                const sweep::SweepOutcome& outcome) {
-        std::fprintf(stderr, "[%zu/%zu] run %zu %s\n", done, total, outcome.run_number,
-                     outcome.completed ? "done" : "FAILED");
-    };
-    const std::vector<sweep::SweepOutcome> outcomes = sweep::runSweep(runs, sweep_options);
-
-    const std::string summary_name = shard.count == 1
-                                         ? "summary.csv"
-                                         : "summary_shard_" + std::to_string(shard.index) + "_of_" +
-                                               std::to_string(shard.count) + ".csv";
-    const std::string summary_path =
-        (std::filesystem::path(options.sweep.output_directory) / summary_name).string();
-    sweep::writeSweepSummary(summary_path, runs, outcomes, muscles, options.sweep);
-    int failures = 0;
-    for (const sweep::SweepOutcome& outcome : outcomes) {
-        failures += outcome.completed ? 0 : 1;
+    sweep_options.save = sweep::parseSaveMode(options.save);
+    sweep_options.columns = splitColumns(options.columns);
+    if (!sweep_options.columns.empty() && sweep_options.save == sweep::SaveMode::Summary) {
+        throw std::invalid_argument("--columns " + options.columns +
+                                    " with --save summary: no run table is written to keep "
+                                    "columns of; give --save full or leave --columns out");
     }
-    std::printf("musclesim sweep: %zu run(s) of %zu (shard %s), %d failed; summary in %s\n",
-                runs.size(), all.size(), options.shard.c_str(), failures, summary_path.c_str());
-    return failures == 0 ? 0 : 3;
+    const std::size_t in_shard = sweep::selectShard(all, shard).size();
+    if (sweep_options.save == sweep::SaveMode::Full && sweep_options.columns.empty() &&
+        in_shard > kRunsBeforeAVolumeNote) {
+        // ~44 bytes per value at 17 digits; the study arm's 14 columns at 1001 rows: ~440 KB.
+        std::fprintf(stderr,
+                     "musclesim sweep: note: %zu runs each write their whole table (about 0.4 MB "
+                     "for a 10 s, one-muscle run); --save summary keeps only the summary, "
+                     "--columns NAME,... only some outputs\n",
+                     in_shard);
+    }
+    const sweep::ShardReport report = sweep::runSweepShard(
+        all, shard, sweep_options, options.resume,
+        [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+    std::printf("musclesim sweep: %zu run(s) of %zu (shard %s), %zu failed; summary in %s\n",
+                report.runs_in_shard, all.size(), options.shard.c_str(), report.failed,
+                report.summary_path.c_str());
+    return report.failed == 0 ? 0 : 3;
 }
 
 } // namespace musclesim::app

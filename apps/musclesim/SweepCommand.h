@@ -1,11 +1,9 @@
 #pragma once
 // `musclesim sweep MODEL.osim`: many runs of one model with different parameters, on several
-// threads, optionally one slice of a larger sweep (for Slurm job arrays or GNU parallel).
-// Argument handling and printing only: the engine is musclesim::sweep (plugin/include/musclesim/
-// sweep/), which plans the runs, runs them on a pool and writes the summary.
-//
-// Each run writes run_<number>.csv; the summary goes to summary.csv (summary_shard_K_of_N.csv
-// for a shard).
+// threads, optionally one slice of a larger sweep (for Slurm job arrays or GNU parallel),
+// resumable. Argument handling and printing only: the engine is musclesim::sweep
+// (plugin/include/musclesim/ sweep/), which plans the runs, runs a shard of them with its
+// completion record and writes the summary (SweepShard.h says which files).
 
 #include "musclesim/sweep/SweepRunner.h"
 
@@ -16,10 +14,13 @@
 namespace musclesim::app {
 
 struct SweepCommandOptions {
-    sweep::SweepOptions sweep; // model, simulation defaults, excitation, threads, folder
+    sweep::SweepOptions sweep; // model, simulation defaults, excitation, threads, folder, save
     std::optional<std::string> runs_file;
     std::vector<std::string> grids; // NAME=START:STOP:COUNT
     std::string shard = "1/1";      // K/N
+    bool resume = false;
+    std::string save = "full";
+    std::string columns; // comma-separated, empty: all
 };
 
 /// Exit code 0 when every run completed, 3 when some failed (reported in the summary), 1 for bad

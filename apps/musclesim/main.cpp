@@ -12,6 +12,7 @@
 #include "StretchCommand.h"
 #include "StudyCommand.h"
 #include "SweepCommand.h"
+#include "SweepMergeCommand.h"
 
 #include "musclesim/io/ReflexText.h"
 #include "musclesim/physics/NumberText.h"
@@ -158,10 +159,11 @@ void addSweepCommand(CLI::App& app, musclesim::app::SweepCommandOptions& options
                  "sets, on several threads, optionally one shard of a larger sweep");
     musclesim::sweep::SweepOptions& sweep = options.sweep;
     cmd->add_option("MODEL", sweep.model_path, "The .osim model file")->required();
-    cmd->add_option("--runs", options.runs_file,
-                    "CSV of runs: a header of --set names (e.g. biceps.max_isometric_force), "
-                    "excitation, t_end; one run per row (quote excitations: \"step:0.5,3,0.3,1\"); an "
-                    "empty field keeps the model's value, or --excitation's and --t-end's");
+    cmd->add_option(
+        "--runs", options.runs_file,
+        "CSV of runs: a header of --set names (e.g. biceps.max_isometric_force), "
+        "excitation, t_end; one run per row (quote excitations: \"step:0.5,3,0.3,1\"); an "
+        "empty field keeps the model's value, or --excitation's and --t-end's");
     cmd->add_option("--grid", options.grids,
                     "NAME=START:STOP:COUNT, repeatable: COUNT values of a --set name; the runs are "
                     "the cross product (with --runs, of its rows too)");
@@ -171,13 +173,38 @@ void addSweepCommand(CLI::App& app, musclesim::app::SweepCommandOptions& options
     cmd->add_option("--shard", options.shard,
                     "K/N: run only the K-th of N contiguous slices (for job arrays)")
         ->capture_default_str();
-    cmd->add_option("--out-dir", sweep.output_directory, "Folder for run_<n>.csv and summary.csv")
+    cmd->add_option("--out-dir", sweep.output_directory,
+                    "Folder for the summary (summary.csv, summary_shard_K_of_N.csv for a shard), "
+                    "the completion record, the manifest and runs/<n/1000>/run_<n>.csv; the "
+                    "shards of a sweep may share it")
         ->capture_default_str();
+    cmd->add_flag("--resume", options.resume,
+                  "Run only the runs of the shard missing from its completion record in --out-dir "
+                  "(after a kill, preemption or time-out; runs that failed are not run again)");
+    cmd->add_option("--save", options.save,
+                    "summary (only each run's summary line) or full (also each run's table)")
+        ->check(CLI::IsMember({"summary", "full"}))
+        ->capture_default_str();
+    cmd->add_option("--columns", options.columns,
+                    "NAME,...: the outputs each run's table keeps, time always first (names as "
+                    "run's .csv header, e.g. elbow_angle,fiber_force); default all");
     addSimulationOptions(*cmd, sweep.simulation, shared,
                          "Simulated time [s] (a t_end column overrides)");
     cmd->add_option(
         "--excitation", sweep.excitation,
         "Every run's excitation unless its row gives one: [MUSCLE=]FORM as run's --excitation");
+}
+
+void addSweepMergeCommand(CLI::App& app, musclesim::app::SweepMergeOptions& options) {
+    CLI::App* cmd = app.add_subcommand(
+        "sweep-merge", "Combine the shards of one sweep (the --out-dir folders of its "
+                       "--shard K/N runs) into the summary.csv one process would write, checking "
+                       "that every run is there exactly once and all shards are of one sweep");
+    cmd->add_option("DIR", options.folders, "Folders holding the shards' outputs")->required();
+    cmd->add_option("--out-dir", options.output_directory,
+                    "Folder for the merged summary.csv and its manifest sweep.txt (may be one "
+                    "of DIR)")
+        ->required();
 }
 
 const CLI::Validator kNonNegativeSeconds =
@@ -309,6 +336,9 @@ int main(int argc, char** argv) {
     SharedSimulationOptions sweep_shared;
     addSweepCommand(app, sweep_options, sweep_shared);
 
+    musclesim::app::SweepMergeOptions merge_options;
+    addSweepMergeCommand(app, merge_options);
+
     musclesim::app::StretchCommandOptions stretch_options;
     SharedSimulationOptions stretch_shared;
     addStretchCommand(app, stretch_options, stretch_shared);
@@ -356,6 +386,9 @@ int main(int argc, char** argv) {
                 musclesim::parseIntegratorKind(sweep_shared.integrator);
             sweep_options.sweep.activation_formulation = activationFormulationOf(sweep_shared);
             return musclesim::app::runSweepCommand(sweep_options);
+        }
+        if (app.got_subcommand("sweep-merge")) {
+            return musclesim::app::runSweepMergeCommand(merge_options);
         }
         if (app.got_subcommand("stretch")) {
             stretch_options.simulation.integrator =

@@ -278,7 +278,9 @@ py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
     options.simulation.output_interval_s = output_interval;
     options.excitation = excitation;
     options.threads = threads;
+    // Without out_dir no run's table is written at all (the summary comes back as arrays).
     const bool temporary = !out_dir;
+    options.save = temporary ? sweep::SaveMode::Summary : sweep::SaveMode::Full;
     options.output_directory =
         out_dir
             ? *out_dir
@@ -578,7 +580,8 @@ PYBIND11_MODULE(musclesim, m) {
           "runs: [{name: value, 'excitation': form, 't_end': s}, ...], a runs file's rows, "
           "crossed with the grid (each run slower than every grid name); "
           "excitation: every run's, a form of run's --excitation; out_dir: keep each run's "
-          "run_<n>.csv there (None: not kept). The model's own settings apply to every run.");
+          "table there, as runs/<n/1000>/run_<n>.csv (None: not written). The model's own settings "
+          "apply to every run.");
 
     m.def("stretch_test", &runPythonStretchTest, py::arg("model"),
           py::arg("speeds_degps") = std::vector<double>{15, 30, 60, 90, 120, 180, 240},

@@ -1,6 +1,7 @@
 // The musclesim command line as a user meets it: each option of `run`, --help, the error paths
 // with their messages, a mid-run failure that keeps its rows, and `study`'s results folder.
 
+#include "support/AppInvocation.h"
 #include "support/Convergence.h"
 #include "support/CsvTable.h"
 #include "support/TempFolder.h"
@@ -22,25 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Invocation {
-    int exit_code;
-    std::string output; // stdout and stderr together
-};
+using test::contains;
+using test::fileText;
+using test::Invocation;
 
-/// Runs `musclesim <arguments>` in a shell (after `environment`, e.g. "PATH=...:$PATH ") and
-/// captures its output and exit code.
 Invocation run(const std::string& arguments, const std::string& environment = "") {
-    const std::string command =
-        environment + std::string(MUSCLESIM_APP) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    Invocation result{-1, ""};
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) {
-        result.output.append(buffer, n);
-    }
-    const int status = pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
+    return test::runApp(arguments, environment);
 }
 
 class AppCli : public ::testing::Test {
@@ -52,15 +40,6 @@ protected:
     test::TempFolder m_folder{"cli"};
     const fs::path& m_dir = m_folder.getPath();
 };
-
-std::string fileText(const std::string& path) {
-    std::ifstream file(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
 
 TEST_F(AppCli, HelpDocumentsEveryRunOption) {
     const Invocation help = run("run --help");
@@ -442,7 +421,7 @@ TEST_F(AppCli, SweepResultsDoNotDependOnThreadsOrShards) {
     EXPECT_TRUE(contains(second.output, "musclesim sweep: 3 run(s) of 6 (shard 2/2), 0 failed"))
         << second.output;
     for (int k = 0; k < 6; ++k) {
-        const std::string file = "/run_" + std::to_string(k) + ".csv";
+        const std::string file = "/runs/00000/run_" + std::to_string(k) + ".csv";
         const std::string reference = fileText(path("one") + file);
         ASSERT_FALSE(reference.empty()) << file;
         EXPECT_EQ(fileText(path("two") + file), reference) << file;
@@ -464,7 +443,7 @@ TEST_F(AppCli, SweepReadsARunsFile) {
                              " --grid biceps.fiber_damping=0.1:0.2:2 --out-dir " + path("out"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "4 run(s) of 4")) << r.output;
-    const auto last = test::CsvTable::read(path("out/run_3.csv"));
+    const auto last = test::CsvTable::read(path("out/runs/00000/run_3.csv"));
     EXPECT_EQ(last.getColumn("time").back(), 0.2);       // the row's t_end
     EXPECT_EQ(last.getColumn("excitation").back(), 0.5); // the row's excitation
 }
@@ -476,10 +455,10 @@ TEST_F(AppCli, SweepRunsFileEmptyFieldsKeepTheDefaults) {
     const Invocation r = run("sweep " + model() + " --runs " + path("runs.csv") +
                              " --t-end 0.3 --excitation constant:0.25 --out-dir " + path("out"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto first = test::CsvTable::read(path("out/run_0.csv"));
+    const auto first = test::CsvTable::read(path("out/runs/00000/run_0.csv"));
     EXPECT_EQ(first.getColumn("time").back(), 0.2);        // the row's t_end
     EXPECT_EQ(first.getColumn("excitation").back(), 0.25); // --excitation's
-    const auto second = test::CsvTable::read(path("out/run_1.csv"));
+    const auto second = test::CsvTable::read(path("out/runs/00000/run_1.csv"));
     EXPECT_EQ(second.getColumn("time").back(), 0.3);       // --t-end's
     EXPECT_EQ(second.getColumn("excitation").back(), 0.5); // the row's
     const std::string summary = fileText(path("out") + "/summary.csv");
@@ -564,7 +543,7 @@ TEST_F(AppCli, TwoMusclesRunPlotAndSweep) {
                                   "force_time_s,brachialis.max_fiber_force_N,"))
         << summary;
     EXPECT_FALSE(contains(summary, "failed")) << summary;
-    const auto sweep_table = test::CsvTable::read(path("sweep/run_1.csv"));
+    const auto sweep_table = test::CsvTable::read(path("sweep/runs/00000/run_1.csv"));
     const auto angle = sweep_table.getColumn("elbow_angle");
     EXPECT_TRUE(contains(summary, formatNumber(angle.back(), 17))) << summary;
 }
@@ -641,15 +620,16 @@ TEST_F(AppCli, SweepRowsTakeEveryExcitationForm) {
     const Invocation r = run("sweep " + model() + " --runs " + path("runs.csv") +
                              " --t-end 1 --out-dir " + path("o"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto first = test::CsvTable::read(path("o/run_0.csv")).getColumn("excitation");
+    const auto first = test::CsvTable::read(path("o/runs/00000/run_0.csv")).getColumn("excitation");
     EXPECT_DOUBLE_EQ(first[50], 0.5);
-    const auto second = test::CsvTable::read(path("o/run_1.csv")).getColumn("excitation");
+    const auto second =
+        test::CsvTable::read(path("o/runs/00000/run_1.csv")).getColumn("excitation");
     EXPECT_DOUBLE_EQ(second[50], 0.1 * std::sin(1.5) + 0.5);
     // A controls file the sweep cannot use is refused before any run.
     const Invocation bad = run("sweep " + model() + " --excitation file:" + path("none.sto") +
                                " --t-end 1 --out-dir " + path("o2"));
     EXPECT_EQ(bad.exit_code, 1) << bad.output;
-    EXPECT_FALSE(fs::exists(path("o2/run_0.csv")));
+    EXPECT_FALSE(fs::exists(path("o2/runs/00000/run_0.csv")));
 }
 
 TEST_F(AppCli, MotionFilesHoldTheJointAnglesInDegreesForOpenSimsGui) {

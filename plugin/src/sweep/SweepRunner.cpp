@@ -7,6 +7,7 @@
 #include "musclesim/simulation/TrajectoryColumns.h"
 
 #include <atomic>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -29,9 +30,40 @@ std::string readModelText(const std::string& path) {
     return text.str();
 }
 
+/// A table that could not be written: not the run's failure but the sweep's.
+struct TableWriteError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// The run's result with only `columns` (time first), as listed.
+SimulationResult keepColumns(const SimulationResult& result,
+                             const std::vector<std::string>& columns) {
+    SimulationResult kept = result;
+    const Trajectory& all = result.trajectory;
+    std::vector<std::string> names{"time"}, labels{all.getOpenSimLabels()[0]};
+    std::vector<std::size_t> indices{0};
+    for (const std::string& column : columns) {
+        if (column != "time") {
+            indices.push_back(all.findColumn(column));
+            names.push_back(column);
+            labels.push_back(all.getOpenSimLabels()[indices.back()]);
+        }
+    }
+    kept.trajectory = Trajectory(names, labels);
+    kept.trajectory.reserveRows(all.getNumRows());
+    std::vector<double> row(indices.size());
+    for (std::size_t r = 0; r < all.getNumRows(); ++r) {
+        for (std::size_t c = 0; c < indices.size(); ++c) {
+            row[c] = all.get(r, indices[c]);
+        }
+        kept.trajectory.appendRow(row);
+    }
+    return kept;
+}
+
 /// One run, alone: its own model from the text, its settings, its simulation, its file.
-SweepOutcome runOne(const SweepRun& run, const std::string& model_text, const SweepOptions& options,
-                    const std::filesystem::path& directory) {
+SweepOutcome runOne(const SweepRun& run, const std::string& model_text,
+                    const SweepOptions& options) {
     SweepOutcome outcome;
     outcome.run_number = run.number;
     try {
@@ -52,8 +84,17 @@ SweepOutcome runOne(const SweepRun& run, const std::string& model_text, const Sw
         simulation.progress = nullptr;
         simulation.t_end_s = run.t_end_s.value_or(simulation.t_end_s);
         const SimulationResult result = simulate(model, simulation);
-        const std::string name = "run_" + std::to_string(run.number);
-        io::writeResultTable(result, (directory / (name + ".csv")).string(), name);
+        if (options.save == SaveMode::Full) {
+            const std::string path = runTablePath(options.output_directory, run.number);
+            try {
+                std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+                io::writeResultTable(options.columns.empty() ? result
+                                                             : keepColumns(result, options.columns),
+                                     path, "run_" + std::to_string(run.number));
+            } catch (const std::exception& e) {
+                throw TableWriteError(e.what());
+            }
+        }
         outcome.completed = result.completed;
         outcome.message = result.failure_message;
         const Trajectory& trajectory = result.trajectory;
@@ -68,6 +109,8 @@ SweepOutcome runOne(const SweepRun& run, const std::string& model_text, const Sw
                 outcome.fiber_force_N.push_back(findExtremes(trajectory, column));
             }
         }
+    } catch (const TableWriteError&) {
+        throw;
     } catch (const std::exception& e) {
         outcome.completed = false;
         outcome.message = e.what();
@@ -76,6 +119,30 @@ SweepOutcome runOne(const SweepRun& run, const std::string& model_text, const Sw
 }
 
 } // namespace
+
+const char* toString(SaveMode mode) {
+    return mode == SaveMode::Full ? "full" : "summary";
+}
+
+SaveMode parseSaveMode(const std::string& text) {
+    if (text == "full") {
+        return SaveMode::Full;
+    }
+    if (text == "summary") {
+        return SaveMode::Summary;
+    }
+    throw std::invalid_argument("--save " + text +
+                                " is not allowed; it must be summary (the summary line of each "
+                                "run) or full (also each run's table)");
+}
+
+std::string runTablePath(const std::string& output_directory, std::size_t number) {
+    char folder[32];
+    std::snprintf(folder, sizeof folder, "%05zu", number / 1000);
+    return (std::filesystem::path(output_directory) / "runs" / folder /
+            ("run_" + std::to_string(number) + ".csv"))
+        .string();
+}
 
 std::vector<std::string> readSweepMuscleNames(const std::string& model_path) {
     std::vector<std::string> names;
@@ -108,20 +175,51 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const Swee
         ModelSpec spec = probe;
         io::applyExcitationText(spec, excitation, "excitation", options.model_path);
     }
-    const std::filesystem::path directory(options.output_directory);
-    std::filesystem::create_directories(directory);
+    if (!options.columns.empty()) {
+        const Trajectory columns = makeTrajectory(BuiltModel(probe));
+        for (const std::string& column : options.columns) {
+            bool known = false;
+            for (const std::string& name : columns.getColumnNames()) {
+                known = known || name == column;
+            }
+            if (!known) {
+                std::string allowed;
+                for (const std::string& name : columns.getColumnNames()) {
+                    allowed += (allowed.empty() ? "" : ", ") + name;
+                }
+                throw std::invalid_argument("--columns: '" + column + "' is not an output of " +
+                                            options.model_path + "; its outputs are " + allowed);
+            }
+        }
+    }
+    std::filesystem::create_directories(options.output_directory);
 
     std::vector<SweepOutcome> outcomes(runs.size());
     std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
     std::size_t done = 0;
     std::mutex progress_mutex;
+    std::string write_error;
     auto work = [&]() {
-        for (std::size_t i = next++; i < runs.size(); i = next++) {
-            outcomes[i] = runOne(runs[i], model_text, options, directory);
+        for (std::size_t i = next++; i < runs.size() && !stop; i = next++) {
+            try {
+                outcomes[i] = runOne(runs[i], model_text, options);
+            } catch (const TableWriteError& e) {
+                const std::lock_guard<std::mutex> lock(progress_mutex);
+                stop = true;
+                write_error = e.what();
+                return;
+            }
             const std::lock_guard<std::mutex> lock(progress_mutex);
             ++done;
-            if (options.progress) {
-                options.progress(done, runs.size(), outcomes[i]);
+            try {
+                if (options.progress) {
+                    options.progress(done, runs.size(), outcomes[i]);
+                }
+            } catch (const std::exception& e) { // e.g. a record that cannot be appended to
+                stop = true;
+                write_error = e.what();
+                return;
             }
         }
     };
@@ -132,6 +230,10 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const Swee
     work();
     for (std::thread& thread : pool) {
         thread.join();
+    }
+    if (stop) {
+        throw std::runtime_error("sweep stopped after " + std::to_string(done) + " of " +
+                                 std::to_string(runs.size()) + " runs: " + write_error);
     }
     return outcomes;
 }

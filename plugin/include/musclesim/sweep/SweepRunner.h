@@ -2,8 +2,10 @@
 /** @file
 Runs the runs of a sweep (SweepPlan.h) on a pool of threads, each run alone from its own model
 (one Simbody system per run), so results do not depend on the thread count or the sharding. Each
-run writes `run_<number>.csv` (io/ResultTable.h) and reports its outcome: completed or failed
-with the message, the extremes of the first joint's angle and of each muscle's fiber force.
+run reports its outcome: completed or failed with the message, the extremes of the first joint's
+angle and of each muscle's fiber force; with SaveMode::Full it also writes its table (atomically,
+io/ResultTable.h) to runs/<number / 1000>/run_<number>.csv, a thousand runs to a folder so no
+folder grows past what file systems and tools handle well.
 
 Used by `musclesim sweep` and by anything else that drives sweeps (scripts, cluster runners).
 */
@@ -30,15 +32,29 @@ struct SweepOutcome {
     std::vector<ColumnExtremes> fiber_force_N; ///< one per muscle, model order (empty: no rows)
 };
 
+/// What a sweep keeps of each run: the summary line only, or also the run's table.
+enum class SaveMode { Summary, Full };
+const char* toString(SaveMode mode);
+/// "summary" or "full"; throws std::invalid_argument naming the allowed values.
+SaveMode parseSaveMode(const std::string& text);
+
+/// Where run `number`'s table goes under `output_directory`:
+/// runs/<number / 1000 as 5 digits>/run_<number>.csv.
+std::string runTablePath(const std::string& output_directory, std::size_t number);
+
 struct SweepOptions {
     std::string model_path;                ///< the .osim model every run starts from
     SimulationOptions simulation;          ///< every run's settings (a run's t_end overrides)
     std::optional<std::string> excitation; ///< every run's excitation unless its row gives one
     std::optional<ActivationFormulation> activation_formulation; ///< every muscle's, if given
     int threads = 1;                                             ///< worker threads, >= 1
-    std::string output_directory = "sweep"; ///< run_<n>.csv go here (created if missing)
+    std::string output_directory = "sweep"; ///< runs/ go here (created if missing)
+    SaveMode save = SaveMode::Full;
+    /// With SaveMode::Full, the columns each run's table keeps (time always first); empty: all.
+    std::vector<std::string> columns;
     /// Called after each run (from the worker that ran it, under a lock) with the number of runs
-    /// done so far, the total and the run's outcome; may be empty.
+    /// done so far, the total and the run's outcome; may be empty. If it throws, the sweep stops
+    /// as for a table that cannot be written.
     std::function<void(std::size_t done, std::size_t total, const SweepOutcome&)> progress;
 };
 
@@ -46,7 +62,10 @@ struct SweepOptions {
 std::vector<std::string> readSweepMuscleNames(const std::string& model_path);
 
 /// Runs `runs` and returns their outcomes in the same order. Throws std::invalid_argument for a
-/// bad model file or options before any run starts; a run that fails is an outcome, not a throw.
+/// bad model file or options (an unknown column among `columns`) before any run starts; a run
+/// that fails (bad value, numerical failure) is an outcome, not a throw. A table that cannot be
+/// written stops the sweep: std::runtime_error naming the file, after the runs under way finish
+/// (their outcomes reported through `progress`).
 std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const SweepOptions& options);
 
 } // namespace musclesim::sweep

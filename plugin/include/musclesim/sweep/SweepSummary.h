@@ -6,6 +6,8 @@ fiber force and when it occurred, and the failure message. With one muscle the f
 `max_fiber_force_N,max_fiber_force_time_s`; with several, `<muscle>.max_fiber_force_N,...` per
 muscle. A value a run does not have (a failed run without rows, a model without an unlocked
 joint) is left empty. Numbers are written with 17 significant digits (they read back exactly).
+A line depends only on its run and outcome, so a summary pieced together from shards, resumed
+or not, is the one a single process writes.
 */
 
 #include "musclesim/sweep/SweepRunner.h"
@@ -14,6 +16,17 @@ joint) is left empty. Numbers are written with 17 significant digits (they read 
 #include <vector>
 
 namespace musclesim::sweep {
+
+/// The header line, with its newline.
+std::string sweepSummaryHeader(const std::vector<std::string>& muscles);
+
+/// One run's line, with its newline (a message's quotes become ' and its line breaks spaces, so
+/// every run is one line).
+std::string sweepSummaryLine(const SweepRun& run, const SweepOutcome& outcome,
+                             const std::vector<std::string>& muscles, const SweepOptions& options);
+
+/// The status field ("completed" or "failed") of a summary line.
+std::string sweepSummaryLineStatus(const std::string& line);
 
 /// Writes the summary atomically to `path`; throws std::runtime_error naming it if it cannot.
 /// `runs` and `outcomes` are in the same order; `muscles` names the model's muscles.

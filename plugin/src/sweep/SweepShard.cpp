@@ -1,0 +1,249 @@
+#include "musclesim/sweep/SweepShard.h"
+
+#include "musclesim/io/AtomicFile.h"
+#include "musclesim/sweep/SweepIdentity.h"
+#include "musclesim/sweep/SweepSummary.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace musclesim::sweep {
+
+namespace {
+
+std::string readText(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        throw std::invalid_argument(path + ": cannot open the model file");
+    }
+    std::ostringstream text;
+    text << file.rdbuf();
+    return text.str();
+}
+
+std::string recordTitle(const std::string& hash, const Shard& shard, std::size_t first,
+                        std::size_t end, std::size_t total) {
+    return "# musclesim sweep " + hash + " shard " + std::to_string(shard.index) + "/" +
+           std::to_string(shard.count) + " runs " + std::to_string(first) + " to " +
+           std::to_string(end) + " of " + std::to_string(total) + "\n";
+}
+
+/// The run number a summary line starts with, if it is a whole number.
+bool lineRunNumber(const std::string& line, std::size_t& number) {
+    const auto comma = line.find(',');
+    if (comma == 0 || comma == std::string::npos) {
+        return false;
+    }
+    number = 0;
+    for (std::size_t i = 0; i < comma; ++i) {
+        if (line[i] < '0' || line[i] > '9') {
+            return false;
+        }
+        number = number * 10 + static_cast<std::size_t>(line[i] - '0');
+    }
+    return true;
+}
+
+/// The summary lines of a record by run number. A last line without its line end (the process
+/// was killed while writing it) is dropped and cut from the file, so appending continues cleanly.
+std::map<std::size_t, std::string> readRecord(const std::string& path, const std::string& title,
+                                              const std::string& header, std::size_t first,
+                                              std::size_t end) {
+    std::map<std::size_t, std::string> lines;
+    std::ifstream file(path, std::ios::binary);
+    if (!file) {
+        return lines; // nothing recorded yet
+    }
+    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    file.close();
+    if (text.compare(0, title.size(), title) != 0) {
+        throw std::invalid_argument(
+            path + ": the record of another sweep or shard (its first line is '" +
+            text.substr(0, text.find('\n')) + "', this one's '" +
+            title.substr(0, title.size() - 1) +
+            "'); give another --out-dir, or run without --resume to start this shard afresh");
+    }
+    std::size_t position = title.size();
+    if (text.compare(position, header.size(), header) != 0) {
+        throw std::invalid_argument(path + ": its second line is not this sweep's summary header");
+    }
+    position += header.size();
+    while (position < text.size()) {
+        const auto line_end = text.find('\n', position);
+        if (line_end == std::string::npos) {
+            std::filesystem::resize_file(path, position); // a line cut short: run it again
+            break;
+        }
+        const std::string line = text.substr(position, line_end + 1 - position);
+        std::size_t number = 0;
+        if (!lineRunNumber(line, number) || number < first || number >= end) {
+            throw std::invalid_argument(path + ": line '" + line.substr(0, line.size() - 1) +
+                                        "' is not a summary line of a run of this shard");
+        }
+        lines.emplace(number, line);
+        position = line_end + 1;
+    }
+    return lines;
+}
+
+std::string clockTime(std::chrono::system_clock::time_point when) {
+    const std::time_t t = std::chrono::system_clock::to_time_t(when);
+    std::tm utc{};
+    gmtime_r(&t, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%H:%M:%S UTC", &utc);
+    return text;
+}
+
+std::string seconds(double s) {
+    char text[32];
+    if (s < 120) {
+        std::snprintf(text, sizeof text, "%.0f s", s);
+    } else if (s < 7200) {
+        std::snprintf(text, sizeof text, "%.0f min", s / 60);
+    } else {
+        std::snprintf(text, sizeof text, "%.1f h", s / 3600);
+    }
+    return text;
+}
+
+} // namespace
+
+ShardFiles shardFiles(const Shard& shard) {
+    if (shard.count == 1) {
+        return {"progress_shard_1_of_1.csv", "summary.csv", "sweep.txt"};
+    }
+    const std::string tag =
+        "shard_" + std::to_string(shard.index) + "_of_" + std::to_string(shard.count);
+    return {"progress_" + tag + ".csv", "summary_" + tag + ".csv", "sweep_" + tag + ".txt"};
+}
+
+ShardReport runSweepShard(const std::vector<SweepRun>& all_runs, const Shard& shard,
+                          const SweepOptions& options, bool resume,
+                          const std::function<void(const std::string&)>& log) {
+    const std::vector<SweepRun> runs = selectShard(all_runs, shard);
+    const std::size_t first = runs.empty() ? 0 : runs.front().number;
+    const std::size_t end = runs.empty() ? 0 : runs.back().number + 1;
+    const std::vector<std::string> muscles = readSweepMuscleNames(options.model_path);
+    ShardReport report;
+    report.runs_in_shard = runs.size();
+    report.sweep_hash = computeSweepHash(readText(options.model_path), all_runs, options);
+
+    const std::filesystem::path folder(options.output_directory);
+    std::filesystem::create_directories(folder);
+    const ShardFiles names = shardFiles(shard);
+    const std::string record_path = (folder / names.record).string();
+    const std::string manifest_path = (folder / names.manifest).string();
+    report.summary_path = (folder / names.summary).string();
+    const std::string title = recordTitle(report.sweep_hash, shard, first, end, all_runs.size());
+    const std::string header = sweepSummaryHeader(muscles);
+
+    std::map<std::size_t, std::string> lines;
+    if (resume) {
+        lines = readRecord(record_path, title, header, first, end);
+    }
+    // Until the shard is complete again, no manifest says it is.
+    std::filesystem::remove(manifest_path);
+    if (lines.empty()) {
+        io::writeTextFileAtomically(record_path, title + header);
+    }
+    report.done_before = lines.size();
+    std::vector<SweepRun> to_run;
+    for (const SweepRun& run : runs) {
+        if (lines.count(run.number) == 0) {
+            to_run.push_back(run);
+        }
+    }
+
+    auto say = [&](const std::string& line) {
+        if (log) {
+            log(line);
+        }
+    };
+    const std::string who = "musclesim sweep shard " + std::to_string(shard.index) + "/" +
+                            std::to_string(shard.count) + ": ";
+    say(who +
+        (runs.empty() ? std::string("no runs")
+                      : "runs " + std::to_string(first) + " to " + std::to_string(end - 1)) +
+        " of " + std::to_string(all_runs.size()) + ", " + std::to_string(runs.size()) +
+        " in this shard" +
+        (resume ? ", " + std::to_string(lines.size()) + " already recorded" : std::string()) +
+        ", " + std::to_string(to_run.size()) + " to run on " + std::to_string(options.threads) +
+        " thread(s), sweep " + report.sweep_hash);
+
+    std::FILE* record = std::fopen(record_path.c_str(), "ab");
+    if (!record) {
+        throw std::runtime_error(record_path + ": cannot append to the record");
+    }
+    const auto started = std::chrono::steady_clock::now();
+    std::size_t failed_now = 0;
+    int last_twentieth = 0;
+    SweepOptions run_options = options;
+    run_options.progress = [&](std::size_t done, std::size_t total, const SweepOutcome& outcome) {
+        // to_run is in run order (selectShard keeps it).
+        const SweepRun& run =
+            *std::lower_bound(to_run.begin(), to_run.end(), outcome.run_number,
+                              [](const SweepRun& r, std::size_t n) { return r.number < n; });
+        const std::string line = sweepSummaryLine(run, outcome, muscles, options);
+        // One write per line, flushed: a kill loses at most the line being written.
+        if (std::fputs(line.c_str(), record) < 0 || std::fflush(record) != 0) {
+            throw std::runtime_error(record_path + ": cannot append to the record");
+        }
+        lines.emplace(outcome.run_number, line);
+        failed_now += outcome.completed ? 0 : 1;
+        const int twentieth = static_cast<int>(20 * done / total);
+        if (twentieth > last_twentieth || done == total) {
+            last_twentieth = twentieth;
+            const double elapsed_s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            const double rate = static_cast<double>(done) / std::max(elapsed_s, 1e-9);
+            const double left_s = static_cast<double>(total - done) / rate;
+            char text[160];
+            std::snprintf(text, sizeof text, "%zu/%zu runs (%d%%), %zu failed, %.1f runs/s, ", done,
+                          total, static_cast<int>(100 * done / total), failed_now, rate);
+            say(who + text +
+                (done == total
+                     ? std::string("done")
+                     : "about " + seconds(left_s) + " left (ends ~" +
+                           clockTime(
+                               std::chrono::system_clock::now() +
+                               std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                                   std::chrono::duration<double>(left_s))) +
+                           ")"));
+        }
+    };
+    try {
+        runSweep(to_run, run_options);
+    } catch (...) {
+        std::fclose(record);
+        throw;
+    }
+    std::fclose(record);
+    report.ran = to_run.size();
+
+    io::writeFileAtomically(report.summary_path, [&](std::FILE* file) {
+        std::fputs(header.c_str(), file);
+        for (const auto& [number, line] : lines) {
+            std::fputs(line.c_str(), file);
+            report.failed += sweepSummaryLineStatus(line) == "failed" ? 1 : 0;
+        }
+    });
+    std::ostringstream manifest;
+    manifest << "musclesim sweep shard\n"
+             << "sweep " << report.sweep_hash << "\n"
+             << "shard " << shard.index << "/" << shard.count << "\n"
+             << "runs " << first << " " << end << " " << all_runs.size() << "\n"
+             << "summary " << names.summary << "\n"
+             << "failed " << report.failed << "\n";
+    io::writeTextFileAtomically(manifest_path, manifest.str());
+    return report;
+}
+
+} // namespace musclesim::sweep
