@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Sweep throughput with the sweep's bookkeeping (completion record, manifest, run tables in
+# folders): the same 64 runs of the study arm (10 s, the default bs23-rosw at 1e-7, strengths
+# 50-200 N) on 1 and on 2 threads, alternating, 5 times each, with --save full and summary.
+# Prints a Markdown table: the median wall time of each and the speed-up of 2 threads over 1.
+#
+#   bash benchmarks/sweep_throughput.sh [BUILD_DIR] > benchmarks/sweep_throughput.md
+set -euo pipefail
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-${repo}/build}"
+app="${build}/bin/musclesim"
+model="${repo}/models/study_arm.osim"
+work="$(mktemp -d)"
+trap 'rm -rf "${work}"' EXIT
+
+elapsed_ms() { # threads save
+    rm -rf "${work}/sweep"
+    local start=${EPOCHREALTIME/./}
+    "${app}" sweep "${model}" --grid biceps.max_isometric_force=50:200:64 --threads "$1" \
+        --save "$2" --out-dir "${work}/sweep" >/dev/null 2>&1
+    local end=${EPOCHREALTIME/./}
+    echo $(((end - start) / 1000))
+}
+median() { printf '%s\n' "$@" | sort -n | awk '{ t[NR] = $1 } END { print t[int((NR + 1) / 2)] }'; }
+
+echo "Sweep throughput, $(date -u +%Y-%m-%d), $(nproc) cores, commit $(git -C "${repo}" rev-parse --short HEAD)"
+echo "(\`bash benchmarks/sweep_throughput.sh\`: 64 runs of 10 s, median of 5 alternating runs)"
+echo
+echo "| --save | 1 thread | 2 threads | speed-up | per run, 1 thread |"
+echo "|---|---|---|---|---|"
+for save in full summary; do
+    one=() two=()
+    for _ in 1 2 3 4 5; do
+        one+=("$(elapsed_ms 1 "${save}")")
+        two+=("$(elapsed_ms 2 "${save}")")
+    done
+    m1="$(median "${one[@]}")"
+    m2="$(median "${two[@]}")"
+    echo "| ${save} | ${m1} ms | ${m2} ms | $(awk -v a="${m1}" -v b="${m2}" 'BEGIN { printf "%.2f", a / b }')x | $(awk -v a="${m1}" 'BEGIN { printf "%.1f", a / 64 }') ms |"
+done
