@@ -92,7 +92,7 @@ diff -r "${work}/single/runs" "${work}/array/runs" >/dev/null ||
 say "job ${job}: merged summary and all 64 run tables identical to one process's"
 
 # 2. A slower sweep (runs of ~0.1 s, 16 per task), one task killed mid-run and resubmitted.
-slow=("${model}" --t-end 10 --accuracy 1e-9 --save summary
+slow=("${model}" --t-end 10 --accuracy 1e-9
     --grid biceps.max_isometric_force=60:200:8 --grid biceps.activation_time_constant=0.005:0.04:8)
 "${MUSCLESIM}" sweep "${slow[@]}" --threads 2 --out-dir "${work}/slow-single" >/dev/null 2>&1
 job="$(sbatch --parsable --array=1-4 --output="${work}/logs/%x-%A_%a.log" "${template}" 4 \
@@ -120,5 +120,8 @@ grep -q "16 in this shard, ${done_before} already recorded, $((16 - done_before)
 "${MUSCLESIM}" sweep-merge "${work}/slow" --out-dir "${work}/slow"
 cmp "${work}/slow-single/summary.csv" "${work}/slow/summary.csv" ||
     fail "after the resume the merged summary differs from one process's"
+# Every table identical, none cut short or left half-written by the kill.
+diff -r "${work}/slow-single/runs" "${work}/slow/runs" ||
+    fail "after the resume the run tables differ from one process's"
 say "job ${rerun}: task 2 resumed (${done_before} runs kept, $((16 - done_before)) run);" \
-    "merged summary identical to one process's"
+    "merged summary and run tables identical to one process's"

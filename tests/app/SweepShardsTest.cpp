@@ -141,9 +141,14 @@ TEST_F(SweepShards, ResumeRunsOnlyTheRunsMissingFromTheRecord) {
     overwrite("s/progress_shard_1_of_1.csv", record.substr(0, cut + 30));
     fs::remove(path("s/summary.csv"));
     fs::remove(path("s/sweep.txt"));
+    // A table the kill caught half-written, under its temporary name (io/AtomicFile.h).
+    overwrite("s/runs/00000/run_9.csv.partial-4242", "time,exc");
     const Invocation r = runApp(sweep("--resume --out-dir " + path("s")));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "12 in this shard, 5 already recorded, 7 to run")) << r.output;
+    EXPECT_FALSE(fs::exists(path("s/runs/00000/run_9.csv.partial-4242")));
+    EXPECT_EQ(fileText(path("s/runs/00000/run_9.csv")),
+              fileText(path("whole/runs/00000/run_9.csv")));
     EXPECT_EQ(fileText(path("s/summary.csv")), fileText(path("whole/summary.csv")));
     EXPECT_TRUE(fs::exists(path("s/sweep.txt")));
     // Resuming a complete shard runs nothing and changes nothing.

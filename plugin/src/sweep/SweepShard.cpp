@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -93,6 +94,29 @@ std::map<std::size_t, std::string> readRecord(const std::string& path, const std
     return lines;
 }
 
+/// A kill while a table was being written leaves its temporary file (io/AtomicFile.h) beside
+/// where the table goes: removed before those runs run again. Only this shard's runs' files are
+/// touched; a neighbouring shard may be writing into the same folder.
+void removeTablesCutShort(const std::vector<SweepRun>& to_run, const std::string& folder) {
+    std::set<std::string> prefixes; // "run_<n>.csv.partial-" of each run to run
+    std::set<std::filesystem::path> folders;
+    for (const SweepRun& run : to_run) {
+        const std::filesystem::path table(runTablePath(folder, run.number));
+        prefixes.insert(table.filename().string() + ".partial-");
+        folders.insert(table.parent_path());
+    }
+    for (const std::filesystem::path& runs : folders) {
+        std::error_code error;
+        for (const auto& entry : std::filesystem::directory_iterator(runs, error)) {
+            const std::string name = entry.path().filename().string();
+            const auto partial = name.find(".partial-");
+            if (partial != std::string::npos && prefixes.count(name.substr(0, partial + 9)) > 0) {
+                std::filesystem::remove(entry.path(), error);
+            }
+        }
+    }
+}
+
 std::string clockTime(std::chrono::system_clock::time_point when) {
     const std::time_t t = std::chrono::system_clock::to_time_t(when);
     std::tm utc{};
@@ -160,6 +184,10 @@ ShardReport runSweepShard(const std::vector<SweepRun>& all_runs, const Shard& sh
         if (lines.count(run.number) == 0) {
             to_run.push_back(run);
         }
+    }
+
+    if (resume && options.save == SaveMode::Full) {
+        removeTablesCutShort(to_run, options.output_directory);
     }
 
     auto say = [&](const std::string& line) {
