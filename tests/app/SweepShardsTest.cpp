@@ -194,6 +194,7 @@ TEST_F(SweepShards, SaveAndColumnsChooseWhatEachRunKeeps) {
     EXPECT_EQ(bad.exit_code, 1);
     EXPECT_TRUE(contains(bad.output, "--columns: 'elbow_angel' is not an output of")) << bad.output;
     EXPECT_TRUE(contains(bad.output, "elbow_angle")) << bad.output;
+    EXPECT_FALSE(fs::exists(path("bad"))); // refused before anything is written
 }
 
 TEST_F(SweepShards, RunTablesGoAThousandToAFolder) {

@@ -153,7 +153,7 @@ std::vector<std::string> readSweepMuscleNames(const std::string& model_path) {
     return names;
 }
 
-std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const SweepOptions& options) {
+void checkSweep(const std::vector<SweepRun>& runs, const SweepOptions& options) {
     if (options.threads < 1) {
         throw std::invalid_argument("--threads " + std::to_string(options.threads) +
                                     " is not allowed; it must be >= 1");
@@ -192,6 +192,11 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const Swee
             }
         }
     }
+}
+
+std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const SweepOptions& options) {
+    checkSweep(runs, options);
+    const std::string model_text = readModelText(options.model_path);
     std::filesystem::create_directories(options.output_directory);
 
     std::vector<SweepOutcome> outcomes(runs.size());

@@ -160,6 +160,7 @@ ShardReport runSweepShard(const std::vector<SweepRun>& all_runs, const Shard& sh
     report.runs_in_shard = runs.size();
     report.sweep_hash = computeSweepHash(readText(options.model_path), all_runs, options);
 
+    checkSweep(runs, options); // bad input is refused before anything is written
     const std::filesystem::path folder(options.output_directory);
     std::filesystem::create_directories(folder);
     const ShardFiles names = shardFiles(shard);

@@ -61,6 +61,10 @@ struct SweepOptions {
 /// The muscles of the sweep's model, in order, as the summary names them.
 std::vector<std::string> readSweepMuscleNames(const std::string& model_path);
 
+/// Throws std::invalid_argument, as runSweep does before its first run, for a bad model file or
+/// options: a thread count below 1, an excitation the model cannot take, an unknown column.
+void checkSweep(const std::vector<SweepRun>& runs, const SweepOptions& options);
+
 /// Runs `runs` and returns their outcomes in the same order. Throws std::invalid_argument for a
 /// bad model file or options (an unknown column among `columns`) before any run starts; a run
 /// that fails (bad value, numerical failure) is an outcome, not a throw. A table that cannot be
