@@ -335,10 +335,12 @@ TEST_F(AppCli, AKilledRunLeavesNoTruncatedFile) {
                                 "pid=$!; sleep 0.5; kill -9 $pid; wait $pid 2>/dev/null; true";
     ASSERT_EQ(std::system(command.c_str()), 0);
     EXPECT_FALSE(fs::exists(path("long.csv")));
-    // And a finished write leaves no temporary file behind.
+    // And a finished write leaves no temporary file behind. (The killed run's may remain: the
+    // kill can land while it writes, its 1000 s being integrated in ~0.7 s.)
     ASSERT_EQ(run("run " + model() + " --t-end 0.1 --out " + path("short.csv")).exit_code, 0);
     for (const auto& entry : fs::directory_iterator(m_dir)) {
-        EXPECT_EQ(entry.path().string().find(".partial-"), std::string::npos) << entry.path();
+        EXPECT_EQ(entry.path().filename().string().find("short.csv.partial-"), std::string::npos)
+            << entry.path();
     }
 }
 

@@ -213,7 +213,9 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     }
     const auto num_intervals =
         static_cast<long>(std::ceil((t_end - t0) / options.output_interval_s - 1e-9));
-    result.trajectory.reserveRows(static_cast<std::size_t>(num_intervals) + 1);
+    // Room for every row at once, up to a million (a longer table grows as it goes).
+    result.trajectory.reserveRows(
+        std::min<std::size_t>(static_cast<std::size_t>(num_intervals) + 1, 1'000'000));
     // Where an excitation jumps, a segment of the integration ends and the next starts an ulp
     // later (Stepper): its value exactly at the jump is OpenSim's (the sample there shows it),
     // and no step uses it for time after the jump.
