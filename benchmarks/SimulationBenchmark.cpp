@@ -182,6 +182,33 @@ void BM_StudySim1_FromOsim(benchmark::State& state) {
     state.counters["evaluations"] = result.statistics.derivative_evaluations;
 }
 
+/// The study arm with its biceps split into N identical muscles of F_o / N each: the same total
+/// force and motion (to rounding), N times the muscle states. How a run's cost grows with the
+/// number of muscles (time and derivative evaluations per run).
+void BM_StudySim1_SplitBiceps(benchmark::State& state) {
+    const auto count = static_cast<std::size_t>(state.range(0));
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    const MuscleSpec biceps = spec.muscles.front();
+    spec.muscles.clear();
+    for (std::size_t k = 0; k < count; ++k) {
+        MuscleSpec part = biceps;
+        part.name = "biceps_" + std::to_string(k);
+        part.parameters.max_isometric_force /= static_cast<double>(count);
+        spec.muscles.push_back(part);
+    }
+    const BuiltModel model(spec);
+    SimulationOptions options; // the app's defaults: bs23-rosw at 1e-7
+    options.integrator = parseIntegratorKind("bs23-rosw");
+    options.accuracy = 1e-7;
+    SimulationResult result;
+    for (auto _ : state) {
+        result = simulate(model, options);
+    }
+    state.counters["muscles"] = static_cast<double>(count);
+    state.counters["evaluations"] = result.statistics.derivative_evaluations;
+    state.counters["final_angle_rad"] = result.trajectory.getColumn("elbow_angle").back();
+}
+
 void BM_StudySim1_EquationsFloor(benchmark::State& state) {
     const double accuracy = std::pow(10.0, -static_cast<double>(state.range(0)));
     const bench::ArmEquations arm(studyArmParameters());
@@ -219,6 +246,7 @@ BENCHMARK(BM_StudySim1_Musclesim)
 BENCHMARK(BM_StudySim1_FromOsim)->Unit(benchmark::kMillisecond);
 // One run per repetition, for counting instructions under valgrind (python/benchmark_overhead.py).
 BENCHMARK(BM_StudySim1_FromOsim)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StudySim1_SplitBiceps)->Arg(1)->Arg(2)->Arg(6)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StudySim1_EquationsFloor)->Arg(3)->Arg(5)->Arg(7)->Unit(benchmark::kMillisecond);
 
 } // namespace
