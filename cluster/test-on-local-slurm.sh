@@ -44,8 +44,23 @@ done
 if ((${#packages[@]} > 0)); then
     say "installing Debian's ${packages[*]}"
     export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq
-    apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
+    # The packages would start the machine's own munge and Slurm services; this test starts its
+    # own. Where no policy says otherwise, one that refuses service starts (exit 101, Debian's
+    # invoke-rc.d convention) holds during the install only.
+    policy=/usr/sbin/policy-rc.d
+    temporary_policy=0
+    if [[ ! -e "${policy}" ]]; then
+        printf '#!/bin/sh\nexit 101\n' >"${policy}"
+        chmod +x "${policy}"
+        temporary_policy=1
+    fi
+    status=0
+    { apt-get update -qq && apt-get install -y -qq --no-install-recommends "${packages[@]}" \
+        >/dev/null; } || status=$?
+    if ((temporary_policy)); then
+        rm -f "${policy}"
+    fi
+    ((status == 0)) || fail "could not install ${packages[*]}"
 fi
 
 # shellcheck source=cluster/local-slurm.sh
