@@ -26,7 +26,7 @@ constexpr std::size_t kRunsBeforeAVolumeNote = 1000;
 } // namespace
 
 int runSweepCommand(const SweepCommandOptions& options) {
-    const std::vector<sweep::SweepRun> all = sweep::planSweep(options.runs_file, options.grids);
+    const sweep::SweepDefinition all = sweep::defineSweep(options.runs_file, options.grids);
     const sweep::Shard shard = sweep::parseShard(options.shard);
     sweep::SweepOptions sweep_options = options.sweep;
     sweep_options.save = sweep::parseSaveMode(options.save);
@@ -36,7 +36,8 @@ int runSweepCommand(const SweepCommandOptions& options) {
                                     " with --save summary: no run table is written to keep "
                                     "columns of; give --save full or leave --columns out");
     }
-    const std::size_t in_shard = sweep::selectShard(all, shard).size();
+    const auto [first, end] = sweep::shardRange(all.size(), shard);
+    const std::size_t in_shard = end - first;
     if (sweep_options.save == sweep::SaveMode::Full && sweep_options.columns.empty() &&
         in_shard > kRunsBeforeAVolumeNote) {
         // ~44 bytes per value at 17 digits; the study arm's 14 columns at 1001 rows: ~440 KB.

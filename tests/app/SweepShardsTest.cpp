@@ -197,6 +197,28 @@ TEST_F(SweepShards, SaveAndColumnsChooseWhatEachRunKeeps) {
     EXPECT_FALSE(fs::exists(path("bad"))); // refused before anything is written
 }
 
+TEST_F(SweepShards, ADefinitionExpandsRunsAsTheCrossProductLastGridFastest) {
+    std::vector<sweep::SweepRun> rows(2);
+    rows[0].settings = {{"biceps.tendon_slack_length", "0.12"}};
+    rows[1].settings = {{"biceps.tendon_slack_length", "0.13"}};
+    const sweep::SweepDefinition definition(rows,
+                                            {{"biceps.max_isometric_force", {"100", "150", "200"}},
+                                             {"biceps.fiber_damping", {"0.1", "0.2"}}});
+    ASSERT_EQ(definition.size(), 12u);
+    // Run 9 = row 1, then 9 mod 6 = 3 = force index 1, damping index 1.
+    const sweep::SweepRun run = definition.run(9);
+    EXPECT_EQ(run.number, 9u);
+    EXPECT_EQ(run.settings, (std::vector<std::pair<std::string, std::string>>{
+                                {"biceps.tendon_slack_length", "0.13"},
+                                {"biceps.max_isometric_force", "150"},
+                                {"biceps.fiber_damping", "0.2"}}));
+    // A shard expands only its slice: shard 2/3 is runs 4 to 7.
+    const auto shard = sweep::selectShard(definition, {2, 3});
+    ASSERT_EQ(shard.size(), 4u);
+    EXPECT_EQ(shard.front().number, 4u);
+    EXPECT_EQ(shard.back().settings, definition.run(7).settings);
+}
+
 TEST_F(SweepShards, RunTablesGoAThousandToAFolder) {
     EXPECT_EQ(fs::path(sweep::runTablePath("out", 999)), fs::path("out/runs/00000/run_999.csv"));
     EXPECT_EQ(fs::path(sweep::runTablePath("out", 12345)),

@@ -36,10 +36,10 @@ private:
 
 } // namespace
 
-std::string computeSweepHash(const std::string& model_text, const std::vector<SweepRun>& all_runs,
+std::string computeSweepHash(const std::string& model_text, const SweepDefinition& sweep,
                              const SweepOptions& options) {
     Fnv1a hash;
-    hash.add("musclesim sweep 1");
+    hash.add("musclesim sweep 2");
     hash.add(model_text);
     const SimulationOptions& s = options.simulation;
     hash.add(s.t_end_s);
@@ -55,15 +55,20 @@ std::string computeSweepHash(const std::string& model_text, const std::vector<Sw
     for (const std::string& column : options.columns) {
         hash.add(column);
     }
-    hash.add(std::to_string(all_runs.size()));
-    for (const SweepRun& run : all_runs) {
-        hash.add(std::to_string(run.number));
-        for (const auto& [name, value] : run.settings) {
+    hash.add("rows " + std::to_string(sweep.getRows().size()));
+    for (const SweepRun& row : sweep.getRows()) {
+        for (const auto& [name, value] : row.settings) {
             hash.add(name);
             hash.add(value);
         }
-        hash.add(run.excitation ? "excitation " + *run.excitation : "");
-        hash.add(run.t_end_s ? formatNumber(*run.t_end_s, 17) : "");
+        hash.add(row.excitation ? "excitation " + *row.excitation : "");
+        hash.add(row.t_end_s ? formatNumber(*row.t_end_s, 17) : "");
+    }
+    for (const SweepGrid& grid : sweep.getGrids()) {
+        hash.add("grid " + grid.name + " " + std::to_string(grid.values.size()));
+        for (const std::string& value : grid.values) {
+            hash.add(value);
+        }
     }
     return hash.hex();
 }

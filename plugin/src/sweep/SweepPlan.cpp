@@ -128,43 +128,70 @@ SweepGrid parseSweepGrid(const std::string& text) {
     return grid;
 }
 
-std::vector<SweepRun> crossWithGrids(std::vector<SweepRun> runs,
-                                     const std::vector<SweepGrid>& grids) {
-    for (const SweepGrid& grid : grids) {
+SweepDefinition::SweepDefinition(std::vector<SweepRun> rows, std::vector<SweepGrid> grids)
+    : m_rows(std::move(rows)), m_grids(std::move(grids)) {
+    if (m_rows.empty()) {
+        throw std::invalid_argument("a sweep needs at least one run");
+    }
+    std::size_t total = m_rows.size();
+    for (const SweepGrid& grid : m_grids) {
         if (grid.values.empty()) {
             throw std::invalid_argument("grid " + grid.name + ": no values");
         }
-        if (runs.size() > kMaxSweepRuns / grid.values.size()) {
+        if (total > kMaxSweepRuns / grid.values.size()) {
             throw std::invalid_argument(
-                "grid " + grid.name + ": the sweep would have " + std::to_string(runs.size()) +
-                " x " + std::to_string(grid.values.size()) + " runs, more than " +
+                "grid " + grid.name + ": the sweep would have " + std::to_string(total) + " x " +
+                std::to_string(grid.values.size()) + " runs, more than " +
                 std::to_string(kMaxSweepRuns) + "; split it into several sweeps");
         }
-        std::vector<SweepRun> crossed;
-        crossed.reserve(runs.size() * grid.values.size());
-        for (const SweepRun& run : runs) {
-            for (const std::string& value : grid.values) {
-                SweepRun next = run;
-                next.settings.emplace_back(grid.name, value);
-                crossed.push_back(std::move(next));
-            }
-        }
-        runs = std::move(crossed);
+        total *= grid.values.size();
+        m_per_row *= grid.values.size();
     }
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-        runs[k].number = k;
+}
+
+SweepRun SweepDefinition::run(std::size_t number) const {
+    SweepRun run = m_rows[number / m_per_row];
+    run.number = number;
+    std::size_t rest = number % m_per_row;
+    std::size_t place = m_per_row;
+    for (const SweepGrid& grid : m_grids) {
+        place /= grid.values.size(); // the runs one step of this grid spans
+        run.settings.emplace_back(grid.name, grid.values[rest / place]);
+        rest %= place;
+    }
+    return run;
+}
+
+std::vector<SweepRun> SweepDefinition::runs(std::size_t first, std::size_t end) const {
+    std::vector<SweepRun> runs;
+    runs.reserve(end - first);
+    for (std::size_t number = first; number < end; ++number) {
+        runs.push_back(run(number));
     }
     return runs;
 }
 
-std::vector<SweepRun> planSweep(const std::optional<std::string>& runs_file,
-                                const std::vector<std::string>& grids) {
+SweepDefinition defineSweep(const std::optional<std::string>& runs_file,
+                            const std::vector<std::string>& grids) {
     std::vector<SweepGrid> parsed;
     for (const std::string& text : grids) {
         parsed.push_back(parseSweepGrid(text));
     }
-    return crossWithGrids(
-        runs_file ? readSweepRunsFile(*runs_file) : std::vector<SweepRun>{SweepRun{}}, parsed);
+    return SweepDefinition(runs_file ? readSweepRunsFile(*runs_file)
+                                     : std::vector<SweepRun>{SweepRun{}},
+                           std::move(parsed));
+}
+
+std::vector<SweepRun> crossWithGrids(std::vector<SweepRun> runs,
+                                     const std::vector<SweepGrid>& grids) {
+    const SweepDefinition sweep(std::move(runs), grids);
+    return sweep.runs(0, sweep.size());
+}
+
+std::vector<SweepRun> planSweep(const std::optional<std::string>& runs_file,
+                                const std::vector<std::string>& grids) {
+    const SweepDefinition sweep = defineSweep(runs_file, grids);
+    return sweep.runs(0, sweep.size());
 }
 
 Shard parseShard(const std::string& text) {
@@ -181,14 +208,21 @@ Shard parseShard(const std::string& text) {
     return {static_cast<long>(*k), static_cast<long>(*n)};
 }
 
-std::vector<SweepRun> selectShard(const std::vector<SweepRun>& runs, const Shard& shard) {
-    const std::size_t total = runs.size();
+std::pair<std::size_t, std::size_t> shardRange(std::size_t total, const Shard& shard) {
     const auto k = static_cast<std::size_t>(shard.index);
     const auto n = static_cast<std::size_t>(shard.count);
-    const std::size_t first = (k - 1) * total / n;
-    const std::size_t last = k * total / n;
+    return {(k - 1) * total / n, k * total / n};
+}
+
+std::vector<SweepRun> selectShard(const std::vector<SweepRun>& runs, const Shard& shard) {
+    const auto [first, end] = shardRange(runs.size(), shard);
     return std::vector<SweepRun>(runs.begin() + static_cast<long>(first),
-                                 runs.begin() + static_cast<long>(last));
+                                 runs.begin() + static_cast<long>(end));
+}
+
+std::vector<SweepRun> selectShard(const SweepDefinition& sweep, const Shard& shard) {
+    const auto [first, end] = shardRange(sweep.size(), shard);
+    return sweep.runs(first, end);
 }
 
 } // namespace musclesim::sweep

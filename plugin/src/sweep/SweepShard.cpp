@@ -149,16 +149,17 @@ ShardFiles shardFiles(const Shard& shard) {
     return {"progress_" + tag + ".csv", "summary_" + tag + ".csv", "sweep_" + tag + ".txt"};
 }
 
-ShardReport runSweepShard(const std::vector<SweepRun>& all_runs, const Shard& shard,
+ShardReport runSweepShard(const SweepDefinition& sweep, const Shard& shard,
                           const SweepOptions& options, bool resume,
                           const std::function<void(const std::string&)>& log) {
-    const std::vector<SweepRun> runs = selectShard(all_runs, shard);
+    const std::vector<SweepRun> runs = selectShard(sweep, shard);
+    const std::size_t sweep_size = sweep.size();
     const std::size_t first = runs.empty() ? 0 : runs.front().number;
     const std::size_t end = runs.empty() ? 0 : runs.back().number + 1;
     const std::vector<std::string> muscles = readSweepMuscleNames(options.model_path);
     ShardReport report;
     report.runs_in_shard = runs.size();
-    report.sweep_hash = computeSweepHash(readText(options.model_path), all_runs, options);
+    report.sweep_hash = computeSweepHash(readText(options.model_path), sweep, options);
 
     checkSweep(runs, options); // bad input is refused before anything is written
     const std::filesystem::path folder(options.output_directory);
@@ -167,7 +168,7 @@ ShardReport runSweepShard(const std::vector<SweepRun>& all_runs, const Shard& sh
     const std::string record_path = (folder / names.record).string();
     const std::string manifest_path = (folder / names.manifest).string();
     report.summary_path = (folder / names.summary).string();
-    const std::string title = recordTitle(report.sweep_hash, shard, first, end, all_runs.size());
+    const std::string title = recordTitle(report.sweep_hash, shard, first, end, sweep_size);
     const std::string header = sweepSummaryHeader(muscles);
 
     std::map<std::size_t, std::string> lines;
@@ -201,7 +202,7 @@ ShardReport runSweepShard(const std::vector<SweepRun>& all_runs, const Shard& sh
     say(who +
         (runs.empty() ? std::string("no runs")
                       : "runs " + std::to_string(first) + " to " + std::to_string(end - 1)) +
-        " of " + std::to_string(all_runs.size()) + ", " + std::to_string(runs.size()) +
+        " of " + std::to_string(sweep_size) + ", " + std::to_string(runs.size()) +
         " in this shard" +
         (resume ? ", " + std::to_string(lines.size()) + " already recorded" : std::string()) +
         ", " + std::to_string(to_run.size()) + " to run on " + std::to_string(options.threads) +
@@ -268,7 +269,7 @@ ShardReport runSweepShard(const std::vector<SweepRun>& all_runs, const Shard& sh
     manifest << "musclesim sweep shard\n"
              << "sweep " << report.sweep_hash << "\n"
              << "shard " << shard.index << "/" << shard.count << "\n"
-             << "runs " << first << " " << end << " " << all_runs.size() << "\n"
+             << "runs " << first << " " << end << " " << sweep_size << "\n"
              << "summary " << names.summary << "\n"
              << "failed " << report.failed << "\n";
     io::writeTextFileAtomically(manifest_path, manifest.str());

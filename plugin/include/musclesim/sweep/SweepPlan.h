@@ -40,6 +40,35 @@ SweepGrid parseSweepGrid(const std::string& text);
 /// (a malformed excitation is refused here, not mid-sweep).
 std::vector<SweepRun> readSweepRunsFile(const std::string& path);
 
+/// A sweep as defined, not expanded: listed runs (a runs file's rows; one run with no settings
+/// without a file) crossed with grids. Run n is row n / G with the grids' values picked by
+/// n mod G as mixed-radix digits, the last grid fastest (G: the product of the grids' sizes).
+/// What a task of a large sweep holds instead of every run: a million-run grid of two settings
+/// is two lists of a thousand values, and a shard expands only its own slice.
+class SweepDefinition {
+public:
+    /// Throws std::invalid_argument naming the grid when it has no values or the sweep would
+    /// exceed kMaxSweepRuns, and when `rows` is empty.
+    SweepDefinition(std::vector<SweepRun> rows, std::vector<SweepGrid> grids);
+    std::size_t size() const { return m_rows.size() * m_per_row; }
+    /// Run `number` (< size()), numbered.
+    SweepRun run(std::size_t number) const;
+    /// Runs [first, end), in order.
+    std::vector<SweepRun> runs(std::size_t first, std::size_t end) const;
+    const std::vector<SweepRun>& getRows() const { return m_rows; }
+    const std::vector<SweepGrid>& getGrids() const { return m_grids; }
+
+private:
+    std::vector<SweepRun> m_rows;
+    std::vector<SweepGrid> m_grids;
+    std::size_t m_per_row = 1; ///< G
+};
+
+/// The runs file (if any) and grids (NAME=START:STOP:COUNT) of `musclesim sweep`. Throws
+/// std::invalid_argument naming the file, line or option at the first problem.
+SweepDefinition defineSweep(const std::optional<std::string>& runs_file,
+                            const std::vector<std::string>& grids);
+
 /// Each run crossed with every value of each grid in turn (the last grid fastest), numbered
 /// 0..R-1 in that order. Throws std::invalid_argument naming the grid when the sweep would exceed
 /// kMaxSweepRuns.
@@ -59,7 +88,11 @@ struct Shard {
 /// Parses "K/N"; throws std::invalid_argument for anything else.
 Shard parseShard(const std::string& text);
 
-/// The runs of one slice: runs [floor((K-1) R / N), floor(K R / N)), in order.
+/// The numbers [first, end) of the runs of one slice: [floor((K-1) R / N), floor(K R / N)).
+std::pair<std::size_t, std::size_t> shardRange(std::size_t total, const Shard& shard);
+/// The runs of one slice, in order.
 std::vector<SweepRun> selectShard(const std::vector<SweepRun>& runs, const Shard& shard);
+/// The runs of one slice, in order, expanded from the definition (the others never are).
+std::vector<SweepRun> selectShard(const SweepDefinition& sweep, const Shard& shard);
 
 } // namespace musclesim::sweep

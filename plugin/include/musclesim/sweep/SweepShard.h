@@ -43,11 +43,11 @@ struct ShardReport {
     std::string summary_path;
 };
 
-/// Runs shard `shard` of `all_runs` (the whole sweep, before sharding). `log` receives progress
+/// Runs shard `shard` of `sweep` (expanding only the shard's runs). `log` receives progress
 /// lines (at the start, about every 5% of the runs and at the end); it may be empty. Throws
 /// std::invalid_argument when a record to resume belongs to another sweep or shard (naming the
 /// file), and what runSweep throws; on a throw the record keeps every run finished so far.
-ShardReport runSweepShard(const std::vector<SweepRun>& all_runs, const Shard& shard,
+ShardReport runSweepShard(const SweepDefinition& sweep, const Shard& shard,
                           const SweepOptions& options, bool resume,
                           const std::function<void(const std::string&)>& log);
 
