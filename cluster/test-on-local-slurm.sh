@@ -124,7 +124,7 @@ local_slurm_wait_for 600 array_done || fail "job ${job} did not end"
 if "${MUSCLESIM}" sweep-merge "${work}/slow" --out-dir "${work}/slow" >"${work}/logs/refused.txt" 2>&1; then
     fail "the merge took a shard that had been killed"
 fi
-grep -q "shard 2_of_4 is not complete" "${work}/logs/refused.txt" ||
+grep -q "shard 2/4 is not complete" "${work}/logs/refused.txt" ||
     fail "the merge's refusal does not name the incomplete shard: $(cat "${work}/logs/refused.txt")"
 done_before=$(($(wc -l <"${record}") - 2))
 rerun="$(submit_and_wait 2 "${slow[@]}" --out-dir "${work}/slow")" ||

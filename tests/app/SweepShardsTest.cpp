@@ -124,7 +124,7 @@ TEST_F(SweepShards, MergeRefusesAShardStillInProgress) {
     const Invocation r = runApp("sweep-merge " + path("s") + " --out-dir " + path("m"));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_TRUE(
-        contains(r.output, path("s/progress_shard_2_of_2.csv") + ": shard 2_of_2 is not complete"))
+        contains(r.output, path("s/progress_shard_2_of_2.csv") + ": shard 2/2 is not complete"))
         << r.output;
 }
 

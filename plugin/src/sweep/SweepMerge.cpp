@@ -1,13 +1,14 @@
 #include "musclesim/sweep/SweepMerge.h"
 
 #include "musclesim/io/AtomicFile.h"
+#include "musclesim/sweep/SweepShard.h"
 #include "musclesim/sweep/SweepSummary.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -130,6 +131,28 @@ void appendShardSummary(const ShardManifest& m, std::string& header, std::string
     }
 }
 
+/// The shard K/N of a file named <prefix>shard_K_of_N<suffix>, if `name` is one.
+std::optional<Shard> shardInName(const std::string& name, const std::string& prefix,
+                                 const std::string& suffix) {
+    const std::string head = prefix + "shard_";
+    if (name.size() <= head.size() + suffix.size() || name.compare(0, head.size(), head) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+        return std::nullopt;
+    }
+    const std::string middle =
+        name.substr(head.size(), name.size() - head.size() - suffix.size()); // K_of_N
+    const auto of = middle.find("_of_");
+    const auto digits = [](const std::string& text) {
+        return !text.empty() && text.size() < 10 &&
+               text.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (of == std::string::npos || !digits(middle.substr(0, of)) ||
+        !digits(middle.substr(of + 4))) {
+        return std::nullopt;
+    }
+    return Shard{std::stol(middle.substr(0, of)), std::stol(middle.substr(of + 4))};
+}
+
 } // namespace
 
 MergeReport mergeSweepShards(const std::vector<std::string>& folders,
@@ -137,33 +160,29 @@ MergeReport mergeSweepShards(const std::vector<std::string>& folders,
     if (folders.empty()) {
         throw std::invalid_argument("sweep-merge: no folders given");
     }
-    static const std::regex manifest_name(R"(sweep(_shard_[0-9]+_of_[0-9]+)?\.txt)");
-    static const std::regex record_name(R"(progress_(shard_[0-9]+_of_[0-9]+)\.csv)");
     std::vector<ShardManifest> shards;
     for (const std::string& folder : folders) {
         std::error_code error;
         if (!fs::is_directory(folder, error)) {
             throw std::invalid_argument(folder + ": not a folder");
         }
-        std::vector<fs::path> records;
         std::size_t found = 0;
         for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
             const std::string name = entry.path().filename().string();
-            std::smatch match;
-            if (std::regex_match(name, manifest_name)) {
+            const auto record_shard = shardInName(name, "progress_", ".csv");
+            if (name == "sweep.txt" || shardInName(name, "sweep_", ".txt")) {
                 ShardManifest m = readManifest(entry.path());
                 if (!m.merged) {
                     shards.push_back(std::move(m));
                     ++found;
                 }
-            } else if (std::regex_match(name, match, record_name)) {
-                const std::string tag = match[1];
+            } else if (record_shard) {
                 const fs::path manifest =
-                    entry.path().parent_path() /
-                    (tag == "shard_1_of_1" ? "sweep.txt" : "sweep_" + tag + ".txt");
+                    entry.path().parent_path() / shardFiles(*record_shard).manifest;
                 if (!fs::exists(manifest)) {
                     throw std::invalid_argument(
-                        entry.path().string() + ": shard " + tag.substr(6) +
+                        entry.path().string() + ": shard " + std::to_string(record_shard->index) +
+                        "/" + std::to_string(record_shard->count) +
                         " is not complete (a record without its manifest " +
                         manifest.filename().string() +
                         "): it was stopped or is still running; run it again with --resume");
