@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Peak resident memory (GNU time's %M) of one default run of study simulation 1 and of sweeps of
+# Peak resident memory (GNU time's %M) of one default run of study simulation 1, of sweeps of
 # 10, 100 and 1,000 runs of it (2 threads, --save summary): what a run holds is freed after it,
-# so a sweep's peak should stay flat in the number of runs.
+# so a sweep's peak should stay flat in the number of runs; and of one shard of a million-run
+# grid (a shard expands only its own runs).
 #
 #   bash benchmarks/memory.sh [BUILD_DIR] > benchmarks/memory.md
 set -euo pipefail
@@ -24,3 +25,11 @@ for runs in 10 100 1000; do
         --grid biceps.max_isometric_force=50:200:${runs} --threads 2 --save summary \
         --out-dir "${work}/sweep") KB |"
 done
+# One shard of a million-run grid: what an array task of a huge sweep holds before its runs.
+rm -rf "${work}/sweep"
+start=${EPOCHREALTIME/./}
+peak="$(peak_kb "${app}" sweep "${model}" --grid biceps.max_isometric_force=50:200:1000 \
+    --grid biceps.activation_time_constant=0.005:0.05:1000 --shard 1/1000000 --t-end 1 \
+    --save summary --out-dir "${work}/sweep")"
+end=${EPOCHREALTIME/./}
+echo "| one shard (1 run) of a 1,000 x 1,000 grid, \`--shard 1/1000000\` | ${peak} KB, $(((end - start) / 1000)) ms in all |"

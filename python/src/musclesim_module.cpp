@@ -8,6 +8,7 @@
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/ReflexText.h"
 #include "musclesim/io/ResultTable.h"
+#include "musclesim/physics/NumberText.h"
 #include "musclesim/simulation/PendulumTest.h"
 #include "musclesim/simulation/Simulation.h"
 #include "musclesim/simulation/StretchTest.h"
@@ -19,6 +20,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -209,7 +211,13 @@ std::vector<sweep::SweepRun> listedRuns(const std::optional<py::list>& listed) {
                 io::checkExcitationText(value, where + ": excitation");
                 run.excitation = value;
             } else if (name == "t_end") {
-                run.t_end_s = entry.second.cast<double>();
+                // As a runs file's t_end: a finite number (the run refuses one <= 0 itself).
+                const std::optional<double> t_end = parseNumber(value);
+                if (!t_end || !std::isfinite(*t_end)) {
+                    throw std::invalid_argument(where + ": t_end '" + value +
+                                                "' is not a finite number of seconds");
+                }
+                run.t_end_s = *t_end;
             } else if (name.find('.') == std::string::npos) {
                 throw std::invalid_argument(where + ": '" + name +
                                             "' is neither excitation, t_end nor a --set name "

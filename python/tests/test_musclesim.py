@@ -201,6 +201,8 @@ def test_listed_runs_refuse_what_a_runs_file_refuses():
         musclesim.sweep(model, runs=[{"t_end": 1}, {"force": 100}])
     with pytest.raises(musclesim.InputError, match=r"runs\[0\]: excitation"):
         musclesim.sweep(model, runs=[{"excitation": "stpe:0,1,0,1"}])
+    with pytest.raises(musclesim.InputError, match=r"runs\[0\]: t_end 'soon' is not a finite"):
+        musclesim.sweep(model, runs=[{"t_end": "soon"}])
     with pytest.raises(musclesim.InputError, match="empty list"):
         musclesim.sweep(model, runs=[])
 

@@ -219,6 +219,25 @@ TEST_F(SweepShards, ADefinitionExpandsRunsAsTheCrossProductLastGridFastest) {
     EXPECT_EQ(shard.back().settings, definition.run(7).settings);
 }
 
+TEST_F(SweepShards, BadSaveModesAndMergeFoldersAreRefusedWritingNothing) {
+    Invocation r = runApp(sweep("--save everything --out-dir " + path("a")));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--save: everything not in {summary,full}")) << r.output;
+    r = runApp(sweep("--save summary --columns elbow_angle --out-dir " + path("b")));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, "--columns elbow_angle with --save summary")) << r.output;
+    r = runApp("sweep-merge " + path("none") + " --out-dir " + path("m"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, path("none") + ": not a folder")) << r.output;
+    fs::create_directories(path("empty"));
+    r = runApp("sweep-merge " + path("empty") + " --out-dir " + path("m"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, path("empty") + ": no complete sweep shard")) << r.output;
+    for (const char* folder : {"a", "b", "m"}) {
+        EXPECT_FALSE(fs::exists(path(folder))) << folder;
+    }
+}
+
 TEST_F(SweepShards, RunTablesGoAThousandToAFolder) {
     EXPECT_EQ(fs::path(sweep::runTablePath("out", 999)), fs::path("out/runs/00000/run_999.csv"));
     EXPECT_EQ(fs::path(sweep::runTablePath("out", 12345)),

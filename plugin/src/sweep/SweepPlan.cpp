@@ -188,12 +188,6 @@ std::vector<SweepRun> crossWithGrids(std::vector<SweepRun> runs,
     return sweep.runs(0, sweep.size());
 }
 
-std::vector<SweepRun> planSweep(const std::optional<std::string>& runs_file,
-                                const std::vector<std::string>& grids) {
-    const SweepDefinition sweep = defineSweep(runs_file, grids);
-    return sweep.runs(0, sweep.size());
-}
-
 Shard parseShard(const std::string& text) {
     const auto slash = text.find('/');
     const std::optional<double> k =
@@ -212,12 +206,6 @@ std::pair<std::size_t, std::size_t> shardRange(std::size_t total, const Shard& s
     const auto k = static_cast<std::size_t>(shard.index);
     const auto n = static_cast<std::size_t>(shard.count);
     return {(k - 1) * total / n, k * total / n};
-}
-
-std::vector<SweepRun> selectShard(const std::vector<SweepRun>& runs, const Shard& shard) {
-    const auto [first, end] = shardRange(runs.size(), shard);
-    return std::vector<SweepRun>(runs.begin() + static_cast<long>(first),
-                                 runs.begin() + static_cast<long>(end));
 }
 
 std::vector<SweepRun> selectShard(const SweepDefinition& sweep, const Shard& shard) {

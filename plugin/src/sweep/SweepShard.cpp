@@ -19,16 +19,6 @@ namespace musclesim::sweep {
 
 namespace {
 
-std::string readText(const std::string& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        throw std::invalid_argument(path + ": cannot open the model file");
-    }
-    std::ostringstream text;
-    text << file.rdbuf();
-    return text.str();
-}
-
 std::string recordTitle(const std::string& hash, const Shard& shard, std::size_t first,
                         std::size_t end, std::size_t total) {
     return "# musclesim sweep " + hash + " shard " + std::to_string(shard.index) + "/" +
@@ -159,7 +149,7 @@ ShardReport runSweepShard(const SweepDefinition& sweep, const Shard& shard,
     const std::vector<std::string> muscles = readSweepMuscleNames(options.model_path);
     ShardReport report;
     report.runs_in_shard = runs.size();
-    report.sweep_hash = computeSweepHash(readText(options.model_path), sweep, options);
+    report.sweep_hash = computeSweepHash(readSweepModelText(options.model_path), sweep, options);
 
     checkSweep(runs, options); // bad input is refused before anything is written
     const std::filesystem::path folder(options.output_directory);

@@ -75,11 +75,6 @@ SweepDefinition defineSweep(const std::optional<std::string>& runs_file,
 std::vector<SweepRun> crossWithGrids(std::vector<SweepRun> runs,
                                      const std::vector<SweepGrid>& grids);
 
-/// The runs of a sweep before sharding. Throws std::invalid_argument naming the file, line or
-/// option at the first problem, and when the sweep would exceed kMaxSweepRuns.
-std::vector<SweepRun> planSweep(const std::optional<std::string>& runs_file,
-                                const std::vector<std::string>& grids);
-
 /// A slice "K/N" (1 <= K <= N).
 struct Shard {
     long index = 1; ///< K
@@ -90,8 +85,6 @@ Shard parseShard(const std::string& text);
 
 /// The numbers [first, end) of the runs of one slice: [floor((K-1) R / N), floor(K R / N)).
 std::pair<std::size_t, std::size_t> shardRange(std::size_t total, const Shard& shard);
-/// The runs of one slice, in order.
-std::vector<SweepRun> selectShard(const std::vector<SweepRun>& runs, const Shard& shard);
 /// The runs of one slice, in order, expanded from the definition (the others never are).
 std::vector<SweepRun> selectShard(const SweepDefinition& sweep, const Shard& shard);
 
