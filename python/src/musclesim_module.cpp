@@ -242,8 +242,8 @@ py::array_t<double> settingColumn(const std::vector<sweep::SweepRun>& runs,
     for (std::size_t k = 0; k < runs.size(); ++k) {
         double value = std::numeric_limits<double>::quiet_NaN();
         for (const auto& [setting, text] : runs[k].settings) {
-            if (setting == name) {
-                value = std::stod(text);
+            if (setting == name) { // a value that is not a number (a flag, a curve) shows as NaN
+                value = parseNumber(text).value_or(std::numeric_limits<double>::quiet_NaN());
             }
         }
         out(static_cast<py::ssize_t>(k)) = value;

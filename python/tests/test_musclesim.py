@@ -195,6 +195,13 @@ def test_listed_runs_crossed_with_a_grid_are_the_apps_sweep(tmp_path):
     np.testing.assert_array_equal(summary["max_fiber_force"], app["max_fiber_force_N"])
 
 
+def test_a_listed_flag_runs_and_shows_as_nan_in_the_summary():
+    summary = musclesim.sweep(musclesim.Model(STUDY_ARM), t_end=0.2,
+                              runs=[{"biceps.ignore_tendon_compliance": "true"}])
+    assert summary["completed"][0] == 1
+    assert np.isnan(summary["biceps.ignore_tendon_compliance"][0])
+
+
 def test_listed_runs_refuse_what_a_runs_file_refuses():
     model = musclesim.Model(STUDY_ARM)
     with pytest.raises(musclesim.InputError, match=r"runs\[1\]: 'force' is neither excitation"):
