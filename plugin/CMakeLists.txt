@@ -63,6 +63,7 @@ add_library(musclesim_plugin
     src/integrators/StiffnessSwitchingIntegrator.cpp
     src/integrators/StiffnessSwitchingPolicy.cpp
     src/integrators/SystemEvaluator.cpp
+    src/simulation/AccuracyCalibration.cpp
     src/simulation/Simulation.cpp
     src/simulation/Stepper.cpp
     src/simulation/StretchTest.cpp

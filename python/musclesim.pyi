@@ -31,12 +31,14 @@ class Model:
         excitation: Union[None, str, Tuple[Sequence[float], Sequence[float]]] = None,
         reflexes: Sequence[str] = (),
         integrator: str = "bs23-rosw",
-        accuracy: float = 1e-7,
+        accuracy: float = 1e-5,
         output_interval: float = 0.01,
         clamp_excitation: str = "none",
+        calibrate_accuracy: bool = True,
     ) -> "Result":
         """Simulates as `musclesim run` does, muscles equilibrated at t = 0; the GIL is released
-        while it runs."""
+        while it runs. accuracy means what rk-merson reaches at that setting, for every
+        integrator (integrator_tolerance); calibrate_accuracy=False passes it unchanged."""
 
 class Result:
     """A run's outputs, every sample; columns are read-only NumPy views (no copy)."""
@@ -55,6 +57,11 @@ class Result:
     def write(self, path: str) -> None: ...
     def to_pandas(self) -> "pandas.DataFrame": ...  # type: ignore[name-defined]
 
+def integrator_tolerance(integrator: str, accuracy: float) -> float:
+    """The error tolerance `integrator` is given for the accuracy setting (calibrated so that
+    its errors are no larger than rk-merson's at the same setting)."""
+    ...
+
 def sweep(
     model: Model,
     grid: Optional[dict[str, Union[Tuple[float, float, float], Sequence[float]]]] = None,
@@ -63,7 +70,7 @@ def sweep(
     excitation: Optional[str] = None,
     threads: int = 1,
     integrator: str = "bs23-rosw",
-    accuracy: float = 1e-7,
+    accuracy: float = 1e-5,
     output_interval: float = 0.01,
     out_dir: Optional[str] = None,
 ) -> dict[str, Union[npt.NDArray[np.float64], list[str]]]:
@@ -86,7 +93,7 @@ def stretch_test(
     gravity: bool = False,
     onset_threshold: float = 0.01,
     integrator: str = "bs23-rosw",
-    accuracy: float = 1e-7,
+    accuracy: float = 1e-5,
     output_interval: float = 0.005,
     clamp_excitation: str = "none",
 ) -> dict:
@@ -101,7 +108,7 @@ def pendulum_test(
     reflexes: Sequence[str] = (),
     swing_threshold_deg: float = 2.0,
     integrator: str = "bs23-rosw",
-    accuracy: float = 1e-7,
+    accuracy: float = 1e-5,
     output_interval: float = 0.005,
     clamp_excitation: str = "none",
 ) -> dict:

@@ -44,10 +44,10 @@ std::string describeStatistics(const SimulationResult& result) {
     const IntegratorStatistics& s = result.statistics;
     char text[256];
     std::snprintf(text, sizeof text,
-                  "%g s simulated in %.3f s (%.0fx real time): %d steps (%d attempted), %d "
-                  "derivative evaluations",
-                  result.stopped_at_s, s.wall_time_s, s.real_time_factor, s.steps_taken,
-                  s.steps_attempted, s.derivative_evaluations);
+                  "%g s simulated in %.3f s (%.0fx real time) by %s at tolerance %.3g: %d "
+                  "steps (%d attempted), %d derivative evaluations",
+                  result.stopped_at_s, s.wall_time_s, s.real_time_factor, toString(s.integrator),
+                  s.tolerance, s.steps_taken, s.steps_attempted, s.derivative_evaluations);
     return text;
 }
 

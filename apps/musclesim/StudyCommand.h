@@ -18,8 +18,8 @@ std::string defaultStudyModelPath();
 struct StudyOptions {
     std::string output_directory = "results";
     std::string model_path = defaultStudyModelPath();
-    double accuracy = 1e-7; // errors below OpenSim's own at 1e-5 (see main.cpp)
-    IntegratorKind integrator = IntegratorKind::BogackiShampineRosenbrock;
+    double accuracy = kDefaultAccuracy; // OpenSim's setting, which bs23-rosw then matches
+    IntegratorKind integrator = kDefaultIntegrator;
     double output_interval_s = 0.01;
     std::optional<ActivationFormulation> activation_formulation; // every muscle's, if given
 };

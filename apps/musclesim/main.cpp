@@ -51,12 +51,16 @@ const CLI::Validator kPositiveCount =
 /// The options run, sweep and study share: duration, sampling, accuracy, integrator and the
 /// activation formulation.
 struct SharedSimulationOptions {
-    std::string integrator = "bs23-rosw";
+    std::string integrator = musclesim::toString(musclesim::kDefaultIntegrator);
     std::string activation_formulation;
 };
 
 void addAccuracyAndIntegrator(CLI::App& cmd, double& accuracy, SharedSimulationOptions& shared) {
-    cmd.add_option("--accuracy", accuracy, "Integrator relative accuracy, in (0, 1)")
+    cmd.add_option("--accuracy", accuracy,
+                   "Relative accuracy, in (0, 1), the same for every integrator: each is given "
+                   "the tolerance at which it is at least as accurate as rk-merson (OpenSim's) at "
+                   "this setting, in fiber force and joint angle (benchmarks/accuracy_study.md); "
+                   "the default is OpenSim's forward-tool setting")
         ->check(kAccuracy)
         ->capture_default_str();
     cmd.add_option("--integrator", shared.integrator,
@@ -72,10 +76,9 @@ void addAccuracyAndIntegrator(CLI::App& cmd, double& accuracy, SharedSimulationO
 
 void addSimulationOptions(CLI::App& cmd, musclesim::SimulationOptions& sim,
                           SharedSimulationOptions& shared, const std::string& t_end_help) {
-    // With bs23-rosw, 1e-7 is the cheapest setting whose errors stay below OpenSim's own at its
-    // forward-tool setting 1e-5 (benchmarks/RESULTS.md); rk-merson at 1e-5 repeats OpenSim's
-    // method and settings.
-    sim.accuracy = 1e-7;
+    // OpenSim's forward-tool setting: calibrated, bs23-rosw's errors at it are no larger than
+    // OpenSim's own run's (AccuracyCalibration.h).
+    sim.accuracy = musclesim::kDefaultAccuracy;
     cmd.add_option("--t-end", sim.t_end_s, t_end_help)
         ->check(kPositiveSeconds)
         ->capture_default_str();
@@ -110,9 +113,9 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulat
                    bool& no_equilibrate) {
     CLI::App* cmd = app.add_subcommand(
         "run", "Simulate an OpenSim model file (.osim), muscles equilibrated at t = 0 as "
-               "OpenSim's Manager does. By default with bs23-rosw at accuracy 1e-7: closer to "
-               "the exact solution than OpenSim's own run at its 1e-5, in a fraction of its "
-               "time; --integrator rk-merson --accuracy 1e-5 uses OpenSim's method and settings");
+               "OpenSim's Manager does. By default with bs23-rosw at OpenSim's accuracy 1e-5: "
+               "errors no larger than OpenSim's own run's, in a fraction of its time; "
+               "--integrator rk-merson uses OpenSim's method too");
     cmd->add_option("MODEL", run.model_path, "The .osim model file")->required();
     addSimulationOptions(*cmd, run.simulation, shared, "Simulated time [s]");
     cmd->add_option("--excitation", run.excitations,
@@ -242,7 +245,7 @@ void addClinicalTestOptions(CLI::App& cmd, musclesim::app::ClinicalTestOptions& 
                    "Sampling interval of outputs [s]")
         ->check(kPositiveSeconds)
         ->capture_default_str();
-    options.simulation.accuracy = 1e-7; // as run's default
+    options.simulation.accuracy = musclesim::kDefaultAccuracy; // as run's default
     addAccuracyAndIntegrator(cmd, options.simulation.accuracy, shared);
 }
 

@@ -9,6 +9,7 @@
 #include "musclesim/io/ReflexText.h"
 #include "musclesim/io/ResultTable.h"
 #include "musclesim/physics/NumberText.h"
+#include "musclesim/simulation/AccuracyCalibration.h"
 #include "musclesim/simulation/PendulumTest.h"
 #include "musclesim/simulation/Simulation.h"
 #include "musclesim/simulation/StretchTest.h"
@@ -123,7 +124,8 @@ std::shared_ptr<Result> simulateModel(const Model& model, double t_end,
                                       const py::object& excitation,
                                       const std::vector<std::string>& reflexes,
                                       const std::string& integrator, double accuracy,
-                                      double output_interval, const std::string& clamp) {
+                                      double output_interval, const std::string& clamp,
+                                      bool calibrate_accuracy) {
     ModelSpec spec = model.spec();
     if (py::isinstance<py::str>(excitation)) {
         io::applyExcitationText(spec, excitation.cast<std::string>(), "excitation", model.path());
@@ -153,6 +155,7 @@ std::shared_ptr<Result> simulateModel(const Model& model, double t_end,
     options.t_end_s = t_end;
     options.integrator = parseIntegratorKind(integrator);
     options.accuracy = accuracy;
+    options.calibrate_accuracy = calibrate_accuracy;
     options.output_interval_s = output_interval;
     auto result = std::make_shared<Result>();
     {
@@ -561,23 +564,42 @@ PYBIND11_MODULE(musclesim, m) {
         .def_property_readonly("path", &Model::path)
         .def("simulate", &simulateModel, py::arg("t_end") = 10.0,
              py::arg("excitation") = py::none(), py::arg("reflexes") = std::vector<std::string>{},
-             py::arg("integrator") = "bs23-rosw", py::arg("accuracy") = 1e-7,
-             py::arg("output_interval") = 0.01, py::arg("clamp_excitation") = "none",
+             py::arg("integrator") = toString(kDefaultIntegrator),
+             py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.01,
+             py::arg("clamp_excitation") = "none", py::arg("calibrate_accuracy") = true,
              "Simulates as `musclesim run` does, muscles equilibrated at t = 0.\n\n"
              "t_end: simulated time [s]. excitation: every muscle's control, a form of run's "
              "--excitation ('step:T0,T1,U0,U1', 'constant:U', 'linear:T,U;...', 'spline:...', "
              "'sine:...', 'file:CONTROLS.sto', each with an optional 'MUSCLE=' prefix) or "
              "(times, values) for a piecewise-linear control; None keeps the model's. reflexes: "
              "run's --reflex forms. integrator: bs23-rosw (default), bs23, rk-merson (OpenSim's), "
-             "rk-feldberg, rk3, cpodes. accuracy: relative, in (0, 1). output_interval: [s]. "
-             "clamp_excitation: none, unit or controls.\n\n"
+             "rk-feldberg, rk3, cpodes. accuracy: relative, in (0, 1), what rk-merson reaches at "
+             "that setting whichever integrator runs (see integrator_tolerance). output_interval: "
+             "[s]. "
+             "clamp_excitation: none, unit or controls. calibrate_accuracy=False gives the "
+             "integrator the accuracy as its own tolerance (for calibrating).\n\n"
              "The GIL is released while it runs. Raises InputError for bad input and "
              "SimulationError (its `result` the rows so far) for a run that stops early.");
 
+    m.def(
+        "integrator_tolerance",
+        [](const std::string& integrator, double accuracy) {
+            if (!(accuracy > 0.0 && accuracy < 1.0)) {
+                throw std::invalid_argument("accuracy " + formatNumber(accuracy) +
+                                            ": allowed: 0 < accuracy < 1");
+            }
+            return calcIntegratorTolerance(parseIntegratorKind(integrator), accuracy);
+        },
+        py::arg("integrator"), py::arg("accuracy"),
+        "The error tolerance the integrator is given for the accuracy setting: each "
+        "integrator's is calibrated so that at every setting its errors are no larger than "
+        "rk-merson's at the same setting (benchmarks/accuracy_study.md).");
+
     m.def("sweep", &runPythonSweep, py::arg("model"), py::arg("grid") = py::none(),
           py::arg("runs") = py::none(), py::arg("t_end") = 10.0, py::arg("excitation") = py::none(),
-          py::arg("threads") = 1, py::arg("integrator") = "bs23-rosw", py::arg("accuracy") = 1e-7,
-          py::arg("output_interval") = 0.01, py::arg("out_dir") = py::none(),
+          py::arg("threads") = 1, py::arg("integrator") = toString(kDefaultIntegrator),
+          py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.01,
+          py::arg("out_dir") = py::none(),
           "Runs the model over listed runs crossed with a grid of --set values on `threads` "
           "threads, as `musclesim sweep --runs --grid` does, the GIL released; returns the "
           "summary as NumPy arrays by name: run (from 0, as the app numbers them), completed "
@@ -596,8 +618,8 @@ PYBIND11_MODULE(musclesim, m) {
           py::arg("from_deg") = 120.0, py::arg("to_deg") = 20.0,
           py::arg("reflexes") = std::vector<std::string>{}, py::arg("hold_before") = 0.5,
           py::arg("hold_after") = 1.0, py::arg("corner") = 0.05, py::arg("gravity") = false,
-          py::arg("onset_threshold") = 0.01, py::arg("integrator") = "bs23-rosw",
-          py::arg("accuracy") = 1e-7, py::arg("output_interval") = 0.005,
+          py::arg("onset_threshold") = 0.01, py::arg("integrator") = toString(kDefaultIntegrator),
+          py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.005,
           py::arg("clamp_excitation") = "none",
           "The virtual clinical stretch test, as `musclesim stretch` runs it (its --help says "
           "what each setting does); the GIL released. Returns per speed (arrays): speed_degps, "
@@ -608,8 +630,9 @@ PYBIND11_MODULE(musclesim, m) {
           "reflex_torque, resistance and passive_resistance per row.");
     m.def("pendulum_test", &runPythonPendulumTest, py::arg("model"), py::arg("release_deg"),
           py::arg("duration") = 5.0, py::arg("reflexes") = std::vector<std::string>{},
-          py::arg("swing_threshold_deg") = 2.0, py::arg("integrator") = "bs23-rosw",
-          py::arg("accuracy") = 1e-7, py::arg("output_interval") = 0.005,
+          py::arg("swing_threshold_deg") = 2.0,
+          py::arg("integrator") = toString(kDefaultIntegrator),
+          py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.005,
           py::arg("clamp_excitation") = "none",
           "The pendulum (drop) test, as `musclesim pendulum` runs it; the GIL released. Returns "
           "{'passive': ..., 'reflex': ...}, each with first_swing_deg, first_reversal_deg, "

@@ -80,7 +80,8 @@ TEST_F(AppCli, RunAtAccuracy1e9ReproducesOpenSim) {
 }
 
 TEST_F(AppCli, TheDefaultRunStaysWithinOpenSimsOwnError) {
-    // No integrator or accuracy given: bs23-rosw at 1e-7. Against OpenSim's accuracy-1e-9 run it
+    // No integrator or accuracy given: auto at OpenSim's 1e-5, so bs23-rosw at its calibrated
+    // tolerance (1.6e-7, AccuracyCalibration.h). Against OpenSim's accuracy-1e-9 run it
     // must do no worse than OpenSim at its own forward-tool setting 1e-5, which is what makes it a
     // fair default. That budget is OpenSim's 1e-5 run (its own .sto) against its 1e-9 run.
     const auto reference = test::CsvTable::read(test::dataPath("simulations/paper_sim1.csv"));
@@ -109,7 +110,7 @@ TEST_F(AppCli, TheDefaultRunStaysWithinOpenSimsOwnError) {
     EXPECT_LT(angle, budget_angle);
     EXPECT_LT(force, budget_force);
     EXPECT_LT(activation, budget_activation);
-    // Measured 5.9e-8 rad, 7.5e-5 N, 4.0e-7; bounds ~10x, so a loss of the default's accuracy
+    // Measured 8.3e-8 rad, 9.4e-5 N, 7.1e-7; bounds ~10x, so a loss of the default's accuracy
     // shows long before it reaches OpenSim's budget (1.1e-7 rad, 7.7e-3 N, 5.3e-6 measured).
     EXPECT_LT(angle, 6e-7);
     EXPECT_LT(force, 7.5e-4);
@@ -252,7 +253,7 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
 
     r = run("run " + model() + " --integrator euler");
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--integrator euler: allowed: bs23-rosw, bs23, "
+    EXPECT_TRUE(contains(r.output, "--integrator euler: allowed: auto, bs23-rosw, bs23, "
                                    "rk-merson, rk-feldberg, rk3, cpodes"))
         << r.output;
 

@@ -34,6 +34,7 @@ TEST(BogackiShampineIntegrator, ReproducesOpenSimsStudySimulation) {
     SimulationOptions options;
     options.integrator = IntegratorKind::BogackiShampine;
     options.accuracy = 1e-10;
+    options.calibrate_accuracy = false; // the integrator itself at this tolerance
     const SimulationResult result = simulate(model, options);
     ASSERT_TRUE(result.completed) << result.failure_message;
     ASSERT_EQ(result.trajectory.getNumRows(), reference.getNumRows());

@@ -40,7 +40,8 @@ TEST_P(IntegratorChoice, RunsToTheEndAndAgreesWithOpenSim) {
     }
     std::cout << "[ measured ] " << toString(GetParam()) << " at 1e-8, first 2 s: " << worst
               << " rad\n";
-    // Measured 2.1e-10 (rk-merson) to 6.8e-8 (cpodes) rad; 1e-6 rad is ~15x the worst and still
+    // Measured 2.1e-10 (rk-merson) to 6.8e-8 (cpodes) rad before the accuracy setting was
+    // calibrated (each now at least as accurate as rk-merson); 1e-6 rad is ~15x the worst and still
     // 100x below what a wrong sample time (0.01 s at up to 0.5 rad/s) would show.
     EXPECT_LT(worst, 1e-6);
 }
@@ -56,7 +57,8 @@ INSTANTIATE_TEST_SUITE_P(All, IntegratorChoice,
                                            IntegratorKind::RungeKuttaFeldberg,
                                            IntegratorKind::RungeKutta3, IntegratorKind::CPodes,
                                            IntegratorKind::BogackiShampine,
-                                           IntegratorKind::BogackiShampineRosenbrock),
+                                           IntegratorKind::BogackiShampineRosenbrock,
+                                           IntegratorKind::Automatic),
                          integratorName);
 
 } // namespace

@@ -44,11 +44,13 @@ Errors errorsAgainstOpenSim(const SimulationResult& result) {
                             reference.getColumn("activation"))};
 }
 
-SimulationResult simulateStudy(IntegratorKind kind, double accuracy) {
+/// The integrator itself at `tolerance` (the accuracy setting's calibration off).
+SimulationResult simulateStudy(IntegratorKind kind, double tolerance) {
     const BuiltModel model(makeArmModel(studyArmParameters()));
     SimulationOptions options;
     options.integrator = kind;
-    options.accuracy = accuracy;
+    options.accuracy = tolerance;
+    options.calibrate_accuracy = false;
     SimulationResult result = simulate(model, options);
     EXPECT_TRUE(result.completed) << result.failure_message;
     return result;

@@ -2,6 +2,7 @@
 
 #include "Stepper.h"
 
+#include "musclesim/simulation/AccuracyCalibration.h"
 #include "musclesim/simulation/TrajectoryColumns.h"
 
 #include "musclesim/physics/ParameterError.h"
@@ -124,21 +125,25 @@ const char* toString(IntegratorKind kind) {
         return "bs23";
     case IntegratorKind::BogackiShampineRosenbrock:
         return "bs23-rosw";
+    case IntegratorKind::Automatic:
+        return "auto";
     }
     return "unknown";
 }
 
 IntegratorKind parseIntegratorKind(const std::string& name) {
     for (IntegratorKind kind :
-         {IntegratorKind::BogackiShampineRosenbrock, IntegratorKind::BogackiShampine,
-          IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKuttaFeldberg,
-          IntegratorKind::RungeKutta3, IntegratorKind::CPodes}) {
+         {IntegratorKind::Automatic, IntegratorKind::BogackiShampineRosenbrock,
+          IntegratorKind::BogackiShampine, IntegratorKind::RungeKuttaMerson,
+          IntegratorKind::RungeKuttaFeldberg, IntegratorKind::RungeKutta3,
+          IntegratorKind::CPodes}) {
         if (name == toString(kind)) {
             return kind;
         }
     }
     throw std::invalid_argument("--integrator " + name +
-                                ": allowed: bs23-rosw, bs23, rk-merson, rk-feldberg, rk3, cpodes");
+                                ": allowed: auto, bs23-rosw, bs23, rk-merson, rk-feldberg, rk3, "
+                                "cpodes");
 }
 
 SimulationResult simulate(const BuiltModel& model, const SimulationOptions& options) {
@@ -167,7 +172,9 @@ SimulationResult simulate(const BuiltModel& model, const SimulationOptions& opti
 }
 
 SimulationResult simulateFrom(const BuiltModel& model, const State& initial_state,
-                              const SimulationOptions& options) {
+                              const SimulationOptions& requested) {
+    SimulationOptions options = requested;
+    options.integrator = resolveIntegrator(requested.integrator, requested.accuracy);
     validateOptions(options);
     requireDelaysShorterThanTheRun(model, options.t_end_s - initial_state.getTime());
     const System& system = model.getSystem();
@@ -264,6 +271,10 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
 
     IntegratorStatistics& s = result.statistics;
     s = stepper->getStatistics();
+    s.integrator = options.integrator;
+    s.tolerance = options.calibrate_accuracy
+                      ? calcIntegratorTolerance(options.integrator, options.accuracy)
+                      : options.accuracy;
     s.wall_time_s = std::chrono::duration<double>(stop - start).count();
     s.real_time_factor = s.wall_time_s > 0.0 ? result.stopped_at_s / s.wall_time_s : 0.0;
     return result;

@@ -3,6 +3,7 @@
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
 #include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
 #include "musclesim/physics/NumberText.h"
+#include "musclesim/simulation/AccuracyCalibration.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -29,11 +30,18 @@ IntegratorStatistics Stepper::getStatistics() const {
 
 namespace {
 
+/// The tolerance the integrator is given for the run's accuracy setting.
+double toleranceFor(const SimulationOptions& options) {
+    return options.calibrate_accuracy
+               ? calcIntegratorTolerance(options.integrator, options.accuracy)
+               : options.accuracy;
+}
+
 class SimbodyStepper final : public Stepper {
 public:
     SimbodyStepper(IntegratorKind kind, const System& system, const SimulationOptions& options)
         : m_integrator(make(kind, system)) {
-        m_integrator->setAccuracy(options.accuracy);
+        m_integrator->setAccuracy(toleranceFor(options));
         // Simbody 3.7's CPodes without interpolation stops one sample short of the final time
         // and reports it reached (EndOfSimulation at t_end - interval): it always interpolates.
         m_integrator->setAllowInterpolation(options.interpolate_outputs ||
@@ -93,6 +101,7 @@ private:
             return std::make_unique<CPodesIntegrator>(system);
         case IntegratorKind::BogackiShampine:
         case IntegratorKind::BogackiShampineRosenbrock:
+        case IntegratorKind::Automatic: // resolved before a stepper is made
             break;
         }
         throw std::invalid_argument("not one of Simbody's integrators");
@@ -114,7 +123,7 @@ public:
     BogackiShampineStepper(const System& system, const SimulationOptions& options,
                            const SystemTraits& traits)
         : m_integrator(system) {
-        m_integrator.setAccuracy(options.accuracy);
+        m_integrator.setAccuracy(toleranceFor(options));
         m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
         if (std::isfinite(options.max_step_s)) {
             m_integrator.setMaximumStepSize(options.max_step_s);
@@ -143,7 +152,7 @@ public:
     StiffnessSwitchingStepper(const System& system, const SimulationOptions& options,
                               const SystemTraits& traits)
         : m_integrator(system) {
-        m_integrator.setAccuracy(options.accuracy);
+        m_integrator.setAccuracy(toleranceFor(options));
         m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
         if (std::isfinite(options.max_step_s)) {
             m_integrator.setMaximumStepSize(options.max_step_s);

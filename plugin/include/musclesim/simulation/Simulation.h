@@ -33,17 +33,32 @@ enum class IntegratorKind {
     BogackiShampine,
     /// Bogacki–Shampine 3(2), switching to the Rosenbrock-W ROS34PW2 where stiffness limits it
     /// (StiffnessSwitchingIntegrator).
-    BogackiShampineRosenbrock
+    BogackiShampineRosenbrock,
+    /// Whichever of bs23-rosw and rk-merson reaches the accuracy asked in less time
+    /// (resolveIntegrator, AccuracyCalibration.h).
+    Automatic
 };
-/// "rk-merson", "rk-feldberg", "rk3", "cpodes", "bs23", "bs23-rosw".
+/// "rk-merson", "rk-feldberg", "rk3", "cpodes", "bs23", "bs23-rosw", "auto".
 const char* toString(IntegratorKind kind);
 /// The kind toString names; throws std::invalid_argument listing the allowed names otherwise.
 IntegratorKind parseIntegratorKind(const std::string& name);
 
+/// The app's and the Python module's defaults: the integrator chosen by accuracy (at this one,
+/// musclesim's stiffness-switching integrator) at OpenSim's forward-tool accuracy, which it
+/// then matches (AccuracyCalibration.h). The library's SimulationOptions default to OpenSim's
+/// own integrator instead.
+constexpr IntegratorKind kDefaultIntegrator = IntegratorKind::Automatic;
+constexpr double kDefaultAccuracy = 1e-5;
+
 struct SimulationOptions {
     double t_end_s = 10.0;           ///< simulated time [s], > 0
     double output_interval_s = 0.01; ///< sampling interval [s], > 0
-    double accuracy = 1e-5;          ///< integrator relative accuracy, in (0, 1)
+    /// Relative accuracy, in (0, 1): what Runge-Kutta-Merson reaches at this setting, whichever
+    /// integrator runs (AccuracyCalibration.h); 1e-5 is OpenSim's forward-tool default.
+    double accuracy = 1e-5;
+    /// false: `accuracy` is passed to the integrator unchanged, as its own error tolerance (what
+    /// the calibration was measured from; not comparable across integrators).
+    bool calibrate_accuracy = true;
     IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
     bool equilibrate = true; ///< solve each muscle's initial fiber equilibrium at t = 0
     /// false: every sample time ends an integrator step (samples are true integrator states);
@@ -60,6 +75,10 @@ struct SimulationOptions {
 };
 
 struct IntegratorStatistics {
+    /// The integrator that ran (Automatic resolved) and the error tolerance it was given for
+    /// the accuracy setting (AccuracyCalibration.h).
+    IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
+    double tolerance = 0.0;
     int steps_taken = 0;
     int steps_attempted = 0;
     int derivative_evaluations = 0; ///< realizations of the system

@@ -1,0 +1,47 @@
+#pragma once
+
+#include "musclesim/simulation/Simulation.h"
+
+namespace musclesim {
+
+/// What `accuracy` means: the same for every integrator. A run at accuracy a is meant to be at
+/// least as close to the exact solution as Runge-Kutta-Merson (OpenSim's integrator) at the same
+/// setting a, in fiber force and in elbow angle. Each integrator controls its own local error
+/// estimate, and those estimates are not equally sharp: at the same tolerance the 3(2) pair's
+/// global error falls more slowly than Merson's as the setting is tightened (issue 17's
+/// accuracy study, benchmarks/accuracy_study.md). So each integrator other than Merson is given
+/// the tolerance
+///
+///     tolerance = max(floor, min(a, scale × a^exponent))
+///
+/// whose scale and exponent were fitted on a family of arms (light and heavy forearms, slow and
+/// fast steps, damped, undamped and rigid tendons, pennated fibers) so that on every arm, at
+/// every setting 1e-3 … 1e-10, both errors are no larger than Merson's:
+/// `python3 benchmarks/accuracy_calibration.py benchmarks/accuracy_study_raw.csv` prints them.
+/// CPodes has a floor: below 1e-13 it fails (the undamped arm at 5e-14, its error test lost in
+/// round-off), so from settings of about 1.6e-9 down it runs at 1e-13 and may be less accurate
+/// than Merson there (the study's table shows by how much).
+struct ToleranceCalibration {
+    double scale;       ///< [-]
+    double exponent;    ///< [-], ≥ 1: the tolerance tightens faster than the setting
+    double floor = 0.0; ///< the smallest tolerance the integrator works at [-]
+};
+
+/// The calibration of `kind` ({1, 1} for Runge-Kutta-Merson, the reference; Automatic must be
+/// resolved first).
+ToleranceCalibration getToleranceCalibration(IntegratorKind kind);
+
+/// The tolerance `kind` is given for the setting `accuracy` (in (0, 1)); Automatic is resolved.
+double calcIntegratorTolerance(IntegratorKind kind, double accuracy);
+
+/// Automatic's choice: at equal accuracy the 3(2) pair with its W-method (bs23-rosw) is the
+/// cheaper down to this setting, and Runge-Kutta-Merson's fourth order the cheaper below it
+/// (benchmarks/accuracy_study.md; study simulation 1: 62 against 81 ms at 1e-6, 110 against
+/// 84 ms at 1e-7, whole processes).
+constexpr double kAutomaticLowOrderAccuracy = 1e-6;
+
+/// `kind` itself, or for Automatic bs23-rosw at accuracy >= kAutomaticLowOrderAccuracy and
+/// rk-merson below.
+IntegratorKind resolveIntegrator(IntegratorKind kind, double accuracy);
+
+} // namespace musclesim
