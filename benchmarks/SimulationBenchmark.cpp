@@ -169,9 +169,9 @@ void BM_StudySim1_Musclesim(benchmark::State& state) {
 void BM_StudySim1_FromOsim(benchmark::State& state) {
     const ModelSpec file_spec =
         io::readOsimFile(std::string(MUSCLESIM_MODELS_DIR) + "/study_arm.osim");
-    SimulationOptions options; // the app's defaults (Model.simulate's): bs23-rosw at 1e-7
-    options.integrator = parseIntegratorKind("bs23-rosw");
-    options.accuracy = 1e-7;
+    SimulationOptions options; // the app's defaults (Model.simulate's): auto at 1e-5
+    options.integrator = kDefaultIntegrator;
+    options.accuracy = kDefaultAccuracy;
     SimulationResult result;
     for (auto _ : state) {
         ModelSpec spec = file_spec;
@@ -197,9 +197,9 @@ void BM_StudySim1_SplitBiceps(benchmark::State& state) {
         spec.muscles.push_back(part);
     }
     const BuiltModel model(spec);
-    SimulationOptions options; // the app's defaults: bs23-rosw at 1e-7
-    options.integrator = parseIntegratorKind("bs23-rosw");
-    options.accuracy = 1e-7;
+    SimulationOptions options; // the app's defaults: auto at 1e-5
+    options.integrator = kDefaultIntegrator;
+    options.accuracy = kDefaultAccuracy;
     SimulationResult result;
     for (auto _ : state) {
         result = simulate(model, options);
@@ -236,11 +236,11 @@ void BM_StudySim1_EquationsFloor(benchmark::State& state) {
 BENCHMARK(BM_DerivativeEvaluation_Musclesim);
 BENCHMARK(BM_DerivativeEvaluation_FrameworkFloor);
 BENCHMARK(BM_DerivativeEvaluation_EquationsFloor);
-// Arguments: -10 log10(accuracy) (70: 1e-7, 67: 2.0e-7), interpolate outputs (0: every 10 ms
-// sample ends a step), the integrator (IntegratorKind: 0 rk-merson ... 4 bs23, 5 bs23-rosw).
+// Arguments: -10 log10(accuracy) (50: 1e-5, the default), interpolate outputs (0: every 10 ms
+// sample ends a step), the integrator (IntegratorKind: 0 rk-merson ... 4 bs23, 5 bs23-rosw,
+// 6 auto). Accuracy is calibrated: the same meaning for every integrator.
 BENCHMARK(BM_StudySim1_Musclesim)
-    ->ArgsProduct({{30, 40, 50, 60, 70, 80}, {0}, {0, 1, 2, 3, 4, 5}})
-    ->ArgsProduct({{67}, {0}, {4, 5}})
+    ->ArgsProduct({{30, 40, 50, 60, 70, 80}, {0}, {0, 1, 2, 3, 4, 5, 6}})
     ->ArgsProduct({{30, 40, 50, 60, 70, 80}, {1}, {0, 1, 2, 3}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StudySim1_FromOsim)->Unit(benchmark::kMillisecond);

@@ -3,6 +3,11 @@
 #
 #   bash benchmarks/run_benchmarks.sh [BUILD_DIR] [OUTPUT.md]     (defaults: build, benchmarks/RESULTS.md)
 #   OPENSIM_ORACLE="opensim-cmd run-tool setup.xml" bash benchmarks/run_benchmarks.sh
+#   BASELINE_APP=/path/to/an/older/build/bin/musclesim bash benchmarks/run_benchmarks.sh
+#
+# BASELINE_APP: another build's app (e.g. of the commit an issue started from), whose default run
+# of study simulation 1 alternates with this build's: both whole processes and both runs'
+# integration times (each run prints its own), medians of 21 pairs.
 #
 # OpenSim is timed only when OPENSIM_ORACLE names a command that runs OpenSim's forward tool on
 # study simulation 1 (it is not on this project's machines); its runs alternate with musclesim's
@@ -26,7 +31,7 @@ run() { # name program filter
 }
 run physics musclesim_physics_benchmark '.'
 run evaluation musclesim_simulation_benchmark 'DerivativeEvaluation'
-run whole musclesim_simulation_benchmark 'StudySim1'
+run whole musclesim_simulation_benchmark 'StudySim1_(Musclesim|EquationsFloor)'
 
 # Whole-process wall time of the app (what a user waits for), median of 21 runs, timed by bash's
 # own clock (no process is forked to read it).
@@ -43,11 +48,41 @@ process_ms() { # args...
 app="${build_dir}/bin/musclesim"
 model="${repo_dir}/data/osim/paper_sim1.osim"
 echo "timing whole processes of ${app}" >&2
+process_true="$(process_ms /bin/true)"
 process_help="$(process_ms "${app}" --help)"
+process_short="$(process_ms "${app}" run "${model}" --t-end 0.01)"
 process_default="$(process_ms "${app}" run "${model}")"
-process_fast="$(process_ms "${app}" run "${model}" --accuracy 2e-7)"
-process_bs23="$(process_ms "${app}" run "${model}" --integrator bs23 --accuracy 1e-7)"
-process_opensim="$(process_ms "${app}" run "${model}" --integrator rk-merson --accuracy 1e-5)"
+process_bs23="$(process_ms "${app}" run "${model}" --integrator bs23)"
+process_opensim="$(process_ms "${app}" run "${model}" --integrator rk-merson)"
+
+# The default run against BASELINE_APP's, alternating; integration times from each run's own
+# "simulated in X s" line.
+baseline_lines=""
+if [[ -n "${BASELINE_APP:-}" ]]; then
+    echo "timing ${BASELINE_APP}'s default run, alternating with this build's" >&2
+    base_process=() base_integration=() this_process=() this_integration=()
+    integration_us() { sed -n 's/.* simulated in \([0-9.]*\) s.*/\1/p' "$1" | awk '{ printf "%d", $1 * 1e6 }'; }
+    for _ in $(seq 21); do
+        start=${EPOCHREALTIME/./}
+        "${BASELINE_APP}" run "${model}" > "${work}/base.log" 2>&1
+        end=${EPOCHREALTIME/./}
+        base_process+=($(( end - start )))
+        base_integration+=("$(integration_us "${work}/base.log")")
+        start=${EPOCHREALTIME/./}
+        "${app}" run "${model}" > "${work}/this.log" 2>&1
+        end=${EPOCHREALTIME/./}
+        this_process+=($(( end - start )))
+        this_integration+=("$(integration_us "${work}/this.log")")
+    done
+    median_ms() { printf '%s\n' "$@" | sort -n | awk '{ t[NR] = $1 } END { printf "%.1f", t[int((NR + 1) / 2)] / 1000 }'; }
+    bp="$(median_ms "${base_process[@]}")" bi="$(median_ms "${base_integration[@]}")"
+    tp="$(median_ms "${this_process[@]}")" ti="$(median_ms "${this_integration[@]}")"
+    base_evaluations="$(sed -n 's/.*, \([0-9]*\) derivative evaluations.*/\1/p' "${work}/base.log")"
+    this_evaluations="$(sed -n 's/.*, \([0-9]*\) derivative evaluations.*/\1/p' "${work}/this.log")"
+    baseline_lines="| the baseline's default run (\`BASELINE_APP\` $(cd "$(dirname "${BASELINE_APP}")" && git log -1 --format=%h 2>/dev/null || echo "?"): ${base_evaluations} evaluations), alternating | ${bp} ms | ${bi} ms |
+| this build's default run (${this_evaluations} evaluations), alternating with it | ${tp} ms | ${ti} ms |
+| ratio baseline / this build | $(awk -v a="${bp}" -v b="${tp}" 'BEGIN { printf "%.2fx", a / b }') | $(awk -v a="${bi}" -v b="${ti}" 'BEGIN { printf "%.2fx", a / b }') |"
+fi
 opensim_line="OpenSim was not measured in this run (no OPENSIM_ORACLE command given). Measured elsewhere,
 side by side on 2026-12-15: OpenSim 4.5.2's forward tool took 8.1x as long as musclesim's default run
 (283 ms against 34 ms); see the README."
@@ -125,9 +160,10 @@ whole_rows='function within_opensim() {
     echo
     echo "## Whole 10 s study simulation 1"
     echo
-    echo "Arguments of BM_StudySim1_Musclesim: -10 log10(accuracy) (70: 1e-7, 67: 2.0e-7); whether outputs"
+    echo "Arguments of BM_StudySim1_Musclesim: -10 log10(accuracy) (50: 1e-5, the default; the setting is calibrated,"
+    echo "the same meaning for every integrator: README, What --accuracy means); whether outputs"
     echo "are interpolated (1) or every 10 ms sample ends an integrator step (0); the integrator (0 rk-merson,"
-    echo "1 rk-feldberg, 2 rk3, 3 cpodes: Simbody's; 4 bs23, 5 bs23-rosw: musclesim's). Errors are the largest differences from"
+    echo "1 rk-feldberg, 2 rk3, 3 cpodes: Simbody's; 4 bs23, 5 bs23-rosw: musclesim's; 6 auto, the default). Errors are the largest differences from"
     echo "OpenSim's accuracy-1e-9 run at its 10 ms rows; \"OpenSim's\" marks the runs whose three errors"
     echo "are all within OpenSim 4.5.2's own at accuracy 1e-5 (errors 1.1e-7 rad, 7.7e-3 N, 5.3e-6)."
     echo
@@ -149,8 +185,8 @@ whole_rows='function within_opensim() {
              {   if (!within_opensim()) next
                  n = split($1, part, "/"); kind = ($1 ~ /EquationsFloor/) ? "equations floor" : part[4]
                  if (!(kind in best) || $4 < best[kind]) { best[kind] = $4; name[kind] = $1; ev[kind] = $(column["evaluations"]) } }
-             END { split("rk-merson rk-feldberg rk3 cpodes bs23 bs23-rosw", label, " ")
-                   for (k = 0; k <= 5; ++k) if (k in best) printf "| %s | %s | %.1f ms | %d |\n", label[k + 1], name[k], best[k], ev[k]
+             END { split("rk-merson rk-feldberg rk3 cpodes bs23 bs23-rosw auto", label, " ")
+                   for (k = 0; k <= 6; ++k) if (k in best) printf "| %s | %s | %.1f ms | %d |\n", label[k + 1], name[k], best[k], ev[k]
                    if ("equations floor" in best) printf "| (equations floor, RK-Merson) | %s | %.1f ms | %d |\n", name["equations floor"], best["equations floor"], ev["equations floor"] }' \
         "${work}/whole.csv"
     echo
@@ -158,15 +194,24 @@ whole_rows='function within_opensim() {
     echo
     echo "| command | wall time |"
     echo "|---|---|"
-    echo "| \`musclesim --help\` (loading the program and its libraries) | ${process_help} ms |"
-    echo "| \`musclesim run paper_sim1.osim\` (the default: bs23-rosw at 1e-7) | ${process_default} ms |"
-    echo "| \`musclesim run paper_sim1.osim --accuracy 2e-7\` (bs23-rosw, still within OpenSim's errors) | ${process_fast} ms |"
-    echo "| \`musclesim run paper_sim1.osim --integrator bs23 --accuracy 1e-7\` | ${process_bs23} ms |"
-    echo "| \`musclesim run paper_sim1.osim --integrator rk-merson --accuracy 1e-5\` (OpenSim's settings) | ${process_opensim} ms |"
+    echo "| \`/bin/true\` (this machine's floor for any process) | ${process_true} ms |"
+    echo "| \`musclesim --help\` (loading the program) | ${process_help} ms |"
+    echo "| \`musclesim run paper_sim1.osim --t-end 0.01\` (reading, building and equilibrating the model) | ${process_short} ms |"
+    echo "| \`musclesim run paper_sim1.osim\` (the default: auto at 1e-5, so bs23-rosw) | ${process_default} ms |"
+    echo "| \`musclesim run paper_sim1.osim --integrator bs23\` | ${process_bs23} ms |"
+    echo "| \`musclesim run paper_sim1.osim --integrator rk-merson\` (OpenSim's settings) | ${process_opensim} ms |"
+    if [[ -n "${baseline_lines}" ]]; then
+        echo
+        echo "## Side by side with BASELINE_APP (\`${BASELINE_APP}\`), 21 alternating pairs, medians"
+        echo
+        echo "| run | whole process | integration |"
+        echo "|---|---|---|"
+        echo "${baseline_lines}"
+    fi
     echo
     echo "${opensim_line}"
     echo
-    echo "## Sweep throughput (64 runs of 10 s, the default bs23-rosw at 1e-7, median of 3)"
+    echo "## Sweep throughput (64 runs of 10 s, the default auto at 1e-5, median of 3)"
     echo
     echo "| threads | wall time | speed-up |"
     echo "|---|---|---|"

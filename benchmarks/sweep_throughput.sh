@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sweep throughput with the sweep's bookkeeping (completion record, manifest, run tables in
-# folders): the same 64 runs of the study arm (10 s, the default bs23-rosw at 1e-7, strengths
+# folders): the same 64 runs of the study arm (10 s, the default auto at 1e-5, strengths
 # 50-200 N) on 1 and on 2 threads, alternating, 5 times each, with --save full and summary.
 # Prints a Markdown table: the median wall time of each and the speed-up of 2 threads over 1.
 #
