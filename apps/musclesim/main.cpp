@@ -64,9 +64,10 @@ void addAccuracyAndIntegrator(CLI::App& cmd, double& accuracy, SharedSimulationO
         ->check(kAccuracy)
         ->capture_default_str();
     cmd.add_option("--integrator", shared.integrator,
-                   "bs23-rosw (musclesim's Bogacki-Shampine switching to a Rosenbrock-W method "
-                   "where the model is stiff), bs23 (without switching), or Simbody's rk-merson "
-                   "(OpenSim's), rk-feldberg, rk3, cpodes")
+                   "auto (bs23-rosw at accuracy 1e-6 and looser, rk-merson tighter: the faster at "
+                   "that accuracy), bs23-rosw (musclesim's Bogacki-Shampine switching to a "
+                   "Rosenbrock-W method where the model is stiff), bs23 (without switching), or "
+                   "Simbody's rk-merson (OpenSim's), rk-feldberg, rk3, cpodes")
         ->capture_default_str();
     cmd.add_option("--activation-formulation", shared.activation_formulation,
                    "Every muscle's activation dynamics: opensim45 (OpenSim 4.5.2's code, the "

@@ -37,6 +37,23 @@ def test_a_run_is_the_apps_run_bit_for_bit(tmp_path):
         np.testing.assert_array_equal(result[name], rows[:, k], err_msg=name)
 
 
+def test_accuracy_is_calibrated_per_integrator_as_in_the_app(tmp_path):
+    # Merson's tolerance is the setting; the default (auto at 1e-5) is bs23-rosw at its
+    # calibrated tolerance, and a run with calibrate_accuracy=False at that tolerance is the same.
+    assert musclesim.integrator_tolerance("rk-merson", 1e-5) == 1e-5
+    tolerance = musclesim.integrator_tolerance("auto", 1e-5)
+    assert tolerance == musclesim.integrator_tolerance("bs23-rosw", 1e-5) < 1e-6
+    model = musclesim.Model(STUDY_ARM)
+    default = model.simulate(t_end=2)
+    raw = model.simulate(t_end=2, integrator="bs23-rosw", accuracy=tolerance,
+                         calibrate_accuracy=False)
+    np.testing.assert_array_equal(default["elbow_angle"], raw["elbow_angle"])
+    header, rows = app_csv(tmp_path, "--t-end", "2", "--integrator", "rk-merson",
+                           "--accuracy", "1e-7")
+    merson = model.simulate(t_end=2, integrator="rk-merson", accuracy=1e-7)
+    np.testing.assert_array_equal(merson["elbow_angle"], rows[:, header.index("elbow_angle")])
+
+
 def test_excitation_as_arrays_is_a_piecewise_linear_control(tmp_path):
     model = musclesim.Model(STUDY_ARM)
     result = model.simulate(t_end=1, excitation=([0.0, 0.5, 1.0], [0.1, 0.6, 0.3]))

@@ -125,6 +125,46 @@ INSTANTIATE_TEST_SUITE_P(Family, AccuracyMeaning, ::testing::ValuesIn(kFamily),
                              return std::string(arm_info.param.name);
                          });
 
+/// Out of the family the calibration was fitted on: the arm of the README's example (a heavy
+/// forearm swinging through vertical), against OpenSim 4.5.2's own Runge-Kutta-Merson run at 1e-9.
+/// Every integrator the app offers, at 1e-5 and 1e-7, is at least as close to it as Merson at
+/// the same setting (at 1e-9 the reference's own error, ~5e-7 N, is what every run shows).
+TEST(AccuracyMeaningOutOfTheFamily, EveryIntegratorIsNoLessAccurateThanMersonOnTheReadmeArm) {
+    const auto reference = test::CsvTable::read(test::dataPath("simulations/readme_arm.csv"));
+    const ModelSpec spec = io::readOsimFile(test::dataPath("osim/readme_arm.osim"));
+    const BuiltModel model(spec);
+    const double f_o_N = spec.muscles.at(0).parameters.max_isometric_force;
+    auto errors = [&](IntegratorKind kind, double accuracy) {
+        SimulationOptions options;
+        options.integrator = kind;
+        options.accuracy = accuracy;
+        const SimulationResult result = simulate(model, options);
+        EXPECT_TRUE(result.completed) << result.failure_message;
+        return Errors{worstDifference(result.trajectory.getColumn("fiber_force"),
+                                      reference.getColumn("fiber_force")) /
+                          f_o_N,
+                      worstDifference(result.trajectory.getColumn("elbow_angle"),
+                                      reference.getColumn("elbow_angle"))};
+    };
+    for (double accuracy : {1e-5, 1e-7}) {
+        const Errors merson = errors(IntegratorKind::RungeKuttaMerson, accuracy);
+        for (IntegratorKind kind :
+             {IntegratorKind::Automatic, IntegratorKind::BogackiShampineRosenbrock,
+              IntegratorKind::BogackiShampine, IntegratorKind::RungeKuttaFeldberg,
+              IntegratorKind::RungeKutta3, IntegratorKind::CPodes}) {
+            const Errors own = errors(kind, accuracy);
+            std::cout << "[ measured ] readme arm at " << accuracy << ": " << toString(kind)
+                      << " / rk-merson error against OpenSim's, force "
+                      << own.force_per_Fo / merson.force_per_Fo << ", angle "
+                      << own.angle_rad / merson.angle_rad << "\n";
+            // Measured at most 0.48 (rk3's angle at 1e-7) but auto at 1e-7, which is rk-merson
+            // (exactly 1): the bound is the claim itself.
+            EXPECT_LE(own.force_per_Fo, merson.force_per_Fo) << toString(kind) << " " << accuracy;
+            EXPECT_LE(own.angle_rad, merson.angle_rad) << toString(kind) << " " << accuracy;
+        }
+    }
+}
+
 TEST(AccuracyCalibration, MersonsToleranceIsTheSettingAndEveryOtherIsNoLooser) {
     for (IntegratorKind kind :
          {IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKuttaFeldberg,
