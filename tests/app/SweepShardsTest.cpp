@@ -6,6 +6,7 @@
 #include "support/CsvTable.h"
 #include "support/TempFolder.h"
 
+#include "musclesim/sweep/SweepIdentity.h"
 #include "musclesim/sweep/SweepRunner.h"
 
 #include <gtest/gtest.h>
@@ -242,6 +243,29 @@ TEST_F(SweepShards, RunTablesGoAThousandToAFolder) {
     EXPECT_EQ(fs::path(sweep::runTablePath("out", 999)), fs::path("out/runs/00000/run_999.csv"));
     EXPECT_EQ(fs::path(sweep::runTablePath("out", 12345)),
               fs::path("out/runs/00012/run_12345.csv"));
+}
+
+TEST(SweepIdentity, TheHashCoversTheToleranceTheIntegratorRunsWith) {
+    // A record written under another meaning of the accuracy setting (before the calibration,
+    // or with calibrate_accuracy off) must not be resumed as this sweep's.
+    const sweep::SweepDefinition sweep(
+        {sweep::SweepRun{}}, {sweep::parseSweepGrid("biceps.max_isometric_force=50:200:4")});
+    sweep::SweepOptions calibrated;
+    calibrated.simulation.integrator = IntegratorKind::BogackiShampineRosenbrock;
+    calibrated.simulation.accuracy = 1e-5;
+    sweep::SweepOptions raw = calibrated;
+    raw.simulation.calibrate_accuracy = false;
+    sweep::SweepOptions merson = calibrated;
+    merson.simulation.integrator = IntegratorKind::RungeKuttaMerson;
+    sweep::SweepOptions raw_merson = merson;
+    raw_merson.simulation.calibrate_accuracy = false; // Merson's tolerance is the setting anyway
+    const std::string model = "<OpenSimDocument/>";
+    EXPECT_NE(sweep::computeSweepHash(model, sweep, calibrated),
+              sweep::computeSweepHash(model, sweep, raw));
+    EXPECT_EQ(sweep::computeSweepHash(model, sweep, merson),
+              sweep::computeSweepHash(model, sweep, raw_merson));
+    EXPECT_EQ(sweep::computeSweepHash(model, sweep, calibrated),
+              sweep::computeSweepHash(model, sweep, calibrated));
 }
 
 } // namespace
