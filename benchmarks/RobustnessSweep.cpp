@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 int main(int argc, char** argv) {
     const unsigned cases = argc > 1 ? static_cast<unsigned>(std::atoi(argv[1])) : 10000u;
@@ -19,19 +20,10 @@ int main(int argc, char** argv) {
     // Optional: an integrator by its app name and an accuracy (default OpenSim's settings).
     musclesim::IntegratorKind integrator = musclesim::IntegratorKind::RungeKuttaMerson;
     if (argc > 4) {
-        bool known = false;
-        for (auto kind :
-             {musclesim::IntegratorKind::RungeKuttaMerson,
-              musclesim::IntegratorKind::RungeKuttaFeldberg, musclesim::IntegratorKind::RungeKutta3,
-              musclesim::IntegratorKind::CPodes, musclesim::IntegratorKind::BogackiShampine,
-              musclesim::IntegratorKind::BogackiShampineRosenbrock}) {
-            if (std::string(argv[4]) == musclesim::toString(kind)) {
-                integrator = kind;
-                known = true;
-            }
-        }
-        if (!known) {
-            std::fprintf(stderr, "unknown integrator %s (use the app's names)\n", argv[4]);
+        try {
+            integrator = musclesim::parseIntegratorKind(argv[4]);
+        } catch (const std::invalid_argument& error) {
+            std::fprintf(stderr, "%s\n", error.what());
             return 2;
         }
     }

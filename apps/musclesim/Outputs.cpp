@@ -1,5 +1,7 @@
 #include "Outputs.h"
 
+#include "musclesim/simulation/AccuracyCalibration.h"
+
 #include "musclesim/simulation/TrajectoryColumns.h"
 
 #include <cmath>
@@ -48,6 +50,14 @@ std::string describeStatistics(const SimulationResult& result) {
                   "steps (%d attempted), %d derivative evaluations",
                   result.stopped_at_s, s.wall_time_s, s.real_time_factor, toString(s.integrator),
                   s.tolerance, s.steps_taken, s.steps_attempted, s.derivative_evaluations);
+    return text;
+}
+
+std::string describeIntegratorChoice(IntegratorKind integrator, double accuracy) {
+    char text[128];
+    std::snprintf(text, sizeof text, "%s (%s at tolerance %.3g) at accuracy %g",
+                  toString(integrator), toString(resolveIntegrator(integrator, accuracy)),
+                  calcIntegratorTolerance(integrator, accuracy), accuracy);
     return text;
 }
 

@@ -11,7 +11,6 @@
 #include "musclesim/io/Sto.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/physics/NumberText.h"
-#include "musclesim/simulation/AccuracyCalibration.h"
 #include "musclesim/simulation/TrajectoryStatistics.h"
 
 #include <array>
@@ -74,12 +73,7 @@ void writeMarkdownSummary(const std::vector<RunSummary>& runs, const std::filesy
     std::ostringstream out;
     char line[512];
     out << "# The study's three simulations, musclesim (OpenSim 4.5.2 physics)\n\n";
-    char used[128];
-    std::snprintf(used, sizeof used, "%s (%s at tolerance %.3g) at accuracy %g",
-                  toString(options.integrator),
-                  toString(resolveIntegrator(options.integrator, options.accuracy)),
-                  calcIntegratorTolerance(options.integrator, options.accuracy), options.accuracy);
-    out << "Integrator " << used
+    out << "Integrator " << describeIntegratorChoice(options.integrator, options.accuracy)
         << ", outputs every 10 ms. Elbow angle: 0 = forearm hanging along the humerus, positive "
            "= flexion; every run starts at 90°.\n\n";
     out << "| simulation (t0, t1, u0, u1) | min elbow angle | max elbow angle | final angle (10 s) "
@@ -182,10 +176,9 @@ int runStudy(const StudyOptions& options) {
                                     " (use `musclesim run` for it)");
     }
     std::printf("musclesim study: biceps flexing a humerus/radius arm (%s), Millard 2012 muscle "
-                "with OpenSim 4.5.2 physics, integrator %s (%s at tolerance %.3g) at accuracy %g\n",
-                options.model_path.c_str(), toString(options.integrator),
-                toString(resolveIntegrator(options.integrator, options.accuracy)),
-                calcIntegratorTolerance(options.integrator, options.accuracy), options.accuracy);
+                "with OpenSim 4.5.2 physics, integrator %s\n",
+                options.model_path.c_str(),
+                describeIntegratorChoice(options.integrator, options.accuracy).c_str());
     std::printf("Elbow angle: 0 = forearm hanging along the humerus, positive = flexion; start "
                 "90 deg.\n\n");
     int exit_code = 0;

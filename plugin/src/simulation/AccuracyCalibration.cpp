@@ -31,8 +31,9 @@ IntegratorKind resolveIntegrator(IntegratorKind kind, double accuracy) {
     if (kind != IntegratorKind::Automatic) {
         return kind;
     }
-    return accuracy >= kAutomaticLowOrderAccuracy ? IntegratorKind::BogackiShampineRosenbrock
-                                                  : IntegratorKind::RungeKuttaMerson;
+    return accuracy >= kAutomaticTightestLowOrderAccuracy
+               ? IntegratorKind::BogackiShampineRosenbrock
+               : IntegratorKind::RungeKuttaMerson;
 }
 
 double calcIntegratorTolerance(IntegratorKind kind, double accuracy) {

@@ -15,12 +15,15 @@ namespace musclesim {
 ///     tolerance = max(floor, min(a, scale × a^exponent))
 ///
 /// whose scale and exponent were fitted on a family of arms (light and heavy forearms, slow and
-/// fast steps, damped, undamped and rigid tendons, pennated fibers) so that on every arm, at
-/// every setting 1e-3 … 1e-10, both errors are no larger than Merson's:
+/// fast steps, damped, undamped and rigid tendons, pennated fibers) to make both errors, on every
+/// arm at every setting 1e-3 … 1e-10, no larger than Merson's:
 /// `python3 benchmarks/accuracy_calibration.py benchmarks/accuracy_study_raw.csv` prints them.
+/// Measured after the fit (benchmarks/accuracy_study.md, the fit interpolates noisy error
+/// curves): at most 1.2x Merson's error for bs23-rosw, 1.0x bs23, 1.1x rk-feldberg, 1.5x rk3.
 /// CPodes has a floor: below 1e-13 it fails (the undamped arm at 5e-14, its error test lost in
 /// round-off), so from settings of about 1.6e-9 down it runs at 1e-13 and may be less accurate
-/// than Merson there (the study's table shows by how much).
+/// than Merson there (27x in angle at 1e-10); its error is not monotone in its tolerance either
+/// (4.8x at 1e-3).
 struct ToleranceCalibration {
     double scale;       ///< [-]
     double exponent;    ///< [-], ≥ 1: the tolerance tightens faster than the setting
@@ -38,9 +41,9 @@ double calcIntegratorTolerance(IntegratorKind kind, double accuracy);
 /// cheaper down to this setting, and Runge-Kutta-Merson's fourth order the cheaper below it
 /// (benchmarks/accuracy_study.md; study simulation 1: 62 against 81 ms at 1e-6, 110 against
 /// 84 ms at 1e-7, whole processes).
-constexpr double kAutomaticLowOrderAccuracy = 1e-6;
+constexpr double kAutomaticTightestLowOrderAccuracy = 1e-6;
 
-/// `kind` itself, or for Automatic bs23-rosw at accuracy >= kAutomaticLowOrderAccuracy and
+/// `kind` itself, or for Automatic bs23-rosw at accuracy >= kAutomaticTightestLowOrderAccuracy and
 /// rk-merson below.
 IntegratorKind resolveIntegrator(IntegratorKind kind, double accuracy);
 
