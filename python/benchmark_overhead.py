@@ -1,5 +1,6 @@
 """What one Model.simulate() call costs over the same run in C++: the study's simulation 1 (10 s,
-the app's default bs23-rosw at 1e-7, 10 ms outputs) from models/study_arm.osim.
+the app's defaults, 10 ms outputs; python/benchmark_overhead.txt was made when they were
+bs23-rosw at tolerance 1e-7) from models/study_arm.osim.
 
 The C++ run is BM_StudySim1_FromOsim (benchmarks/SimulationBenchmark.cpp): the file read once,
 then per run what Model.simulate does without Python, the model built from a copy of its
