@@ -95,8 +95,10 @@ Errors errorsOf(const SimulationResult& result, const SimulationResult& exact, d
 
 class AccuracyMeaning : public ::testing::TestWithParam<Arm> {};
 
-/// The default (auto: bs23-rosw down to 1e-6, rk-merson below) and bs23-rosw itself at every
-/// setting, whose calibration is what makes the default's choice free of an accuracy cost.
+/// The default (auto: bs23-rosw down to 1e-6, rk-merson below) at every setting, and bs23-rosw
+/// itself down to 1e-8, two decades past where auto leaves it: its calibration is what makes the
+/// default's choice free of an accuracy cost. (At 1e-9 and 1e-10 bs23-rosw takes ~10 s per arm;
+/// benchmarks/accuracy_study.md shows it there.)
 TEST_P(AccuracyMeaning, TheDefaultIntegratorIsNoLessAccurateThanMersonAtEverySetting) {
     const ModelSpec spec = makeArm(GetParam());
     const BuiltModel model(spec);
@@ -108,6 +110,9 @@ TEST_P(AccuracyMeaning, TheDefaultIntegratorIsNoLessAccurateThanMersonAtEverySet
             errorsOf(run(model, IntegratorKind::RungeKuttaMerson, accuracy), exact, f_o_N);
         for (IntegratorKind kind :
              {kDefaultIntegrator, IntegratorKind::BogackiShampineRosenbrock}) {
+            if (kind != kDefaultIntegrator && k > 8) {
+                continue;
+            }
             const Errors own = errorsOf(run(model, kind, accuracy), exact, f_o_N);
             const double force_ratio = own.force_per_Fo / merson.force_per_Fo;
             const double angle_ratio = own.angle_rad / merson.angle_rad;

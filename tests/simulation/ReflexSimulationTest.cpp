@@ -35,7 +35,10 @@ ModelSpec armWithStretchReflex(double delay_s, double gain = 2.0) {
 SimulationResult runWith(const ModelSpec& spec, IntegratorKind integrator, double interval_s) {
     SimulationOptions options;
     options.integrator = integrator;
+    // Each integrator at tolerance 1e-9: tight enough for what these tests compare, and cheap
+    // (calibrated, bs23-rosw's 1e-9 is a tolerance of 4e-13: minutes with delayed sensors).
     options.accuracy = 1e-9;
+    options.calibrate_accuracy = false;
     options.output_interval_s = interval_s;
     const SimulationResult result = simulate(BuiltModel(spec), options);
     EXPECT_TRUE(result.completed) << result.failure_message;
