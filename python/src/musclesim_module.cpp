@@ -585,10 +585,6 @@ PYBIND11_MODULE(musclesim, m) {
     m.def(
         "integrator_tolerance",
         [](const std::string& integrator, double accuracy) {
-            if (!(accuracy > 0.0 && accuracy < 1.0)) {
-                throw std::invalid_argument("accuracy " + formatNumber(accuracy) +
-                                            ": allowed: 0 < accuracy < 1");
-            }
             return calcIntegratorTolerance(parseIntegratorKind(integrator), accuracy);
         },
         py::arg("integrator"), py::arg("accuracy"),

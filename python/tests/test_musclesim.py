@@ -54,6 +54,16 @@ def test_accuracy_is_calibrated_per_integrator_as_in_the_app(tmp_path):
     np.testing.assert_array_equal(merson["elbow_angle"], rows[:, header.index("elbow_angle")])
 
 
+@pytest.mark.parametrize("integrator, accuracy, message", [
+    ("auto", 2.0, "accuracy = 2 is out of range; allowed: 0 < accuracy < 1"),
+    ("auto", 0.0, "0 < accuracy < 1"),
+    ("euler", 1e-5, "--integrator euler: allowed: auto, bs23-rosw"),
+])
+def test_integrator_tolerance_refuses_what_the_app_refuses(integrator, accuracy, message):
+    with pytest.raises(musclesim.InputError, match=message):
+        musclesim.integrator_tolerance(integrator, accuracy)
+
+
 def test_excitation_as_arrays_is_a_piecewise_linear_control(tmp_path):
     model = musclesim.Model(STUDY_ARM)
     result = model.simulate(t_end=1, excitation=([0.0, 0.5, 1.0], [0.1, 0.6, 0.3]))

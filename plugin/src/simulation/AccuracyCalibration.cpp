@@ -1,5 +1,7 @@
 #include "musclesim/simulation/AccuracyCalibration.h"
 
+#include "musclesim/physics/ParameterError.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -37,9 +39,16 @@ IntegratorKind resolveIntegrator(IntegratorKind kind, double accuracy) {
 }
 
 double calcIntegratorTolerance(IntegratorKind kind, double accuracy) {
+    requireParameter(accuracy > 0.0 && accuracy < 1.0, "simulation", "accuracy", accuracy,
+                     "0 < accuracy < 1");
     const ToleranceCalibration c = getToleranceCalibration(resolveIntegrator(kind, accuracy));
-    const double tolerance = std::min(accuracy, c.scale * std::pow(accuracy, c.exponent));
-    return std::min(accuracy, std::max(c.floor, tolerance));
+    return std::min(accuracy, std::max(c.floor, c.scale * std::pow(accuracy, c.exponent)));
+}
+
+double calcRunTolerance(const SimulationOptions& options) {
+    return options.calibrate_accuracy
+               ? calcIntegratorTolerance(options.integrator, options.accuracy)
+               : options.accuracy;
 }
 
 } // namespace musclesim

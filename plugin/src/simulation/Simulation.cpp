@@ -272,9 +272,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     IntegratorStatistics& s = result.statistics;
     s = stepper->getStatistics();
     s.integrator = options.integrator;
-    s.tolerance = options.calibrate_accuracy
-                      ? calcIntegratorTolerance(options.integrator, options.accuracy)
-                      : options.accuracy;
+    s.tolerance = calcRunTolerance(options);
     s.wall_time_s = std::chrono::duration<double>(stop - start).count();
     s.real_time_factor = s.wall_time_s > 0.0 ? result.stopped_at_s / s.wall_time_s : 0.0;
     return result;

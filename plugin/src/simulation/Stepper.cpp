@@ -30,18 +30,11 @@ IntegratorStatistics Stepper::getStatistics() const {
 
 namespace {
 
-/// The tolerance the integrator is given for the run's accuracy setting.
-double toleranceFor(const SimulationOptions& options) {
-    return options.calibrate_accuracy
-               ? calcIntegratorTolerance(options.integrator, options.accuracy)
-               : options.accuracy;
-}
-
 class SimbodyStepper final : public Stepper {
 public:
     SimbodyStepper(IntegratorKind kind, const System& system, const SimulationOptions& options)
         : m_integrator(make(kind, system)) {
-        m_integrator->setAccuracy(toleranceFor(options));
+        m_integrator->setAccuracy(calcRunTolerance(options));
         // Simbody 3.7's CPodes without interpolation stops one sample short of the final time
         // and reports it reached (EndOfSimulation at t_end - interval): it always interpolates.
         m_integrator->setAllowInterpolation(options.interpolate_outputs ||
@@ -123,7 +116,7 @@ public:
     BogackiShampineStepper(const System& system, const SimulationOptions& options,
                            const SystemTraits& traits)
         : m_integrator(system) {
-        m_integrator.setAccuracy(toleranceFor(options));
+        m_integrator.setAccuracy(calcRunTolerance(options));
         m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
         if (std::isfinite(options.max_step_s)) {
             m_integrator.setMaximumStepSize(options.max_step_s);
@@ -152,7 +145,7 @@ public:
     StiffnessSwitchingStepper(const System& system, const SimulationOptions& options,
                               const SystemTraits& traits)
         : m_integrator(system) {
-        m_integrator.setAccuracy(toleranceFor(options));
+        m_integrator.setAccuracy(calcRunTolerance(options));
         m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
         if (std::isfinite(options.max_step_s)) {
             m_integrator.setMaximumStepSize(options.max_step_s);

@@ -50,9 +50,10 @@ std::string computeSweepHash(const std::string& model_text, const SweepDefinitio
     hash.add(toString(s.integrator));
     // What the integrator actually runs with: a sweep recorded before the accuracy setting was
     // calibrated (or under another calibration) is another sweep, not one to resume.
-    const IntegratorKind integrator = resolveIntegrator(s.integrator, s.accuracy);
-    hash.add(toString(integrator));
-    hash.add(s.calibrate_accuracy ? calcIntegratorTolerance(integrator, s.accuracy) : s.accuracy);
+    SimulationOptions resolved = s;
+    resolved.integrator = resolveIntegrator(s.integrator, s.accuracy);
+    hash.add(toString(resolved.integrator));
+    hash.add(calcRunTolerance(resolved));
     hash.add(s.equilibrate ? "equilibrate" : "no-equilibrate");
     hash.add(s.interpolate_outputs ? "interpolate" : "step-to-samples");
     hash.add(s.max_step_s);

@@ -34,13 +34,19 @@ struct ToleranceCalibration {
 /// resolved first).
 ToleranceCalibration getToleranceCalibration(IntegratorKind kind);
 
-/// The tolerance `kind` is given for the setting `accuracy` (in (0, 1)); Automatic is resolved.
+/// The tolerance `kind` is given for the setting `accuracy`; Automatic is resolved. Throws
+/// InvalidParameterError unless 0 < accuracy < 1.
 double calcIntegratorTolerance(IntegratorKind kind, double accuracy);
 
-/// Automatic's choice: at equal accuracy the 3(2) pair with its W-method (bs23-rosw) is the
-/// cheaper down to this setting, and Runge-Kutta-Merson's fourth order the cheaper below it
-/// (benchmarks/accuracy_study.md; study simulation 1: 62 against 81 ms at 1e-6, 110 against
-/// 84 ms at 1e-7, whole processes).
+/// The tolerance a run's integrator is given: calibrated, or the setting itself when
+/// `options.calibrate_accuracy` is false.
+double calcRunTolerance(const SimulationOptions& options);
+
+/// Automatic's choice: at equal accuracy bs23-rosw is the cheaper down to this setting on study
+/// simulation 1, with its long settled stretch (integration 27.8 against rk-merson's 62.8 ms at
+/// 1e-6, even at 1e-7: 62.5 against 65.2 ms, 165 against 70 ms at 1e-8; benchmarks/RESULTS.md),
+/// and rk-merson's fourth order below it; on the moving arms of benchmarks/accuracy_study.md
+/// rk-merson is the cheaper from 1e-5 on.
 constexpr double kAutomaticTightestLowOrderAccuracy = 1e-6;
 
 /// `kind` itself, or for Automatic bs23-rosw at accuracy >= kAutomaticTightestLowOrderAccuracy and
