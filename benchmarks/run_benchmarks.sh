@@ -19,6 +19,10 @@ set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${1:-${repo_dir}/build}"
 output="${2:-${repo_dir}/benchmarks/RESULTS.md}"
+if [[ -n "${BASELINE_APP:-}" && ! -x "${BASELINE_APP}" ]]; then
+    echo "BASELINE_APP=${BASELINE_APP}: not an executable (give another build's bin/musclesim)" >&2
+    exit 1
+fi
 work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
 
