@@ -40,10 +40,10 @@ TEST_P(IntegratorChoice, RunsToTheEndAndAgreesWithOpenSim) {
     }
     std::cout << "[ measured ] " << toString(GetParam()) << " at 1e-8, first 2 s: " << worst
               << " rad\n";
-    // Measured 2.1e-10 (rk-merson) to 6.8e-8 (cpodes) rad before the accuracy setting was
-    // calibrated (each now at least as accurate as rk-merson); 1e-6 rad is ~15x the worst and still
-    // 100x below what a wrong sample time (0.01 s at up to 0.5 rad/s) would show.
-    EXPECT_LT(worst, 1e-6);
+    // Measured 1.7e-11 (bs23-rosw) to 2.1e-10 (rk-merson, rk3, auto) rad with the calibrated
+    // setting (6.8e-8 for cpodes before it); 2e-9 rad is ~10x the worst and far below what a
+    // wrong sample time (0.01 s at up to 0.5 rad/s) would show.
+    EXPECT_LT(worst, 2e-9);
 }
 
 std::string integratorName(const ::testing::TestParamInfo<IntegratorKind>& param_info) {
