@@ -11,8 +11,10 @@
 #
 # Why build Simbody: Debian's binary package keeps Simbody's internal checks on, which makes each
 # derivative evaluation about 2x slower (benchmarks/RESULTS*.md). The Release build is made from
-# Debian's own simbody source package (apt-get source, same version and patches), as static
-# libraries (linking them statically halves the app's start-up time), into
+# Debian's own simbody source package (apt-get source, same version and patches) with
+# musclesim's patches on top (cmake/simbody-patches: each removes allocation or copying from the
+# per-evaluation path, with the same results), as static libraries (linking them statically halves
+# the app's start-up time), into
 # ${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}. The first time it takes about 8-10 minutes on 2
 # cores and ~60 MB of disk; later runs reuse it. Beside it goes a static tinyxml2, built from
 # Debian's tinyxml2 source package in seconds, so the app can be one static executable with the
@@ -188,6 +190,16 @@ build_release_simbody() {
     work_dir="$(mktemp -d)"
     source_dir="$(fetch_debian_source simbody "${version}" "${work_dir}")" ||
         { rm -rf "${work_dir}"; return 1; }
+    local patch_file
+    for patch_file in "${simbody_patch_dir}"/*.patch; do
+        if ! patch -d "${source_dir}" -p1 --forward --batch --quiet < "${patch_file}" \
+                > "${work_dir}/patch.log" 2>&1; then
+            echo "musclesim set-up: ${patch_file} does not apply to simbody ${version}:" >&2
+            tail -n 20 "${work_dir}/patch.log" >&2
+            rm -rf "${work_dir}"
+            return 1
+        fi
+    done
     if ! { cmake -S "${source_dir}" -B "${work_dir}/build" -DCMAKE_BUILD_TYPE=Release \
             -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF -DBUILD_VISUALIZER=OFF \
             -DBUILD_DYNAMIC_LIBRARIES=OFF -DBUILD_STATIC_LIBRARIES=ON \
@@ -244,7 +256,10 @@ fi
 if [[ "${simbody_choice}" == "release" ]]; then
     cache_dir="${MUSCLESIM_CACHE_DIR:-/var/cache/musclesim}"
     simbody_version="$(dpkg-query -W -f='${Version}' libsimbody-dev)"
-    simbody_prefix="${cache_dir}/simbody-${simbody_version}-release-static"
+    # The patches' digest names the build: changed patches make a new one, never a stale reuse.
+    simbody_patch_dir="${repo_dir}/cmake/simbody-patches"
+    simbody_patches_id="$(cat "${simbody_patch_dir}"/*.patch | sha256sum | cut -c1-12)"
+    simbody_prefix="${cache_dir}/simbody-${simbody_version}-release-static-${simbody_patches_id}"
     # A cache that cannot be written is found now, not after a 9-minute build.
     if ! "${sudo_cmd[@]}" mkdir -p "${cache_dir}" 2>/dev/null ||
         ! "${sudo_cmd[@]}" test -w "${cache_dir}"; then
@@ -254,7 +269,7 @@ if [[ "${simbody_choice}" == "release" ]]; then
         exit 1
     fi
     if ! build_once "${simbody_prefix}" "Simbody ${simbody_version} from Debian's source package in \
-Release mode (~8-10 min on 2 cores)" build_release_simbody "${simbody_version}" "${simbody_prefix}"; then
+Release mode with musclesim's patches (~8-10 min on 2 cores)" build_release_simbody "${simbody_version}" "${simbody_prefix}"; then
         echo "musclesim set-up: warning: the Release build of Simbody failed (above); falling" \
             "back to Debian's libsimbody-dev, which is about 2x slower per evaluation" >&2
         simbody_choice=debian

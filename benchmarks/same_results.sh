@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Do two builds of the app compute bit-identical results? Runs the same cases with this build's
+# app and BASELINE_APP (e.g. one built against Simbody without cmake/simbody-patches, or an older
+# commit) and compares every table they write byte for byte (tables carry 17 significant digits,
+# which read back as the same doubles, so equal bytes are equal numbers).
+#
+#   BASELINE_APP=/path/to/other/build/bin/musclesim bash benchmarks/same_results.sh [BUILD_DIR]
+#
+# Cases: every model in models/ with every integrator, a delayed reflex (a state with history),
+# the stretch test and the pendulum test. Prints one line per case; exit 1 if any differ.
+set -euo pipefail
+repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${1:-${repo_dir}/build}"
+app="${build_dir}/bin/musclesim"
+if [[ -z "${BASELINE_APP:-}" || ! -x "${BASELINE_APP}" ]]; then
+    echo "BASELINE_APP=${BASELINE_APP:-}: not an executable (give another build's bin/musclesim)" >&2
+    exit 1
+fi
+work="$(mktemp -d)"
+trap 'rm -rf "${work}"' EXIT
+
+differ=0
+cases=0
+# compare NAME ARGS...: ARGS with OUT standing for the output (a file name or folder).
+compare() {
+    local name="$1" a b
+    shift
+    a="${work}/${name}.this" b="${work}/${name}.baseline"
+    mkdir -p "${a}" "${b}"
+    "${app}" "${@//OUT/${a}}" > /dev/null 2>&1 || true
+    "${BASELINE_APP}" "${@//OUT/${b}}" > /dev/null 2>&1 || true
+    cases=$((cases + 1))
+    # Figures and animations are left out (their bytes may embed tool versions), and so are the
+    # header lines that name the app or the output folder (the command that made a table).
+    local file found=0 same=1
+    for file in "${a}"/*; do
+        case "${file}" in *.png | *.gif) continue ;; esac
+        found=1
+        if ! cmp -s <(grep -vF -e "${app}" -e "${a}" "${file}") \
+            <(grep -vF -e "${BASELINE_APP}" -e "${b}" "${b}/$(basename "${file}")"); then
+            same=0
+            echo "DIFFERENT  ${name}: $(basename "${file}")"
+        fi
+    done
+    if [[ "${found}" -eq 0 ]]; then
+        echo "NO OUTPUT  ${name}"
+        same=0
+    elif [[ "${same}" -eq 1 ]]; then
+        echo "same       ${name}"
+    fi
+    [[ "${same}" -eq 1 ]] || differ=$((differ + 1))
+}
+
+for model in "${repo_dir}"/models/*.osim; do
+    for integrator in auto bs23-rosw bs23 rk-merson rk-feldberg rk3 cpodes; do
+        compare "$(basename "${model}" .osim)_${integrator}" run "${model}" \
+            --integrator "${integrator}" --out OUT/run.sto
+    done
+done
+compare study_arm_delayed_reflex run "${repo_dir}/models/study_arm.osim" \
+    --reflex "tsrt:threshold_deg=60,stretch=decreasing,gain_per_rad=2,delay_ms=30" --out OUT/run.sto
+compare spastic_arm_stretch stretch "${repo_dir}/models/spastic_arm.osim" --out-dir OUT
+compare spastic_arm_pendulum pendulum "${repo_dir}/models/spastic_arm.osim" --release 90 \
+    --out-dir OUT
+
+echo "${cases} cases, ${differ} different"
+[[ "${differ}" -eq 0 ]]
