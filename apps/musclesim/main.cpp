@@ -113,10 +113,11 @@ void addModelCommand(CLI::App& app, musclesim::app::ModelCommandOptions& options
 void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulationOptions& shared,
                    bool& no_equilibrate) {
     CLI::App* cmd = app.add_subcommand(
-        "run", "Simulate an OpenSim model file (.osim), muscles equilibrated at t = 0 as "
-               "OpenSim's Manager does. By default with bs23-rosw at OpenSim's accuracy 1e-5: "
-               "errors no larger than OpenSim's own run's, in a fraction of its time; "
-               "--integrator rk-merson uses OpenSim's method too");
+        "run",
+        "Simulate an OpenSim model file (.osim), muscles equilibrated at t = 0 as "
+        "OpenSim's Manager does. By default --integrator auto (there bs23-rosw) at OpenSim's "
+        "accuracy 1e-5: errors no larger than OpenSim's own run's, in a fraction of its time; "
+        "--integrator rk-merson uses OpenSim's method too");
     cmd->add_option("MODEL", run.model_path, "The .osim model file")->required();
     addSimulationOptions(*cmd, run.simulation, shared, "Simulated time [s]");
     cmd->add_option("--excitation", run.excitations,
