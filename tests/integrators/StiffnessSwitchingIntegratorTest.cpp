@@ -2,7 +2,8 @@
 // run of the study within OpenSim's own error at fewer evaluations than bs23, switches to the
 // W-method once the arm settles and back for a fast transient, its W-method converges at third
 // order and conserves the unactuated arm's energy, a throwing stage stops it with time and
-// state, and it refuses what it cannot do.
+// state, an interpolated report is realized only as far as asked, and it refuses what it cannot
+// do.
 
 #include "support/ConstrainedPendulum.h"
 #include "support/Convergence.h"
@@ -266,6 +267,38 @@ TEST(StiffnessSwitchingIntegrator, AThrowingStageStopsItWithTimeAndState) {
     EXPECT_GT(integrator.getNumStepsAttempted(), integrator.getNumStepsTaken() + 10);
 }
 
+TEST(StiffnessSwitchingIntegrator, AnInterpolatedReportIsRealizedOnlyThroughTheReportStage) {
+    // The same W steps reported twice: through Acceleration (the default) and through Dynamics.
+    // A sample inside a step (1 s in, the W steps run freely) reaches only the report stage,
+    // and every value realized by then is the same to the bit.
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    auto runTo = [&](StiffnessSwitchingIntegrator& integrator, SimTK::Stage stage) {
+        integrator.setAccuracy(1e-6);
+        integrator.setPrescribedMotionIsSteady(true);
+        integrator.setMode(Mode::RosenbrockOnly);
+        integrator.setReportStage(stage);
+        integrator.initialize(model.makeInitialState(true));
+        for (int k = 1; k < 100; ++k) {
+            integrator.advanceTo(0.01 * k);
+        }
+        return &integrator.advanceTo(1.0);
+    };
+    StiffnessSwitchingIntegrator full(model.getSystem()), dynamics(model.getSystem());
+    const SimTK::State& at_acceleration = *runTo(full, SimTK::Stage::Acceleration);
+    const SimTK::State& at_dynamics = *runTo(dynamics, SimTK::Stage::Dynamics);
+    EXPECT_EQ(at_acceleration.getSystemStage(), SimTK::Stage::Acceleration);
+    EXPECT_EQ(at_dynamics.getSystemStage(), SimTK::Stage::Dynamics); // an interpolated sample
+    const MuscleForce& muscle = model.getMuscles().at(0);
+    EXPECT_EQ(muscle.getOutputs(at_dynamics).fiber_force_N,
+              muscle.getOutputs(at_acceleration).fiber_force_N);
+    EXPECT_EQ(muscle.getActivationDerivative(at_dynamics),
+              muscle.getActivationDerivative(at_acceleration));
+    for (int i = 0; i < at_dynamics.getNY(); ++i) {
+        EXPECT_EQ(at_dynamics.getY()[i], at_acceleration.getY()[i]) << "y[" << i << "]";
+    }
+    EXPECT_EQ(dynamics.getNumRealizations(), full.getNumRealizations());
+}
+
 TEST(StiffnessSwitchingIntegrator, RefusesWhatItCannotDo) {
     const test::ConstrainedPendulum pendulum;
     const SimTK::MultibodySystem& system = pendulum.system;
@@ -273,6 +306,8 @@ TEST(StiffnessSwitchingIntegrator, RefusesWhatItCannotDo) {
     EXPECT_THROW(integrator.initialize(system.getDefaultState()), std::invalid_argument);
     EXPECT_THROW(integrator.setAccuracy(1.0), InvalidParameterError);
     EXPECT_THROW(integrator.setFinalTime(std::nan("")), InvalidParameterError);
+    EXPECT_THROW(integrator.setReportStage(SimTK::Stage::Report), InvalidParameterError);
+    EXPECT_THROW(integrator.setReportStage(SimTK::Stage::Model), InvalidParameterError);
 
     const std::string refusal =
         test::interpolationRefusal(IntegratorKind::BogackiShampineRosenbrock);

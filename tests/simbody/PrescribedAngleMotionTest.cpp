@@ -5,6 +5,7 @@
 #include "musclesim/model/BuiltModel.h"
 #include "musclesim/physics/motions/PrescribedAngle.h"
 #include "musclesim/simulation/Simulation.h"
+#include "musclesim/simulation/TrajectoryColumns.h"
 
 #include <gtest/gtest.h>
 
@@ -41,6 +42,13 @@ ModelSpec rodOnAPin(std::shared_ptr<const PrescribedAngle> angle) {
     pin.prescribed_angle = std::move(angle);
     spec.joints.push_back(pin);
     return spec;
+}
+
+TEST(PrescribedAngleMotion, ItsTorqueColumnMakesSamplesBeRealizedThroughAcceleration) {
+    // The motor's torque is a multiplier of the forward dynamics; every other column is known
+    // at Dynamics, where a sample interpolated inside a W step is left otherwise.
+    EXPECT_EQ(getSampleStage(BuiltModel(rodOnAPin(liftTo90Degrees()))), SimTK::Stage::Acceleration);
+    EXPECT_EQ(getSampleStage(BuiltModel(rodOnAPin(nullptr))), SimTK::Stage::Dynamics);
 }
 
 TEST(PrescribedAngleMotion, FollowsTheFunctionAndReportsThePendulumsTorque) {

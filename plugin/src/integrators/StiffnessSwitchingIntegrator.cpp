@@ -78,6 +78,15 @@ void StiffnessSwitchingIntegrator::setFinalTime(double t_final_s) {
     m_final_time_s = t_final_s;
 }
 
+void StiffnessSwitchingIntegrator::setReportStage(Stage stage) {
+    if (stage < Stage::Time || stage > Stage::Acceleration) {
+        throw InvalidParameterError("integrator: report_stage = " + stage.getName() +
+                                    " is out of range; allowed: a stage from Time to "
+                                    "Acceleration");
+    }
+    m_report_stage = stage;
+}
+
 void StiffnessSwitchingIntegrator::initialize(const State& state) {
     m_explicit.setInitialStepSize(m_initial_step_s);
     m_explicit.initialize(state); // refuses what neither method handles
@@ -410,7 +419,7 @@ const State& StiffnessSwitchingIntegrator::interpolateTo(double t_s) {
     if (m_state_has_history) {
         m_report_evaluator.adoptState(m_evaluator.getState()); // the history at the step's end
     }
-    if (!m_report_evaluator.evaluate(t_s, m_interpolated, m_stage_f)) {
+    if (!m_report_evaluator.realizeThrough(t_s, m_interpolated, m_report_stage)) {
         m_evaluator.restore(m_t_s, m_y);
         m_report_state = &m_evaluator.getState();
         throw std::runtime_error(

@@ -19,6 +19,15 @@ void SystemEvaluator::reset(const State& state) {
 }
 
 bool SystemEvaluator::evaluate(double t_s, const Vector& y, Vector& ydot) {
+    if (!realizeThrough(t_s, y, Stage::Acceleration)) {
+        return false;
+    }
+    std::copy_n(m_state.getYDot().getContiguousScalarData(), ydot.size(),
+                ydot.updContiguousScalarData());
+    return true;
+}
+
+bool SystemEvaluator::realizeThrough(double t_s, const Vector& y, Stage stage) {
     ++m_realizations;
     try {
         m_state.updTime() = t_s;
@@ -27,9 +36,7 @@ bool SystemEvaluator::evaluate(double t_s, const Vector& y, Vector& ydot) {
         if (!m_prescribed_motion_is_steady) {
             m_system.prescribe(m_state);
         }
-        m_system.realize(m_state, Stage::Acceleration);
-        std::copy_n(m_state.getYDot().getContiguousScalarData(), ydot.size(),
-                    ydot.updContiguousScalarData());
+        m_system.realize(m_state, stage);
         return true;
     } catch (const std::exception&) {
         return false; // Simbody's semantics: a failed trial evaluation rejects the step

@@ -186,8 +186,12 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     SimulationOptions stepping = options;
     const double shortest_delay_s = model.getShortestReflexDelay();
     stepping.max_step_s = std::min(options.max_step_s, shortest_delay_s / 4.0);
+    // Samples are read at the stage sampleRow needs: a sample interpolated inside a step is
+    // realized no further (Dynamics unless a prescribed coordinate's torque is recorded).
+    const Stage sample_stage = getSampleStage(model);
     std::unique_ptr<detail::Stepper> stepper = detail::makeStepper(
-        system, stepping, {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion()});
+        system, stepping,
+        {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion(), sample_stage});
 
     std::vector<bool> clamp_reported(model.getMuscles().size(), false);
     auto checkClamps = [&](const State& state) {
@@ -237,7 +241,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     };
     try {
         stepper->start(initial_state, segmentEnd());
-        system.realize(stepper->getState(), Stage::Acceleration);
+        system.realize(stepper->getState(), sample_stage);
         result.trajectory.appendRow(sampleRow(model, stepper->getState()));
         checkClamps(stepper->getState());
         for (long k = 1; k <= num_intervals; ++k) {
@@ -249,7 +253,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
             }
             stepper->advanceTo(t_report, after_step);
             const State& state = stepper->getState();
-            system.realize(state, Stage::Acceleration);
+            system.realize(state, sample_stage);
             result.trajectory.appendRow(sampleRow(model, state));
             if (options.progress) {
                 options.progress(state.getTime(), t_end);

@@ -151,6 +151,7 @@ public:
             m_integrator.setMaximumStepSize(options.max_step_s);
         }
         m_integrator.setStateHasHistory(traits.state_has_history);
+        m_integrator.setReportStage(traits.report_stage);
     }
     void advanceTo(double t_report_s,
                    const std::function<void(const State&)>& after_step) override {

@@ -46,6 +46,9 @@ struct SystemTraits {
     /// Every prescribed motion is Motion::Steady (locked coordinates), so musclesim's own
     /// integrators need not re-prescribe q and u at each evaluation.
     bool motion_is_steady = true;
+    /// The stage every reported state is read at (getSampleStage): a state interpolated
+    /// inside a step is realized only that far.
+    SimTK::Stage report_stage = SimTK::Stage::Acceleration;
 };
 
 std::unique_ptr<Stepper> makeStepper(const SimTK::System& system, const SimulationOptions& options,

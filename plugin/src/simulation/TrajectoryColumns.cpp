@@ -202,6 +202,15 @@ std::vector<double> sampleRow(const BuiltModel& model, const State& state) {
     return row;
 }
 
+SimTK::Stage getSampleStage(const BuiltModel& model) {
+    for (const BuiltCoordinate* c : unlockedCoordinates(model)) {
+        if (c->prescribed) {
+            return SimTK::Stage::Acceleration; // sampleRow's calcPrescribedMotionTorque
+        }
+    }
+    return SimTK::Stage::Dynamics;
+}
+
 std::string findFirstJointName(const Trajectory& trajectory) {
     const auto& names = trajectory.getColumnNames();
     const auto& labels = trajectory.getOpenSimLabels();

@@ -44,7 +44,9 @@ struct ClippedStep;
 ///
 /// Sampling: explicit steps end at every sample time (like BogackiShampineIntegrator); W steps
 /// run freely and samples inside a step are the cubic Hermite interpolant of its ends (third
-/// order, as the method), realized through Acceleration (one evaluation each, counted).
+/// order, as the method), realized through the report stage (one realization each, counted):
+/// Acceleration by default, Dynamics when the caller reads nothing later (setReportStage),
+/// which saves the forward dynamics of every such sample.
 ///
 /// Supports what BogackiShampineIntegrator supports (no constraints, no events), with the same
 /// failure semantics: a throwing trial stage rejects the step (×0.1); a step that can no longer
@@ -79,23 +81,28 @@ public:
     /// No step passes this time [s]; default: unbounded (W steps may pass the last sample,
     /// which is then interpolated).
     void setFinalTime(double t_final_s);
+    /// The stage an interpolated report is realized through, Stage::Time to
+    /// Stage::Acceleration (the default); states at step ends are realized through
+    /// Acceleration whatever it is.
+    void setReportStage(SimTK::Stage stage);
 
     /// Starts from `state` (copied; prescribed motion applied) at its time, in the explicit
     /// method (in the W-method for Mode::RosenbrockOnly). Throws std::invalid_argument for a
     /// system it cannot handle.
     void initialize(const SimTK::State& state);
 
-    /// Advances to exactly `t_report_s` (> the current report time) and returns the state there,
-    /// realized through Acceleration: an integrator state if a step ended there, else the
-    /// interpolated state. Calls `after_step(state)` after every accepted step, if given.
+    /// Advances to exactly `t_report_s` (> the current report time) and returns the state there:
+    /// an integrator state realized through Acceleration if a step ended there, else the
+    /// interpolated state realized through the report stage. Calls `after_step(state)` after every
+    /// accepted step, if given.
     template <class AfterStep>
     const SimTK::State& advanceTo(double t_report_s, AfterStep&& after_step);
     const SimTK::State& advanceTo(double t_report_s) {
         return advanceTo(t_report_s, [](const SimTK::State&) {});
     }
 
-    /// The last state returned by advanceTo (or the initial state), realized through
-    /// Acceleration; after a failure, the last accepted state (not realized).
+    /// The last state returned by advanceTo (or the initial state), realized as advanceTo
+    /// says; after a failure, the last accepted state (not realized).
     const SimTK::State& getState() const;
 
     int getNumStepsTaken() const { return m_explicit_steps_done + explicitSteps() + m_w_steps; }
@@ -139,6 +146,7 @@ private:
     double m_max_step_s = std::numeric_limits<double>::infinity();
     bool m_state_has_history = false;
     double m_final_time_s = SimTK::Infinity;
+    SimTK::Stage m_report_stage = SimTK::Stage::Acceleration;
 
     bool m_in_w_phase = false;
     bool m_switch_back_pending = false; // acted on once no sample lies in the last W step

@@ -23,6 +23,11 @@ public:
     /// (Simbody's semantics: the caller rejects the step). No allocation.
     bool evaluate(double t_s, const SimTK::Vector& y, SimTK::Vector& ydot);
 
+    /// As evaluate(), but realizes the working state only through `stage` and copies no
+    /// derivative: a report state whose reader needs nothing of a later stage (the muscles'
+    /// outputs are complete at Dynamics). Counted as one realization.
+    bool realizeThrough(double t_s, const SimTK::Vector& y, SimTK::Stage stage);
+
     /// Sets the working state to (t, y) without realizing it: the last accepted state left
     /// behind for a failure report.
     void restore(double t_s, const SimTK::Vector& y);

@@ -19,8 +19,15 @@ namespace musclesim {
 /// An empty trajectory with the model's columns.
 Trajectory makeTrajectory(const BuiltModel& model);
 
-/// One row for `state` (realized to Stage::Acceleration), in makeTrajectory's column order.
+/// One row for `state` (realized through getSampleStage(model)), in makeTrajectory's column
+/// order.
 std::vector<double> sampleRow(const BuiltModel& model, const SimTK::State& state);
+
+/// The stage sampleRow needs `state` realized through: Dynamics (every muscle output, the
+/// coordinates, moment arms and reflex excitations are known there), or Acceleration when the
+/// model has a prescribed unlocked coordinate (its motor torque is a multiplier of the forward
+/// dynamics).
+SimTK::Stage getSampleStage(const BuiltModel& model);
 
 /// The joint of the first coordinate column ("elbow" for `elbow_angle`), found by its OpenSim
 /// label `/jointset/<joint>/<coordinate>/value`, so no muscle output ending in "_angle" is
