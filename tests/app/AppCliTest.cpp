@@ -388,13 +388,15 @@ TEST_F(AppCli, StudyFillsTheResultsFolder) {
 }
 
 TEST_F(AppCli, AStudyWhoseRunStopsSaysSoAndExitsAsRunDoes) {
-    // A forearm of 1e-300 kg: the first accelerations overflow and no run can advance.
+    // A forearm of 1e-308 kg: the first accelerations overflow and no run can advance. (At
+    // 1e-300 kg they stay finite on the one-degree-of-freedom arm: it spins at 1e148 rad/s,
+    // valid and endless.)
     std::string text = fileText(model());
     for (const auto& [from, to] : {std::pair<std::string, std::string>{
-                                       "<mass>1.3200000000000001</mass>", "<mass>1e-300</mass>"},
+                                       "<mass>1.3200000000000001</mass>", "<mass>1e-308</mass>"},
                                    {"<inertia>0.018700000000000001 0.018700000000000001 "
                                     "0.018700000000000001 0 0 0</inertia>",
-                                    "<inertia>1e-300 1e-300 1e-300 0 0 0</inertia>"}}) {
+                                    "<inertia>1e-308 1e-308 1e-308 0 0 0</inertia>"}}) {
         const auto at = text.find(from);
         ASSERT_NE(at, std::string::npos) << from;
         text.replace(at, from.size(), to);

@@ -72,9 +72,6 @@ TEST(BogackiShampineIntegrator, ConservesTheEnergyOfTheUnactuatedArm) {
     std::cout << "[ measured ] energy drift " << worst_drift << " J of " << energy0 << " J\n";
     // Measured 7.5e-8 J of 5.5 J over 10 s (bound ~7x); a wrong stage weight drifts by orders more.
     EXPECT_LT(worst_drift, 1e-7 * std::abs(energy0));
-    // The shoulder stays locked by its prescribed motion.
-    EXPECT_EQ(model.getCoordinates().at(0).body.getOneQ(integrator.getState(), 0), 0.0);
-    EXPECT_EQ(model.getCoordinates().at(0).body.getOneU(integrator.getState(), 0), 0.0);
 }
 
 /// The state after 1 s of study simulation 1, prescribing at every stage or only at the start.
@@ -91,9 +88,16 @@ SimTK::Vector stateAfterOneSecond(const BuiltModel& model, bool steady, int* ste
 }
 
 TEST(BogackiShampineIntegrator, ASteadyLockNeedsPrescribingOnlyOnce) {
-    // The arm's shoulder is locked by Motion::Steady: skipping System::prescribe() at each stage
-    // must change nothing at all, bit for bit.
-    const BuiltModel model(makeArmModel(studyArmParameters()));
+    // A shoulder locked by Motion::Steady (a coordinate limit reads it, so it stays a pin;
+    // BuiltModel.h): skipping System::prescribe() at each stage must change nothing at all, bit
+    // for bit, and the shoulder stays exactly where it was locked.
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    CoordinateLimitParameters range; // -170..170 deg around the locked 0: never pushes
+    range.lower_limit = -170.0;
+    range.upper_limit = 170.0;
+    spec.coordinate_limits.push_back({"shoulder_limit", "shoulder_coord_0", range});
+    const BuiltModel model(spec);
+    ASSERT_FALSE(model.getCoordinates().at(0).welded);
     int steps_every_stage = 0, steps_once = 0;
     const SimTK::Vector every_stage = stateAfterOneSecond(model, false, &steps_every_stage);
     const SimTK::Vector once = stateAfterOneSecond(model, true, &steps_once);
@@ -102,6 +106,8 @@ TEST(BogackiShampineIntegrator, ASteadyLockNeedsPrescribingOnlyOnce) {
     for (int i = 0; i < once.size(); ++i) {
         EXPECT_EQ(every_stage[i], once[i]) << "y[" << i << "]";
     }
+    EXPECT_EQ(once[0], 0.0); // the shoulder's q
+    EXPECT_EQ(once[2], 0.0); // and its u (y = q, u, z)
 }
 
 /// Elbow angle after 1 s of the unactuated arm, with every step forced to `step_s` (stop times

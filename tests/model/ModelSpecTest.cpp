@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
+#include <iostream>
 #include <string>
 
 namespace musclesim {
@@ -95,6 +97,53 @@ TEST(ModelBuilder, ABodyOrientationOffsetRotatesAboutXThenYThenZ) {
     EXPECT_NEAR(
         (model.getBody("humerus").getBodyOriginLocation(state) - SimTK::Vec3(0.32, 0, 0)).norm(),
         0.0, 1e-15);
+}
+
+/// The study arm with the shoulder locked at 0.7 rad; with `limit_on_shoulder` a coordinate
+/// limit reads the shoulder (its range holds 0.7 rad: no torque), which keeps it a pin held by
+/// Motion::Steady rather than a weld.
+ModelSpec armLockedAtAnAngle(bool limit_on_shoulder) {
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    spec.joints[0].default_value_rad = 0.7;
+    if (limit_on_shoulder) {
+        CoordinateLimitParameters range;
+        range.lower_limit = -170.0;
+        range.upper_limit = 170.0;
+        spec.coordinate_limits.push_back({"shoulder_limit", "shoulder_coord_0", range});
+    }
+    return spec;
+}
+
+TEST(ModelBuilder, ALockedCoordinateIsAWeldWithThePinsKinematicsAndDynamics) {
+    const BuiltModel welded(armLockedAtAnAngle(false)), pinned(armLockedAtAnAngle(true));
+    ASSERT_TRUE(welded.getCoordinates().at(0).welded);
+    ASSERT_FALSE(pinned.getCoordinates().at(0).welded);
+    SimTK::State w = welded.makeInitialState(true), p = pinned.makeInitialState(true);
+    // Nothing of the shoulder left to integrate: the elbow's q and u and the muscle's states.
+    EXPECT_EQ(w.getNY(), p.getNY() - 2);
+    EXPECT_EQ(welded.getCoordinates().at(0).getAngle(w), 0.7);
+    EXPECT_EQ(welded.getCoordinates().at(0).getSpeed(w), 0.0);
+    welded.getSystem().realize(w, SimTK::Stage::Acceleration);
+    pinned.getSystem().realize(p, SimTK::Stage::Acceleration);
+    // The same bodies where the pin puts them (measured: identical; 1e-15 is ~10 ulps of 0.3 m).
+    for (const char* body : {"humerus", "radius"}) {
+        const SimTK::Transform X_w = welded.getBody(body).getBodyTransform(w);
+        const SimTK::Transform X_p = pinned.getBody(body).getBodyTransform(p);
+        std::cout << "[ measured ] " << body << " " << (X_w.p() - X_p.p()).norm() << " m, "
+                  << (X_w.R().asMat33() - X_p.R().asMat33()).norm() << "\n";
+        EXPECT_LT((X_w.p() - X_p.p()).norm(), 1e-15) << body;
+        EXPECT_LT((X_w.R().asMat33() - X_p.R().asMat33()).norm(), 1e-15) << body;
+    }
+    // The same equilibrium and the same elbow acceleration (measured: identical; 1e-13 rad/s²
+    // is ~10 ulps of its 24 rad/s², for forward dynamics of different size).
+    EXPECT_EQ(welded.getMuscles().at(0).getFiberLength(w),
+              pinned.getMuscles().at(0).getFiberLength(p));
+    const double udot_w = welded.getCoordinates().at(1).body.getOneUDot(w, 0);
+    const double udot_p = pinned.getCoordinates().at(1).body.getOneUDot(p, 0);
+    std::cout << "[ measured ] elbow udot " << udot_w << " vs " << udot_p << ", difference "
+              << udot_w - udot_p << "\n";
+    EXPECT_NEAR(udot_w, udot_p, 1e-13);
+    EXPECT_GT(std::abs(udot_p), 1.0); // the arm at 0.7 rad is not in balance: a real check
 }
 
 } // namespace

@@ -32,6 +32,23 @@ MassProperties toMassProperties(const BodySpec& body) {
     return MassProperties(body.mass_kg, com, about_com.shiftFromMassCenter(com, body.mass_kg));
 }
 
+/// Whether a reflex or a coordinate limit reads `coordinate` (it then needs the pin's q and u).
+bool isReadByAForce(const ModelSpec& spec, const std::string& coordinate) {
+    for (const MuscleSpec& muscle : spec.muscles) {
+        for (const ReflexSpec& reflex : muscle.reflexes) {
+            if (reflex.law->getCoordinate() == coordinate) {
+                return true;
+            }
+        }
+    }
+    for (const CoordinateLimitSpec& limit : spec.coordinate_limits) {
+        if (limit.coordinate == coordinate) {
+            return true;
+        }
+    }
+    return false;
+}
+
 } // namespace
 
 BuiltModel::BuiltModel(const ModelSpec& spec)
@@ -51,6 +68,20 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
             const BodySpec* body = nullptr;
             for (const BodySpec& b : m_spec.bodies) {
                 body = b.name == joint.child_body ? &b : body;
+            }
+            if (joint.locked && !isReadByAForce(m_spec, joint.coordinate_name)) {
+                // The pin's X_FM at the locked angle, folded into the weld's parent frame.
+                const MobilizedBody::Weld weld(
+                    m_bodies.at(joint.parent_body),
+                    toTransform(joint.parent_frame) *
+                        Transform(Rotation(joint.default_value_rad, ZAxis)),
+                    Body::Rigid(toMassProperties(*body)), toTransform(joint.child_frame));
+                m_bodies.emplace(joint.child_body, weld);
+                m_coordinates.push_back({joint.name, joint.coordinate_name, weld, true, false,
+                                         joint.default_value_rad, 0.0, true});
+                added[k] = true;
+                --remaining;
+                continue;
             }
             MobilizedBody::Pin pin(m_bodies.at(joint.parent_body), toTransform(joint.parent_frame),
                                    Body::Rigid(toMassProperties(*body)),
@@ -141,7 +172,10 @@ State BuiltModel::makeInitialState(bool equilibrate,
                                    std::vector<EquilibriumResult>* equilibria) const {
     State state = m_system.getDefaultState();
     for (const BuiltCoordinate& coordinate : m_coordinates) {
-        coordinate.body.setOneU(state, 0, coordinate.locked ? 0.0 : coordinate.default_speed_radps);
+        if (!coordinate.welded) {
+            coordinate.body.setOneU(state, 0,
+                                    coordinate.locked ? 0.0 : coordinate.default_speed_radps);
+        }
     }
     m_system.prescribe(state); // prescribed angles at their initial value and speed
     m_system.realize(state, Stage::Velocity);

@@ -25,8 +25,8 @@ namespace {
 std::string describeState(const BuiltModel& model, const State& state) {
     std::string text = "t = " + formatNumber(state.getTime()) + " s;";
     for (const BuiltCoordinate& c : model.getCoordinates()) {
-        text += " " + c.coordinate_name + " = " + formatNumber(c.body.getOneQ(state, 0)) +
-                " rad, speed " + formatNumber(c.body.getOneU(state, 0)) + " rad/s;";
+        text += " " + c.coordinate_name + " = " + formatNumber(c.getAngle(state)) + " rad, speed " +
+                formatNumber(c.getSpeed(state)) + " rad/s;";
     }
     for (const MuscleForce& m : model.getMuscles()) {
         text += " " + m.getName() + ".activation = " + formatNumber(m.getActivation(state));

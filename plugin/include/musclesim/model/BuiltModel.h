@@ -1,9 +1,15 @@
 #pragma once
 /** @file
 Builds a Simbody system from a ModelSpec: one MobilizedBody::Pin per joint (X_PF and X_BM from the
-offset frames), a locked coordinate held by a prescribed zero speed (Motion::Steady — exact and
-cheaper than a constraint), a prescribed angle by a position-level Motion
-(simbody/PrescribedAngleMotion.h), gravity, and one MuscleForce per muscle.
+offset frames), a prescribed angle by a position-level Motion (simbody/PrescribedAngleMotion.h),
+gravity, and one MuscleForce per muscle.
+
+A locked coordinate is a MobilizedBody::Weld at its locked angle (the pin's frames composed with
+that rotation): the same kinematics with no q or u to integrate, which makes every evaluation
+cheaper (no joint to realize, one mobility fewer in the forward dynamics) and the W-method's
+Jacobian smaller (two columns fewer per locked coordinate). A locked coordinate that a reflex or a
+coordinate limit reads keeps its pin, held by a prescribed zero speed (Motion::Steady: exact and
+cheaper than a constraint), so they read its q and u as before.
 */
 
 #include "musclesim/model/ModelSpec.h"
@@ -23,11 +29,23 @@ namespace musclesim {
 struct BuiltCoordinate {
     std::string joint_name;      ///< e.g. "elbow"
     std::string coordinate_name; ///< e.g. "elbow_coord_0"
-    SimTK::MobilizedBody body;   ///< the pin's mobilized body (its single q and u)
+    /// The joint's mobilized body: a pin (its single q and u), or for a welded locked
+    /// coordinate a weld (neither; read the coordinate through getAngle and getSpeed).
+    SimTK::MobilizedBody body;
     bool locked;
     bool prescribed; ///< its angle follows PinJointSpec::prescribed_angle
     double default_value_rad;
     double default_speed_radps;
+    bool welded = false; ///< locked and built as a weld (the file's comment says when)
+
+    /// The coordinate's angle [rad] and speed [rad/s] in `state`: a welded one's locked angle
+    /// and zero.
+    double getAngle(const SimTK::State& state) const {
+        return welded ? default_value_rad : body.getOneQ(state, 0);
+    }
+    double getSpeed(const SimTK::State& state) const {
+        return welded ? 0.0 : body.getOneU(state, 0);
+    }
 };
 
 /// A model built into its own Simbody system. Not copyable or movable (the subsystems refer to the
