@@ -94,11 +94,29 @@ private:
     mutable SimTK::ZIndex m_z{0};
 };
 
+/// What an integrator's evaluation is: a new time and new state variables (q, u and z all
+/// change at every stage of a step), so every stage from Time on is realized again, the
+/// position-dependent kinematics and articulated inertias included. The state alternates
+/// between the initial one and a neighbour (angles +1e-4 rad, speeds +1e-3 rad/s, fiber states
+/// +1e-6): a new time alone would invalidate only Stage::Time and leave those cached.
 void evaluateRepeatedly(benchmark::State& state, const SimTK::MultibodySystem& system,
                         SimTK::State s) {
+    const SimTK::Vector y0 = s.getY();
+    SimTK::Vector y1 = y0;
+    for (int i = 0; i < s.getNQ(); ++i) {
+        y1[i] += 1e-4;
+    }
+    for (int i = s.getNQ(); i < s.getNQ() + s.getNU(); ++i) {
+        y1[i] += 1e-3;
+    }
+    for (int i = s.getNQ() + s.getNU(); i < s.getNY(); ++i) {
+        y1[i] += 1e-6;
+    }
     double t = 0.0;
+    bool odd = false;
     for (auto _ : state) {
-        s.updTime() = (t += 1e-6); // invalidates everything from Stage::Time on
+        s.updTime() = (t += 1e-6);
+        s.updY() = (odd = !odd) ? y1 : y0; // invalidates Stage::Position and on
         system.realize(s, Stage::Acceleration);
         benchmark::DoNotOptimize(s.getUDot()[0]);
     }
@@ -131,11 +149,16 @@ void BM_DerivativeEvaluation_FrameworkFloor(benchmark::State& state) {
 
 void BM_DerivativeEvaluation_EquationsFloor(benchmark::State& state) {
     const bench::ArmEquations arm(studyArmParameters());
-    bench::ArmEquations::State y = arm.initialState(), dy{};
+    // Alternating between two states as evaluateRepeatedly does (angle, speed, activation,
+    // fiber length).
+    const bench::ArmEquations::State y0 = arm.initialState();
+    const bench::ArmEquations::State y1{y0[0] + 1e-4, y0[1] + 1e-3, y0[2] + 1e-6, y0[3] + 1e-6};
+    bench::ArmEquations::State dy{};
     MuscleOutputs outputs{};
     double t = 0.0;
+    bool odd = false;
     for (auto _ : state) {
-        arm.derivatives(t += 1e-6, y, dy, outputs);
+        arm.derivatives(t += 1e-6, (odd = !odd) ? y1 : y0, dy, outputs);
         benchmark::DoNotOptimize(dy);
     }
 }
