@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Instructions one default run of study simulation 1 executes, for each app given (builds of
+# different commits, or against Simbody with and without cmake/simbody-patches): callgrind's
+# total for the whole process and its part inside System::realize, with the run's realization
+# count. Instruction counts repeat exactly from run to run, unlike times on this VM.
+#
+#   bash benchmarks/run_instructions.sh "LABEL=APP" ... > benchmarks/run_instructions.md
+set -euo pipefail
+repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+model="${repo_dir}/data/osim/paper_sim1.osim"
+if [[ $# -eq 0 ]]; then
+    echo "usage: bash benchmarks/run_instructions.sh \"LABEL=APP\" ..." >&2
+    exit 1
+fi
+work="$(mktemp -d)"
+trap 'rm -rf "${work}"' EXIT
+echo "Instructions of \`musclesim run data/osim/paper_sim1.osim\` (the default), $(date -u +%Y-%m-%d)"
+echo "(\`bash benchmarks/run_instructions.sh\`, callgrind)"
+echo
+echo "| app | whole process | in System::realize | realizations | per realization |"
+echo "|---|---|---|---|---|"
+for entry in "$@"; do
+    label="${entry%%=*}" app="${entry#*=}"
+    if [[ ! -x "${app}" ]]; then
+        echo "${app}: not an executable" >&2
+        exit 1
+    fi
+    valgrind --tool=callgrind --callgrind-out-file="${work}/cg.out" "${app}" run "${model}" \
+        > /dev/null 2> "${work}/log"
+    total="$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "${work}/log")"
+    realize="$(callgrind_annotate --inclusive=yes "${work}/cg.out" 2> /dev/null |
+        grep -F '???:SimTK::System::realize(SimTK::State const&, SimTK::Stage) const [' |
+        head -n 1 | awk '{ gsub(",", "", $1); print $1 }')"
+    realizations="$("${app}" run "${model}" 2>&1 | sed -n 's/.* \([0-9]*\) derivative evaluations.*/\1/p')"
+    awk -v l="${label}" -v t="${total}" -v r="${realize}" -v n="${realizations}" 'BEGIN {
+        printf "| %s | %.1f M | %.1f M | %d | %.0f |\n", l, t / 1e6, r / 1e6, n, r / n }'
+done
