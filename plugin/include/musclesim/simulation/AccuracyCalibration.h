@@ -43,8 +43,8 @@ double calcIntegratorTolerance(IntegratorKind kind, double accuracy);
 double calcRunTolerance(const SimulationOptions& options);
 
 /// Automatic's choice: at equal accuracy bs23-rosw is the cheaper down to this setting on study
-/// simulation 1, with its long settled stretch (integration 27.8 against rk-merson's 62.8 ms at
-/// 1e-6, even at 1e-7: 62.5 against 65.2 ms, 165 against 70 ms at 1e-8; benchmarks/RESULTS.md),
+/// simulation 1, with its long settled stretch (integration 21.7 against rk-merson's 50.9 ms at
+/// 1e-6, even at 1e-7: 50.6 against 52.4 ms, 134 against 62 ms at 1e-8; benchmarks/RESULTS.md),
 /// and rk-merson's fourth order below it; on the moving arms of benchmarks/accuracy_study.md
 /// rk-merson is the cheaper from 1e-5 on.
 constexpr double kAutomaticTightestLowOrderAccuracy = 1e-6;
