@@ -30,8 +30,8 @@ constexpr double kExactAccuracy = 1e-12;
 /// Merson's own error scatters about the power law of its setting by up to 4x in fiber force
 /// (17x in angle) over this family (benchmarks/accuracy_study_raw.csv): a ratio up to 4 is the
 /// reference's jitter, a trend beyond it a calibration that no longer holds. Measured worst
-/// ratios over the family and settings: bs23-rosw 0.83 in force, 1.19 in angle (at 1e-3); auto
-/// the same down to 1e-6 and exactly 1 below (it is rk-merson there).
+/// ratios over the family and settings (benchmarks/accuracy_study.md): bs23-rosw 0.83 in force,
+/// 1.6 in angle (at 1e-3); auto the same down to 1e-6 and exactly 1 below (it is rk-merson).
 constexpr double kJitterMargin = 4.0;
 
 const char* const kFastStep = "step:0.5,0.6,0.05,1"; // excitation 0.05 -> 1 in 0.1 s
