@@ -69,35 +69,34 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
             for (const BodySpec& b : m_spec.bodies) {
                 body = b.name == joint.child_body ? &b : body;
             }
-            if (joint.locked && !isReadByAForce(m_spec, joint.coordinate_name)) {
-                // The pin's X_FM at the locked angle, folded into the weld's parent frame.
-                const MobilizedBody::Weld weld(
-                    m_bodies.at(joint.parent_body),
-                    toTransform(joint.parent_frame) *
-                        Transform(Rotation(joint.default_value_rad, ZAxis)),
-                    Body::Rigid(toMassProperties(*body)), toTransform(joint.child_frame));
-                m_bodies.emplace(joint.child_body, weld);
-                m_coordinates.push_back({joint.name, joint.coordinate_name, weld, true, false,
-                                         joint.default_value_rad, 0.0, true});
-                added[k] = true;
-                --remaining;
-                continue;
-            }
-            MobilizedBody::Pin pin(m_bodies.at(joint.parent_body), toTransform(joint.parent_frame),
-                                   Body::Rigid(toMassProperties(*body)),
-                                   toTransform(joint.child_frame));
-            pin.setDefaultAngle(joint.default_value_rad);
-            if (joint.locked) {
-                Motion::Steady(pin, 0.0);
-            }
+            const Body::Rigid rigid(toMassProperties(*body));
+            const bool welded = joint.locked && !isReadByAForce(m_spec, joint.coordinate_name);
             const bool prescribed = joint.prescribed_angle != nullptr;
-            if (prescribed) {
-                addPrescribedAngleMotion(pin, joint.prescribed_angle);
+            MobilizedBody mobilized;
+            if (welded) {
+                // The pin's X_FM at the locked angle, folded into the weld's parent frame.
+                mobilized =
+                    MobilizedBody::Weld(m_bodies.at(joint.parent_body),
+                                        toTransform(joint.parent_frame) *
+                                            Transform(Rotation(joint.default_value_rad, ZAxis)),
+                                        rigid, toTransform(joint.child_frame));
+            } else {
+                MobilizedBody::Pin pin(m_bodies.at(joint.parent_body),
+                                       toTransform(joint.parent_frame), rigid,
+                                       toTransform(joint.child_frame));
+                pin.setDefaultAngle(joint.default_value_rad);
+                if (joint.locked) {
+                    Motion::Steady(pin, 0.0);
+                }
+                if (prescribed) {
+                    addPrescribedAngleMotion(pin, joint.prescribed_angle);
+                }
+                mobilized = pin;
             }
-            m_bodies.emplace(joint.child_body, pin);
-            m_coordinates.push_back({joint.name, joint.coordinate_name, pin, joint.locked,
+            m_bodies.emplace(joint.child_body, mobilized);
+            m_coordinates.push_back({joint.name, joint.coordinate_name, mobilized, joint.locked,
                                      prescribed, joint.default_value_rad,
-                                     joint.default_speed_radps});
+                                     welded ? 0.0 : joint.default_speed_radps, welded});
             added[k] = true;
             --remaining;
         }
