@@ -40,10 +40,10 @@ TEST_P(IntegratorChoice, RunsToTheEndAndAgreesWithOpenSim) {
     }
     std::cout << "[ measured ] " << toString(GetParam()) << " at 1e-8, first 2 s: " << worst
               << " rad\n";
-    // Measured 1.7e-11 (bs23-rosw) to 2.1e-10 (rk-merson, rk3, auto) rad with the calibrated
-    // setting (6.8e-8 for cpodes before it); 2e-9 rad is ~10x the worst and far below what a
-    // wrong sample time (0.01 s at up to 0.5 rad/s) would show.
-    EXPECT_LT(worst, 2e-9);
+    // Measured 1.9e-11 (bs23-rosw) to 1.5e-10 (rk-merson, rk3, auto) rad with the calibrated
+    // setting and the welded shoulder (6.8e-8 for cpodes before the calibration); 1.5e-9 rad is
+    // ~10x the worst and far below what a wrong sample time (0.01 s at up to 0.5 rad/s) would show.
+    EXPECT_LT(worst, 1.5e-9);
 }
 
 std::string integratorName(const ::testing::TestParamInfo<IntegratorKind>& param_info) {
