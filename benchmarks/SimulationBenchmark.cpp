@@ -11,12 +11,14 @@
 
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/model/ArmModels.h"
+#include "musclesim/model/PinTreeDynamics.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -125,6 +127,34 @@ void evaluateRepeatedly(benchmark::State& state, const SimTK::MultibodySystem& s
 void BM_DerivativeEvaluation_Musclesim(benchmark::State& state) {
     const BuiltModel model(makeArmModel(studyArmParameters()));
     evaluateRepeatedly(state, model.getSystem(), model.makeInitialState(true));
+}
+
+/// The same evaluation as BM_DerivativeEvaluation_Musclesim by model/PinTreeDynamics.h, what
+/// musclesim's own integrators call (they set the working State's time and y only when it is
+/// read: once a step at most).
+void BM_DerivativeEvaluation_PinTreeDynamics(benchmark::State& state) {
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    std::unique_ptr<PinTreeDynamics> dynamics = PinTreeDynamics::make(model);
+    SimTK::State s = model.makeInitialState(true);
+    const SimTK::Vector y0 = s.getY();
+    SimTK::Vector y1 = y0;
+    for (int i = 0; i < s.getNQ(); ++i) {
+        y1[i] += 1e-4;
+    }
+    for (int i = s.getNQ(); i < s.getNQ() + s.getNU(); ++i) {
+        y1[i] += 1e-3;
+    }
+    for (int i = s.getNQ() + s.getNU(); i < s.getNY(); ++i) {
+        y1[i] += 1e-6;
+    }
+    SimTK::Vector ydot(s.getNY());
+    double t = 0.0;
+    bool odd = false;
+    for (auto _ : state) {
+        const SimTK::Vector& y = (odd = !odd) ? y1 : y0;
+        dynamics->evaluate(t += 1e-6, y.getContiguousScalarData(), ydot.updContiguousScalarData());
+        benchmark::DoNotOptimize(ydot[0]);
+    }
 }
 
 void BM_DerivativeEvaluation_FrameworkFloor(benchmark::State& state) {
@@ -257,6 +287,7 @@ void BM_StudySim1_EquationsFloor(benchmark::State& state) {
 }
 
 BENCHMARK(BM_DerivativeEvaluation_Musclesim);
+BENCHMARK(BM_DerivativeEvaluation_PinTreeDynamics);
 BENCHMARK(BM_DerivativeEvaluation_FrameworkFloor);
 BENCHMARK(BM_DerivativeEvaluation_EquationsFloor);
 // Arguments: -10 log10(accuracy) (50: 1e-5, the default), interpolate outputs (0: every 10 ms

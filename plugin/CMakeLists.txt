@@ -58,6 +58,7 @@ add_library(musclesim_plugin
     src/model/ModelSpec.cpp
     src/model/ArmModels.cpp
     src/model/BuiltModel.cpp
+    src/model/PinTreeDynamics.cpp
     src/integrators/BogackiShampineIntegrator.cpp
     src/integrators/StepControl.cpp
     src/integrators/StiffnessSwitchingIntegrator.cpp

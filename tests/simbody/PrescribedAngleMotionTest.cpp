@@ -46,9 +46,10 @@ ModelSpec rodOnAPin(std::shared_ptr<const PrescribedAngle> angle) {
 
 TEST(PrescribedAngleMotion, ItsTorqueColumnMakesSamplesBeRealizedThroughAcceleration) {
     // The motor's torque is a multiplier of the forward dynamics; every other column is known
-    // at Dynamics, where a sample interpolated inside a W step is left otherwise.
+    // at Velocity once the muscles are solved, where a sample interpolated inside a W step is
+    // left otherwise.
     EXPECT_EQ(getSampleStage(BuiltModel(rodOnAPin(liftTo90Degrees()))), SimTK::Stage::Acceleration);
-    EXPECT_EQ(getSampleStage(BuiltModel(rodOnAPin(nullptr))), SimTK::Stage::Dynamics);
+    EXPECT_EQ(getSampleStage(BuiltModel(rodOnAPin(nullptr))), SimTK::Stage::Velocity);
 }
 
 TEST(PrescribedAngleMotion, FollowsTheFunctionAndReportsThePendulumsTorque) {

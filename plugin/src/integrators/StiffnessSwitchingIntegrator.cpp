@@ -66,6 +66,11 @@ void StiffnessSwitchingIntegrator::setPrescribedMotionIsSteady(bool steady) {
     m_report_evaluator.setPrescribedMotionIsSteady(steady);
 }
 
+void StiffnessSwitchingIntegrator::setExplicitDerivative(ExplicitDerivative* derivative) {
+    m_explicit.setExplicitDerivative(derivative);
+    m_evaluator.setExplicitDerivative(derivative);
+}
+
 void StiffnessSwitchingIntegrator::setJacobianRefreshInterval(int steps) {
     requireParameter(steps >= 1, "integrator", "jacobian_refresh_interval", steps,
                      "an integer >= 1 (accepted W steps)");

@@ -17,14 +17,47 @@ using SimTK::Stage;
 using SimTK::State;
 
 namespace {
-/// Everything computed once per state through Stage::Dynamics.
-struct MuscleSolution {
-    PathKinematics path;
-    double excitation; ///< the source's plus the reflexes'
-    double activation_derivative_per_s;
-    MuscleOutputs outputs;
-    std::vector<double> reflex_excitations; ///< sized when the cache entry is made: no allocation
-    std::vector<double> reflex_targets;     ///< each law's output (what a lag tends to)
+/// A muscle's readings of the State: its Z block, the coordinates its reflexes read and their
+/// delayed inputs.
+class StateReadings {
+public:
+    StateReadings(const State& state, SimTK::SubsystemIndex subsystem, SimTK::ZIndex first_z)
+        : m_state(state), m_z(state.getZ(subsystem)), m_first_z(first_z) {}
+    double time() const { return m_state.getTime(); }
+    double z(int offset) const { return m_z[m_first_z + offset]; }
+    double angle(const MuscleReflex& reflex, std::size_t) const {
+        return reflex.joint.getOneQ(m_state, 0);
+    }
+    double speed(const MuscleReflex& reflex, std::size_t) const {
+        return reflex.joint.getOneU(m_state, 0);
+    }
+    double delayed(const MuscleReflex::DelayedInput& input) const {
+        return input.value.getValue(m_state);
+    }
+
+private:
+    const State& m_state;
+    const SimTK::Vector& m_z;
+    SimTK::ZIndex m_first_z;
+};
+
+/// The same readings from plain arrays (MuscleForce::solve); there are no delayed inputs.
+class ArrayReadings {
+public:
+    ArrayReadings(double time_s, const double* z, const double* angles_rad,
+                  const double* speeds_radps)
+        : m_time_s(time_s), m_z(z), m_angles_rad(angles_rad), m_speeds_radps(speeds_radps) {}
+    double time() const { return m_time_s; }
+    double z(int offset) const { return m_z[offset]; }
+    double angle(const MuscleReflex&, std::size_t k) const { return m_angles_rad[k]; }
+    double speed(const MuscleReflex&, std::size_t k) const { return m_speeds_radps[k]; }
+    double delayed(const MuscleReflex::DelayedInput&) const { return 0.0; } // never called
+
+private:
+    double m_time_s;
+    const double* m_z;
+    const double* m_angles_rad;
+    const double* m_speeds_radps;
 };
 } // namespace
 
@@ -91,12 +124,9 @@ public:
         // entry whose earliest stage were Dynamics would be recomputed in each, the subsystem
         // being at Velocity until Dynamics completes). Invalidated by t, q and u through the
         // Velocity stage and by z as an explicit prerequisite.
-        MuscleSolution initial{};
-        initial.reflex_excitations.assign(m_reflexes.size(), 0.0);
-        initial.reflex_targets.assign(m_reflexes.size(), 0.0);
         m_solution_cache = state.allocateCacheEntryWithPrerequisites(
             m_subsystem, Stage::Velocity, Stage::Infinity, false, false, true, {}, {},
-            new SimTK::Value<MuscleSolution>(initial));
+            new SimTK::Value<MuscleSolution>(makeSolution()));
     }
 
     double activationState(const State& state) const {
@@ -146,26 +176,32 @@ public:
         }
         MuscleSolution& s = entry.upd();
         s.path = m_path.calcKinematics(state);
-        s.excitation = m_excitation->calcValue(state.getTime());
+        solveWith(StateReadings(state, m_subsystem, m_first_z), s);
+        state.markCacheValueRealized(m_subsystem, m_solution_cache);
+        return s;
+    }
+
+    /// The solution at `readings` (the State's or plain arrays'), `s.path` already set.
+    template <class Readings> void solveWith(const Readings& readings, MuscleSolution& s) const {
+        s.excitation = m_excitation->calcValue(readings.time());
         const double activation =
-            m_muscle.hasActivationState() ? state.getZ(m_subsystem)[activationZ()] : s.excitation;
+            m_muscle.hasActivationState() ? readings.z(kActivationOffset) : s.excitation;
         const double fiber_length =
-            m_muscle.hasFiberLengthState() ? state.getZ(m_subsystem)[fiberLengthZ()] : 0.0;
+            m_muscle.hasFiberLengthState() ? readings.z(fiberLengthOffset()) : 0.0;
         m_muscle.calcOutputs(
             {activation, fiber_length, s.path.length_m, s.path.lengthening_speed_mps}, s.outputs);
-        addReflexExcitations(state, s);
+        addReflexExcitations(readings, s);
         s.excitation = std::clamp(s.excitation, m_excitation_low, m_excitation_high);
         s.activation_derivative_per_s =
             m_muscle.hasActivationState()
                 ? m_muscle.getActivationDynamics().calcDerivative(activation, s.excitation)
                 : 0.0;
-        state.markCacheValueRealized(m_subsystem, m_solution_cache);
-        return s;
     }
 
-    /// Each reflex's output from this state's sensors, added to the excitation. The reflexes
-    /// change only da/dt: the solution above depends on the activation state, not the excitation.
-    void addReflexExcitations(const State& state, MuscleSolution& s) const {
+    /// Each reflex's output from these readings, added to the excitation. The reflexes change
+    /// only da/dt: the solution above depends on the activation state, not the excitation.
+    template <class Readings>
+    void addReflexExcitations(const Readings& readings, MuscleSolution& s) const {
         if (m_reflexes.empty()) {
             return;
         }
@@ -182,20 +218,52 @@ public:
         for (std::size_t k = 0; k < m_reflexes.size(); ++k) {
             const MuscleReflex& reflex = m_reflexes[k];
             if (!reflex.joint.isEmptyHandle()) {
-                in.joint_angle_rad = reflex.joint.getOneQ(state, 0);
-                in.joint_speed_radps = reflex.joint.getOneU(state, 0);
+                in.joint_angle_rad = readings.angle(reflex, k);
+                in.joint_speed_radps = readings.speed(reflex, k);
             }
             ReflexInputs delayed;
             for (const MuscleReflex::DelayedInput& d : reflex.delayed_inputs) {
-                setReflexInput(delayed, d.input, d.value.getValue(state));
+                setReflexInput(delayed, d.input, readings.delayed(d));
             }
             s.reflex_targets[k] =
                 reflex.law->calcExcitation(reflex.delayed_inputs.empty() ? in : delayed, scales);
-            s.reflex_excitations[k] = m_lag_z[k] < 0
-                                          ? s.reflex_targets[k]
-                                          : state.getZ(m_subsystem)[m_first_z + m_lag_z[k]];
+            s.reflex_excitations[k] = m_lag_z[k] < 0 ? s.reflex_targets[k] : readings.z(m_lag_z[k]);
             s.excitation += s.reflex_excitations[k];
         }
+    }
+
+    /// The time derivatives of the muscle's states at `s`, at their offsets from `zdot`.
+    template <class Derivatives>
+    void writeDerivatives(const MuscleSolution& s, Derivatives&& zdot) const {
+        for (std::size_t k = 0; k < m_reflexes.size(); ++k) {
+            if (m_lag_z[k] >= 0) {
+                zdot(m_lag_z[k]) =
+                    (s.reflex_targets[k] - s.reflex_excitations[k]) / m_reflexes[k].lag_s;
+            }
+        }
+        if (m_muscle.hasActivationState()) {
+            zdot(kActivationOffset) = s.activation_derivative_per_s;
+        }
+        if (m_muscle.hasFiberLengthState()) {
+            zdot(fiberLengthOffset()) = s.outputs.fiber_length_derivative_mps;
+        }
+    }
+
+    bool hasDelayedReflexes() const {
+        return std::any_of(m_reflexes.begin(), m_reflexes.end(),
+                           [](const MuscleReflex& r) { return !r.delayed_inputs.empty(); });
+    }
+    int numStates() const {
+        return (m_muscle.hasActivationState() ? 1 : 0) + (m_muscle.hasFiberLengthState() ? 1 : 0) +
+               static_cast<int>(
+                   std::count_if(m_lag_z.begin(), m_lag_z.end(), [](int z) { return z >= 0; }));
+    }
+    SimTK::ZIndex firstZ() const { return m_first_z; }
+    MuscleSolution makeSolution() const {
+        MuscleSolution s{};
+        s.reflex_excitations.assign(m_reflexes.size(), 0.0);
+        s.reflex_targets.assign(m_reflexes.size(), 0.0);
+        return s;
     }
 
     void calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
@@ -207,20 +275,9 @@ public:
         if (!m_muscle.hasActivationState() && !m_muscle.hasFiberLengthState()) {
             return; // (a muscle without activation dynamics has no reflexes)
         }
-        const MuscleSolution& s = realizeSolution(state);
         SimTK::Vector& zdot = state.updZDot(m_subsystem);
-        for (std::size_t k = 0; k < m_reflexes.size(); ++k) {
-            if (m_lag_z[k] >= 0) {
-                zdot[m_first_z + m_lag_z[k]] =
-                    (s.reflex_targets[k] - s.reflex_excitations[k]) / m_reflexes[k].lag_s;
-            }
-        }
-        if (m_muscle.hasActivationState()) {
-            zdot[activationZ()] = s.activation_derivative_per_s;
-        }
-        if (m_muscle.hasFiberLengthState()) {
-            zdot[fiberLengthZ()] = s.outputs.fiber_length_derivative_mps;
-        }
+        writeDerivatives(realizeSolution(state),
+                         [&](int offset) -> double& { return zdot[m_first_z + offset]; });
     }
 
     SimTK::Real calcPotentialEnergy(const State& state) const override {
@@ -245,8 +302,11 @@ public:
     }
 
 private:
-    int activationZ() const { return m_first_z; }
-    int fiberLengthZ() const { return m_first_z + (m_muscle.hasActivationState() ? 1 : 0); }
+    // Offsets in the muscle's Z block: activation, fiber length, then the reflexes' lags.
+    static constexpr int kActivationOffset = 0;
+    int fiberLengthOffset() const { return m_muscle.hasActivationState() ? 1 : 0; }
+    int activationZ() const { return m_first_z + kActivationOffset; }
+    int fiberLengthZ() const { return m_first_z + fiberLengthOffset(); }
 
     SimTK::SubsystemIndex m_subsystem;
     MillardMuscle m_muscle;
@@ -351,9 +411,46 @@ double MuscleForce::calcMomentArm(const State& state, const SimTK::MobilizedBody
             std::to_string(body.getMobilizedBodyIndex()) + ", whose mobilizer has " +
             std::to_string(mobilities) + " (allowed: 0 to " + std::to_string(mobilities - 1) + ")");
     }
+    if (SimTK::MobilizedBody::Pin::isInstanceOf(body)) {
+        return getMuscleImpl().path().calcMomentArmAboutPin(
+            state, SimTK::MobilizedBody::Pin::downcast(body));
+    }
     const SimTK::Vector arms =
         getMuscleImpl().path().calcMomentArms(state, body.getMatterSubsystem());
     return arms[body.getFirstUIndex(state) + mobility];
+}
+
+int MuscleForce::getNumStates() const {
+    return getMuscleImpl().numStates();
+}
+SimTK::SystemZIndex MuscleForce::getFirstZIndex(const State& state) const {
+    return SimTK::SystemZIndex(state.getZStart(getMuscleImpl().subsystem()) +
+                               getMuscleImpl().firstZ());
+}
+bool MuscleForce::hasDelayedReflexes() const {
+    return getMuscleImpl().hasDelayedReflexes();
+}
+MuscleSolution MuscleForce::makeSolution() const {
+    return getMuscleImpl().makeSolution();
+}
+void MuscleForce::solve(double t_s, const double* z, const PathKinematics& path,
+                        const double* reflex_angles_rad, const double* reflex_speeds_radps,
+                        MuscleSolution& solution) const {
+    const MuscleForceImpl& muscle_impl = getMuscleImpl();
+    if (muscle_impl.hasDelayedReflexes()) {
+        throw std::logic_error(getName() +
+                               ": solve() cannot read delayed reflex inputs (they live in the "
+                               "State's history); realize the State instead");
+    }
+    solution.path = path;
+    muscle_impl.solveWith(ArrayReadings(t_s, z, reflex_angles_rad, reflex_speeds_radps), solution);
+}
+void MuscleForce::calcStateDerivatives(const MuscleSolution& solution, double* zdot) const {
+    getMuscleImpl().writeDerivatives(solution, [&](int offset) -> double& { return zdot[offset]; });
+}
+bool MuscleForce::mayBeClamped(const State& state) const {
+    const MillardMuscle& muscle = getMuscleImpl().muscle();
+    return !muscle.hasFiberLengthState() || getFiberLength(state) <= muscle.getMinimumFiberLength();
 }
 
 EquilibriumResult MuscleForce::equilibrate(State& state) const {

@@ -74,4 +74,43 @@ SimTK::Vector MusclePath::calcMomentArms(const State& state,
     return generalized_forces;
 }
 
+double MusclePath::calcMomentArmAboutPin(const State& state,
+                                         const SimTK::MobilizedBody::Pin& pin) const {
+    // The pin turns everything outboard of it about M's z axis through M's origin: a point P
+    // there moves at (h × (p − o)) u, and r = Σ_P (h × (p − o)) · F_P for unit tension.
+    const SimTK::Transform X_GM = pin.getBodyTransform(state) * pin.getOutboardFrame(state);
+    const Vec3 h = X_GM.z().asVec3();
+    const Vec3& o = X_GM.p();
+    const SimTK::MobilizedBodyIndex joint = pin.getMobilizedBodyIndex();
+    auto isOutboard = [&](const SimTK::MobilizedBody& body) {
+        for (const SimTK::MobilizedBody* b = &body; !b->isGround();
+             b = &b->getParentMobilizedBody()) {
+            if (b->getMobilizedBodyIndex() == joint) {
+                return true;
+            }
+        }
+        return false;
+    };
+    double arm = 0.0;
+    Vec3 previous_G = m_points[0].body.findStationLocationInGround(state, m_points[0].p_BP);
+    for (std::size_t i = 1; i < m_points.size(); ++i) {
+        const PathPoint& a = m_points[i - 1];
+        const PathPoint& b = m_points[i];
+        const Vec3 next_G = b.body.findStationLocationInGround(state, b.p_BP);
+        const Vec3 segment = next_G - previous_G;
+        const double length = segment.norm();
+        if (length > 0.0 && a.body.getMobilizedBodyIndex() != b.body.getMobilizedBodyIndex()) {
+            const Vec3 force_G = segment / length; // on a, toward b (as applyTension)
+            if (isOutboard(a.body)) {
+                arm += ~(h % (previous_G - o)) * force_G;
+            }
+            if (isOutboard(b.body)) {
+                arm -= ~(h % (next_G - o)) * force_G;
+            }
+        }
+        previous_G = next_G;
+    }
+    return arm;
+}
+
 } // namespace musclesim

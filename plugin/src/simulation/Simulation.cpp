@@ -2,6 +2,7 @@
 
 #include "Stepper.h"
 
+#include "musclesim/model/PinTreeDynamics.h"
 #include "musclesim/simulation/AccuracyCalibration.h"
 #include "musclesim/simulation/TrajectoryColumns.h"
 
@@ -189,15 +190,23 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     // Samples are read at the stage sampleRow needs: a sample interpolated inside a step is
     // realized no further (Dynamics unless a prescribed coordinate's torque is recorded).
     const Stage sample_stage = getSampleStage(model);
-    std::unique_ptr<detail::Stepper> stepper = detail::makeStepper(
-        system, stepping,
-        {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion(), sample_stage});
+    // Outlives the stepper, which evaluates with it.
+    const std::unique_ptr<PinTreeDynamics> plain_code_dynamics =
+        options.plain_code_dynamics ? PinTreeDynamics::make(model) : nullptr;
+    std::unique_ptr<detail::Stepper> stepper =
+        detail::makeStepper(system, stepping,
+                            {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion(),
+                             sample_stage, plain_code_dynamics.get()});
 
     std::vector<bool> clamp_reported(model.getMuscles().size(), false);
     auto checkClamps = [&](const State& state) {
         for (std::size_t k = 0; k < model.getMuscles().size(); ++k) {
             const MuscleForce& muscle = model.getMuscles()[k];
-            muscle.realizeOutputs(state); // solved already when the step realized Dynamics
+            if (!muscle.mayBeClamped(state)) {
+                continue; // (without solving: with plain-code dynamics the state is unrealized)
+            }
+            system.realize(state, Stage::Velocity); // nothing to do if the step realized it
+            muscle.realizeOutputs(state);
             if (!clamp_reported[k] && muscle.getOutputs(state).clamped) {
                 clamp_reported[k] = true;
                 result.warnings.push_back(

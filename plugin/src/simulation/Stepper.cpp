@@ -118,6 +118,7 @@ public:
         : m_integrator(system) {
         m_integrator.setAccuracy(calcRunTolerance(options));
         m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
+        m_integrator.setExplicitDerivative(traits.derivative);
         if (std::isfinite(options.max_step_s)) {
             m_integrator.setMaximumStepSize(options.max_step_s);
         }
@@ -147,6 +148,7 @@ public:
         : m_integrator(system) {
         m_integrator.setAccuracy(calcRunTolerance(options));
         m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
+        m_integrator.setExplicitDerivative(traits.derivative);
         if (std::isfinite(options.max_step_s)) {
             m_integrator.setMaximumStepSize(options.max_step_s);
         }

@@ -2,6 +2,7 @@
 // The integrators behind the sampling loop, behind one interface: Simbody's (through its
 // Integrator) and musclesim's own. Internal to the simulation library.
 
+#include "musclesim/integrators/ExplicitDerivative.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <Simbody.h>
@@ -49,6 +50,8 @@ struct SystemTraits {
     /// The stage every reported state is read at (getSampleStage): a state interpolated
     /// inside a step is realized only that far.
     SimTK::Stage report_stage = SimTK::Stage::Acceleration;
+    /// Non-null: musclesim's integrators evaluate ẏ with it (not owned).
+    ExplicitDerivative* derivative = nullptr;
 };
 
 std::unique_ptr<Stepper> makeStepper(const SimTK::System& system, const SimulationOptions& options,

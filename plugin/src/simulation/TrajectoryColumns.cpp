@@ -176,6 +176,9 @@ std::vector<double> sampleRow(const BuiltModel& model, const State& state) {
     const auto coordinates = unlockedCoordinates(model);
     std::vector<double> row{state.getTime()};
     for (const MuscleForce& m : model.getMuscles()) {
+        m.realizeOutputs(state); // nothing to do if the state was realized through Dynamics
+    }
+    for (const MuscleForce& m : model.getMuscles()) {
         appendMuscleValues(row, m, state, kLeadingColumns);
     }
     for (const BuiltCoordinate* c : coordinates) {
@@ -208,7 +211,7 @@ SimTK::Stage getSampleStage(const BuiltModel& model) {
             return SimTK::Stage::Acceleration; // sampleRow's calcPrescribedMotionTorque
         }
     }
-    return SimTK::Stage::Dynamics;
+    return SimTK::Stage::Velocity; // the muscles are solved by sampleRow (realizeOutputs)
 }
 
 std::string findFirstJointName(const Trajectory& trajectory) {

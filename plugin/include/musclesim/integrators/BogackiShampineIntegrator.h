@@ -52,16 +52,24 @@ public:
         m_evaluator.setPrescribedMotionIsSteady(steady);
     }
 
+    /// Non-null: every evaluation after initialize() computes ẏ with it instead of realizing
+    /// the State (integrators/ExplicitDerivative.h), and getState() is then at the current time
+    /// and y but not realized. Only with steady prescribed motion and no State history. Not
+    /// owned; it must outlive the integrator's use of it.
+    void setExplicitDerivative(ExplicitDerivative* derivative) {
+        m_evaluator.setExplicitDerivative(derivative);
+    }
+
     /// Starts from `state` (copied; prescribed motion applied) at its time; realizes it to
     /// Acceleration. Throws std::invalid_argument for a system this integrator cannot handle.
     void initialize(const SimTK::State& state);
 
     /// Takes one successful step, ending exactly at `t_stop_s` if that is reached first (a step
     /// within 1e-3 of its size of `t_stop_s` is stretched onto it). Returns the new time [s].
-    /// Afterwards getState() is realized to Acceleration.
+    /// Afterwards getState() is realized to Acceleration (without an explicit derivative).
     double step(double t_stop_s);
 
-    /// The current state, realized through Acceleration.
+    /// The current state, realized through Acceleration (without an explicit derivative).
     const SimTK::State& getState() const { return m_evaluator.getState(); }
     double getTime() const { return getState().getTime(); }
     /// y and ẏ = f(t, y) of the current state (ẏ is the next step's first stage).

@@ -72,6 +72,9 @@ public:
     void setStateHasHistory(bool has_history) { m_state_has_history = has_history; }
     /// As BogackiShampineIntegrator::setPrescribedMotionIsSteady.
     void setPrescribedMotionIsSteady(bool steady);
+    /// As BogackiShampineIntegrator::setExplicitDerivative, for both methods' evaluations
+    /// (interpolated reports are still realized to the report stage).
+    void setExplicitDerivative(ExplicitDerivative* derivative);
     void setMode(Mode mode) { m_mode = mode; }
     /// The Jacobian is recomputed after this many accepted W steps (and after a rejected one);
     /// default 10. 1 makes the W-method a Rosenbrock method proper (third order); a lagged
@@ -83,7 +86,7 @@ public:
     void setFinalTime(double t_final_s);
     /// The stage an interpolated report is realized through, Stage::Time to
     /// Stage::Acceleration (the default); states at step ends are realized through
-    /// Acceleration whatever it is.
+    /// Acceleration whatever it is (not realized at all with an explicit derivative).
     void setReportStage(SimTK::Stage stage);
 
     /// Starts from `state` (copied; prescribed motion applied) at its time, in the explicit
@@ -92,9 +95,9 @@ public:
     void initialize(const SimTK::State& state);
 
     /// Advances to exactly `t_report_s` (> the current report time) and returns the state there:
-    /// an integrator state realized through Acceleration if a step ended there, else the
-    /// interpolated state realized through the report stage. Calls `after_step(state)` after every
-    /// accepted step, if given.
+    /// an integrator state realized through Acceleration if a step ended there (at (t, y), not
+    /// realized, with an explicit derivative), else the interpolated state realized through the
+    /// report stage. Calls `after_step(state)` after every accepted step, if given.
     template <class AfterStep>
     const SimTK::State& advanceTo(double t_report_s, AfterStep&& after_step);
     const SimTK::State& advanceTo(double t_report_s) {

@@ -65,6 +65,17 @@ struct MuscleReflex {
     double lag_s = 0.0;
 };
 
+/// Everything one solve of the muscle yields at one point (t, y): kept in the State's cache by
+/// realizeOutputs(), or in the caller's own by solve().
+struct MuscleSolution {
+    PathKinematics path;
+    double excitation; ///< the source's plus the reflexes', bounded (setExcitationBounds)
+    double activation_derivative_per_s;
+    MuscleOutputs outputs;
+    std::vector<double> reflex_excitations; ///< one per reflex (makeSolution sizes them)
+    std::vector<double> reflex_targets;     ///< each law's output (what a lag tends to)
+};
+
 /// Handle to the force element (no data members, as Simbody handles require).
 class MuscleForce : public SimTK::Force::Custom {
 public:
@@ -131,6 +142,32 @@ public:
     /// stores it (OpenSim's equilibrateMuscles for this muscle, MODEL_SPEC §9). The state must be
     /// realized to Stage::Position. Throws MuscleCannotEquilibrateError if it fails.
     EquilibriumResult equilibrate(SimTK::State& state) const;
+
+    /// The muscle's equations without a State, for an evaluator that computes the system's
+    /// derivative by itself (model/PinTreeDynamics.h). Its states are getNumStates() values
+    /// from getFirstZIndex(): the activation (if any), the fiber length (if any), then each
+    /// lagged reflex's state.
+    int getNumStates() const;
+    /// The system's Z index of the muscle's first state; the topology must be realized.
+    SimTK::SystemZIndex getFirstZIndex(const SimTK::State& state) const;
+    /// Whether some reflex reads a delayed input (the State's history: solve() cannot).
+    bool hasDelayedReflexes() const;
+    /// A solution sized for this muscle's reflexes (solve() then allocates nothing).
+    MuscleSolution makeSolution() const;
+    /// Solves the muscle at time `t_s` with its states `z`, its path's kinematics `path`, and
+    /// the angle [rad] and speed [rad/s] of the coordinate each reflex reads (entry k for reflex
+    /// k; unused for one that reads none): what realizeOutputs() computes from a State, into
+    /// `solution` (from makeSolution()). Throws MuscleSolveError as the realization does, and
+    /// std::logic_error if a reflex is delayed.
+    void solve(double t_s, const double* z, const PathKinematics& path,
+               const double* reflex_angles_rad, const double* reflex_speeds_radps,
+               MuscleSolution& solution) const;
+    /// The time derivatives of the muscle's states at `solution`, into zdot[0 … getNumStates()).
+    void calcStateDerivatives(const MuscleSolution& solution, double* zdot) const;
+    /// False only if the fiber cannot be clamped at this state (an elastic tendon whose
+    /// fiber-length state is above the minimum fiber length): what a clamp check may skip
+    /// without solving.
+    bool mayBeClamped(const SimTK::State& state) const;
 
 private:
     const MuscleForceImpl& getMuscleImpl() const;

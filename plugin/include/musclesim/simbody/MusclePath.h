@@ -51,6 +51,11 @@ public:
     SimTK::Vector calcMomentArms(const SimTK::State& state,
                                  const SimTK::SimbodyMatterSubsystem& matter) const;
 
+    /// The same entry for one pin's speed, from the pin's axis alone (no system Jacobian, no
+    /// allocation): what a sample calls for each coordinate (Stage::Position).
+    double calcMomentArmAboutPin(const SimTK::State& state,
+                                 const SimTK::MobilizedBody::Pin& pin) const;
+
 private:
     std::string m_name;
     std::vector<PathPoint> m_points;

@@ -70,6 +70,12 @@ struct SimulationOptions {
     /// shortest reflex delay of the model, so a delayed value is always interpolated in the
     /// recorded history, never extrapolated (SPASTICITY.md A3.3).
     double max_step_s = std::numeric_limits<double>::infinity();
+    /// true: musclesim's own integrators (bs23, bs23-rosw, auto) evaluate the derivative of a
+    /// model of pins and welds by plain code (model/PinTreeDynamics.h), realizing Simbody's
+    /// State only for what is reported; false, or a model it does not cover (a time-varying
+    /// prescribed angle, a delayed reflex): every evaluation realizes the State. The two agree to
+    /// rounding; Simbody's integrators always realize.
+    bool plain_code_dynamics = true;
     /// Called after each sampled row with (t, t_end) [s]; may be empty.
     std::function<void(double, double)> progress;
 };

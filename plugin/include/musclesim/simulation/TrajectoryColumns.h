@@ -23,10 +23,10 @@ Trajectory makeTrajectory(const BuiltModel& model);
 /// order.
 std::vector<double> sampleRow(const BuiltModel& model, const SimTK::State& state);
 
-/// The stage sampleRow needs `state` realized through: Dynamics (every muscle output, the
-/// coordinates, moment arms and reflex excitations are known there), or Acceleration when the
-/// model has a prescribed unlocked coordinate (its motor torque is a multiplier of the forward
-/// dynamics).
+/// The stage sampleRow needs `state` realized through: Velocity (the coordinates and moment
+/// arms are known there, and sampleRow solves each muscle, which gives its outputs and reflex
+/// excitations), or Acceleration when the model has a prescribed unlocked coordinate (its
+/// motor torque is a multiplier of the forward dynamics).
 SimTK::Stage getSampleStage(const BuiltModel& model);
 
 /// The joint of the first coordinate column ("elbow" for `elbow_angle`), found by its OpenSim
