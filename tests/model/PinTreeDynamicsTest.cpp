@@ -9,6 +9,7 @@
 #include "musclesim/model/BuiltModel.h"
 #include "musclesim/physics/reflexes/ReflexLaw.h"
 #include "musclesim/simulation/Simulation.h"
+#include "musclesim/simulation/TrajectoryColumns.h"
 
 #include <gtest/gtest.h>
 
@@ -28,7 +29,8 @@ using SimTK::State;
 
 const std::string kModels = MUSCLESIM_MODELS_DIR;
 
-/// The largest |ẏ_plain − ẏ_Simbody| / (1 + |ẏ_Simbody|) over `samples` states drawn around
+/// The largest |ẏ_plain − ẏ_Simbody| / (1 + |ẏ_Simbody|), and the same for every column of the
+/// sampled row, over `samples` states drawn around
 /// the model's initial state: every speed up to ±6 rad/s, every angle ±0.6 rad, activations in
 /// [0.02, 1], fiber lengths ±15 %, lag states in [0, 1].
 double largestDifference(const BuiltModel& model, int samples, unsigned seed) {
@@ -79,6 +81,19 @@ double largestDifference(const BuiltModel& model, int samples, unsigned seed) {
             const double difference =
                 std::abs(ydot[i] - expected[i]) / (1.0 + std::abs(expected[i]));
             EXPECT_FALSE(std::isnan(difference)) << "y[" << i << "] at sample " << sample;
+            largest = std::max(largest, difference);
+        }
+        // The sampled row (every muscle output, the moment arms, the reflexes' parts) by plain
+        // code at an unrealized copy of the state, against the row of the realized state.
+        const std::vector<double> row = sampleRow(model, state);
+        State unrealized = model.getSystem().getDefaultState();
+        unrealized.updTime() = state.getTime();
+        unrealized.updY() = state.getY();
+        const std::vector<double> plain_row = sampleRow(model, *plain, unrealized);
+        EXPECT_EQ(plain_row.size(), row.size());
+        for (std::size_t c = 0; c < std::min(row.size(), plain_row.size()); ++c) {
+            const double difference = std::abs(plain_row[c] - row[c]) / (1.0 + std::abs(row[c]));
+            EXPECT_FALSE(std::isnan(difference)) << "column " << c << " at sample " << sample;
             largest = std::max(largest, difference);
         }
     }

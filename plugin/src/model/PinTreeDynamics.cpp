@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <stdexcept>
+#include <string>
 
 namespace musclesim {
 
@@ -163,6 +164,7 @@ std::unique_ptr<PinTreeDynamics> PinTreeDynamics::make(const BuiltModel& model) 
     }
     d->m_mass_matrix.resize(static_cast<std::size_t>(d->m_num_free) * d->m_num_free);
     d->m_rhs.resize(d->m_num_free);
+    d->m_ydot.resize(state.getNY());
     return d;
 }
 
@@ -184,6 +186,51 @@ void PinTreeDynamics::calcDerivative(double t_s, const double* y, double* ydot) 
             ydot[link.q_y] = y[link.u_y]; // a pin's q̇ = u
         }
     }
+}
+
+void PinTreeDynamics::calcOutputs(double t_s, const double* y) {
+    calcDerivative(t_s, y, m_ydot.data());
+}
+
+const MuscleSolution& PinTreeDynamics::getMuscleSolution(int muscle) const {
+    return m_muscles.at(static_cast<std::size_t>(muscle)).solution;
+}
+
+double PinTreeDynamics::getMomentArm(int muscle, const BuiltCoordinate& coordinate) const {
+    const int joint = coordinate.body.getMobilizedBodyIndex() - 1;
+    if (coordinate.welded || joint < 0 || !m_links[joint].pin) {
+        throw std::invalid_argument("getMomentArm: coordinate '" + coordinate.coordinate_name +
+                                    "' is not a pin");
+    }
+    const SpatialVec& S = m_state[joint].S;
+    auto isOutboard = [&](int link) {
+        for (; link >= 0; link = m_links[link].parent) {
+            if (link == joint) {
+                return true;
+            }
+        }
+        return false;
+    };
+    // The tension's forces for T = 1 (as applyMuscles), projected on the pin's motion.
+    const std::vector<Point>& points = m_muscles.at(static_cast<std::size_t>(muscle)).points;
+    double arm_m = 0.0;
+    Vec3 p_a = pointLocation(points[0]);
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        const Vec3 p_b = pointLocation(points[i]);
+        const Vec3 d = p_b - p_a;
+        const double length_m = d.norm();
+        if (length_m > 0.0 && points[i - 1].link != points[i].link) {
+            const Vec3 force = d / length_m;
+            if (isOutboard(points[i - 1].link)) {
+                arm_m += dotSpatial(S, SpatialVec(p_a % force, force));
+            }
+            if (isOutboard(points[i].link)) {
+                arm_m -= dotSpatial(S, SpatialVec(p_b % force, force));
+            }
+        }
+        p_a = p_b;
+    }
+    return arm_m;
 }
 
 void PinTreeDynamics::calcKinematics(const double* y) {

@@ -392,6 +392,9 @@ double MuscleForce::getReflexExcitation(const State& state, int index) const {
 void MuscleForce::realizeOutputs(const State& state) const {
     getMuscleImpl().realizeSolution(state);
 }
+const MuscleSolution& MuscleForce::getSolution(const State& state) const {
+    return getMuscleImpl().realizeSolution(state);
+}
 const MuscleOutputs& MuscleForce::getOutputs(const State& state) const {
     return getMuscleImpl().getRealizedSolution(state).outputs;
 }

@@ -187,16 +187,27 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     SimulationOptions stepping = options;
     const double shortest_delay_s = model.getShortestReflexDelay();
     stepping.max_step_s = std::min(options.max_step_s, shortest_delay_s / 4.0);
-    // Samples are read at the stage sampleRow needs: a sample interpolated inside a step is
-    // realized no further (Dynamics unless a prescribed coordinate's torque is recorded).
-    const Stage sample_stage = getSampleStage(model);
-    // Outlives the stepper, which evaluates with it.
+    // Outlives the stepper, which evaluates with it. Simbody's integrators realize their own
+    // states, so their samples are read from them.
+    const bool own_integrator = options.integrator == IntegratorKind::BogackiShampine ||
+                                options.integrator == IntegratorKind::BogackiShampineRosenbrock;
     const std::unique_ptr<PinTreeDynamics> plain_code_dynamics =
-        options.plain_code_dynamics ? PinTreeDynamics::make(model) : nullptr;
+        options.plain_code_dynamics && own_integrator ? PinTreeDynamics::make(model) : nullptr;
+    // Samples are read at the stage sampleRow needs: a sample interpolated inside a step is
+    // realized no further (Velocity unless a prescribed coordinate's torque is recorded); by
+    // plain code, not at all (Time: the State only carries t and y to the sample).
+    const Stage sample_stage = plain_code_dynamics ? Stage::Time : getSampleStage(model);
     std::unique_ptr<detail::Stepper> stepper =
         detail::makeStepper(system, stepping,
                             {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion(),
                              sample_stage, plain_code_dynamics.get()});
+    auto sample = [&](const State& state) {
+        if (plain_code_dynamics) {
+            return sampleRow(model, *plain_code_dynamics, state);
+        }
+        system.realize(state, sample_stage);
+        return sampleRow(model, state);
+    };
 
     std::vector<bool> clamp_reported(model.getMuscles().size(), false);
     auto checkClamps = [&](const State& state) {
@@ -250,8 +261,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     };
     try {
         stepper->start(initial_state, segmentEnd());
-        system.realize(stepper->getState(), sample_stage);
-        result.trajectory.appendRow(sampleRow(model, stepper->getState()));
+        result.trajectory.appendRow(sample(stepper->getState()));
         checkClamps(stepper->getState());
         for (long k = 1; k <= num_intervals; ++k) {
             const double t_report =
@@ -262,8 +272,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
             }
             stepper->advanceTo(t_report, after_step);
             const State& state = stepper->getState();
-            system.realize(state, sample_stage);
-            result.trajectory.appendRow(sampleRow(model, state));
+            result.trajectory.appendRow(sample(state));
             if (options.progress) {
                 options.progress(state.getTime(), t_end);
             }

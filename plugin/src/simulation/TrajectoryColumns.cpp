@@ -2,6 +2,9 @@
 
 #include "musclesim/simbody/PrescribedAngleMotion.h"
 
+#include <cstddef>
+#include <vector>
+
 namespace musclesim {
 
 using SimTK::State;
@@ -11,7 +14,7 @@ namespace {
 /// How a muscle column is labelled in OpenSim.
 enum class LabelKind { Output, PathOutput };
 
-using Getter = double (*)(const MuscleForce&, const State&);
+using Getter = double (*)(const MuscleSolution&);
 
 struct MuscleColumn {
     const char* name; // the short (CSV) name
@@ -23,71 +26,57 @@ struct MuscleColumn {
 // Before the coordinates (the reference data's order).
 const MuscleColumn kLeadingColumns[] = {
     {"excitation", LabelKind::Output, "excitation",
-     [](const MuscleForce& m, const State& s) { return m.calcExcitation(s); }},
+     [](const MuscleSolution& s) { return s.excitation; }},
     {"activation", LabelKind::Output, "activation",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).activation; }},
+     [](const MuscleSolution& s) { return s.outputs.activation; }},
 };
 
 // After the coordinates; the moment arms follow tendon_force.
 const MuscleColumn kColumnsBeforeMomentArm[] = {
     {"mtu_length", LabelKind::PathOutput, "length",
-     [](const MuscleForce& m, const State& s) { return m.getPathKinematics(s).length_m; }},
+     [](const MuscleSolution& s) { return s.path.length_m; }},
     {"fiber_length", LabelKind::Output, "fiber_length",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).fiber_length_m; }},
+     [](const MuscleSolution& s) { return s.outputs.fiber_length_m; }},
     {"normalized_fiber_length", LabelKind::Output, "normalized_fiber_length",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).normalized_fiber_length; }},
+     [](const MuscleSolution& s) { return s.outputs.normalized_fiber_length; }},
     {"fiber_velocity", LabelKind::Output, "fiber_velocity",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).fiber_velocity_mps; }},
+     [](const MuscleSolution& s) { return s.outputs.fiber_velocity_mps; }},
     {"normalized_fiber_velocity", LabelKind::Output, "normalized_fiber_velocity",
-     [](const MuscleForce& m, const State& s) {
-         return m.getOutputs(s).normalized_fiber_velocity;
-     }},
+     [](const MuscleSolution& s) { return s.outputs.normalized_fiber_velocity; }},
     {"pennation_angle", LabelKind::Output, "pennation_angle",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).pennation_angle_rad; }},
+     [](const MuscleSolution& s) { return s.outputs.pennation_angle_rad; }},
     {"tendon_length", LabelKind::Output, "tendon_length",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).tendon_length_m; }},
+     [](const MuscleSolution& s) { return s.outputs.tendon_length_m; }},
     {"tendon_strain", LabelKind::Output, "tendon_strain",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).tendon_strain; }},
+     [](const MuscleSolution& s) { return s.outputs.tendon_strain; }},
     {"active_force_length_multiplier", LabelKind::Output, "active_force_length_multiplier",
-     [](const MuscleForce& m, const State& s) {
-         return m.getOutputs(s).active_force_length_multiplier;
-     }},
+     [](const MuscleSolution& s) { return s.outputs.active_force_length_multiplier; }},
     {"force_velocity_multiplier", LabelKind::Output, "force_velocity_multiplier",
-     [](const MuscleForce& m, const State& s) {
-         return m.getOutputs(s).force_velocity_multiplier;
-     }},
+     [](const MuscleSolution& s) { return s.outputs.force_velocity_multiplier; }},
     {"passive_force_multiplier", LabelKind::Output, "passive_force_multiplier",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).passive_force_multiplier; }},
+     [](const MuscleSolution& s) { return s.outputs.passive_force_multiplier; }},
     {"active_fiber_force", LabelKind::Output, "active_fiber_force",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).active_fiber_force_N; }},
+     [](const MuscleSolution& s) { return s.outputs.active_fiber_force_N; }},
     {"passive_fiber_force", LabelKind::Output, "passive_fiber_force",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).passive_fiber_force_N; }},
+     [](const MuscleSolution& s) { return s.outputs.passive_fiber_force_N; }},
     {"fiber_force", LabelKind::Output, "fiber_force",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).fiber_force_N; }},
+     [](const MuscleSolution& s) { return s.outputs.fiber_force_N; }},
     {"tendon_force", LabelKind::Output, "tendon_force",
-     [](const MuscleForce& m, const State& s) { return m.getOutputs(s).tendon_force_N; }},
+     [](const MuscleSolution& s) { return s.outputs.tendon_force_N; }},
 };
 
 // After the moment arms.
 const MuscleColumn kColumnsAfterMomentArm[] = {
     {"passive_fiber_elastic_force", LabelKind::Output, "passive_fiber_elastic_force",
-     [](const MuscleForce& m, const State& s) {
-         return m.getOutputs(s).passive_fiber_elastic_force_N;
-     }},
+     [](const MuscleSolution& s) { return s.outputs.passive_fiber_elastic_force_N; }},
     {"passive_fiber_damping_force", LabelKind::Output, "passive_fiber_damping_force",
-     [](const MuscleForce& m, const State& s) {
-         return m.getOutputs(s).passive_fiber_damping_force_N;
-     }},
+     [](const MuscleSolution& s) { return s.outputs.passive_fiber_damping_force_N; }},
     {"activation_derivative", LabelKind::Output, "activation_derivative",
-     [](const MuscleForce& m, const State& s) { return m.getActivationDerivative(s); }},
+     [](const MuscleSolution& s) { return s.activation_derivative_per_s; }},
     {"mtu_lengthening_speed", LabelKind::PathOutput, "lengthening_speed",
-     [](const MuscleForce& m, const State& s) {
-         return m.getPathKinematics(s).lengthening_speed_mps;
-     }},
+     [](const MuscleSolution& s) { return s.path.lengthening_speed_mps; }},
     {"fiber_force_along_tendon", LabelKind::Output, "fiber_force_along_tendon",
-     [](const MuscleForce& m, const State& s) {
-         return m.getOutputs(s).fiber_force_along_tendon_N;
-     }},
+     [](const MuscleSolution& s) { return s.outputs.fiber_force_along_tendon_N; }},
 };
 
 std::vector<const BuiltCoordinate*> unlockedCoordinates(const BuiltModel& model) {
@@ -119,10 +108,10 @@ void addMuscleColumns(Columns& columns, const std::string& prefix, const std::st
 }
 
 template <std::size_t N>
-void appendMuscleValues(std::vector<double>& row, const MuscleForce& m, const State& state,
+void appendMuscleValues(std::vector<double>& row, const MuscleSolution& solution,
                         const MuscleColumn (&list)[N]) {
     for (const MuscleColumn& c : list) {
-        row.push_back(c.get(m, state));
+        row.push_back(c.get(solution));
     }
 }
 
@@ -173,35 +162,67 @@ Trajectory makeTrajectory(const BuiltModel& model) {
 }
 
 std::vector<double> sampleRow(const BuiltModel& model, const State& state) {
+    SampleValues values;
+    values.time_s = state.getTime();
     const auto coordinates = unlockedCoordinates(model);
-    std::vector<double> row{state.getTime()};
-    for (const MuscleForce& m : model.getMuscles()) {
-        m.realizeOutputs(state); // nothing to do if the state was realized through Dynamics
-    }
-    for (const MuscleForce& m : model.getMuscles()) {
-        appendMuscleValues(row, m, state, kLeadingColumns);
-    }
     for (const BuiltCoordinate* c : coordinates) {
-        row.push_back(c->body.getOneQ(state, 0));
-        row.push_back(c->body.getOneU(state, 0));
-    }
-    for (const MuscleForce& m : model.getMuscles()) {
-        appendMuscleValues(row, m, state, kColumnsBeforeMomentArm);
-        for (const BuiltCoordinate* c : coordinates) {
-            row.push_back(m.calcMomentArm(state, c->body));
-        }
-        appendMuscleValues(row, m, state, kColumnsAfterMomentArm);
-    }
-    for (const MuscleForce& m : model.getMuscles()) {
-        for (int k = 0; k < m.getNumReflexes(); ++k) {
-            row.push_back(m.getReflexExcitation(state, k));
-        }
-    }
-    for (const BuiltCoordinate* c : coordinates) {
+        values.angles_rad.push_back(c->body.getOneQ(state, 0));
+        values.speeds_radps.push_back(c->body.getOneU(state, 0));
         if (c->prescribed) {
-            row.push_back(calcPrescribedMotionTorque(c->body, state));
+            values.motion_torques_Nm.push_back(calcPrescribedMotionTorque(c->body, state));
         }
     }
+    for (const MuscleForce& m : model.getMuscles()) {
+        values.solutions.push_back(&m.getSolution(state)); // solves it unless realized
+        for (const BuiltCoordinate* c : coordinates) {
+            values.moment_arms_m.push_back(m.calcMomentArm(state, c->body));
+        }
+    }
+    return assembleRow(model, values);
+}
+
+std::vector<double> sampleRow(const BuiltModel& model, PinTreeDynamics& dynamics,
+                              const State& state) {
+    dynamics.calcOutputs(state.getTime(), state.getY().getContiguousScalarData());
+    SampleValues values;
+    values.time_s = state.getTime();
+    const auto coordinates = unlockedCoordinates(model);
+    for (const BuiltCoordinate* c : coordinates) {
+        values.angles_rad.push_back(c->body.getOneQ(state, 0));
+        values.speeds_radps.push_back(c->body.getOneU(state, 0));
+    }
+    for (std::size_t k = 0; k < model.getMuscles().size(); ++k) {
+        values.solutions.push_back(&dynamics.getMuscleSolution(static_cast<int>(k)));
+        for (const BuiltCoordinate* c : coordinates) {
+            values.moment_arms_m.push_back(dynamics.getMomentArm(static_cast<int>(k), *c));
+        }
+    }
+    return assembleRow(model, values);
+}
+
+std::vector<double> assembleRow(const BuiltModel& model, const SampleValues& values) {
+    const std::size_t num_coordinates = values.angles_rad.size();
+    std::vector<double> row{values.time_s};
+    for (const MuscleSolution* solution : values.solutions) {
+        appendMuscleValues(row, *solution, kLeadingColumns);
+    }
+    for (std::size_t c = 0; c < num_coordinates; ++c) {
+        row.push_back(values.angles_rad[c]);
+        row.push_back(values.speeds_radps[c]);
+    }
+    for (std::size_t k = 0; k < values.solutions.size(); ++k) {
+        appendMuscleValues(row, *values.solutions[k], kColumnsBeforeMomentArm);
+        for (std::size_t c = 0; c < num_coordinates; ++c) {
+            row.push_back(values.moment_arms_m[k * num_coordinates + c]);
+        }
+        appendMuscleValues(row, *values.solutions[k], kColumnsAfterMomentArm);
+    }
+    for (std::size_t k = 0; k < values.solutions.size(); ++k) {
+        for (int r = 0; r < model.getMuscles()[k].getNumReflexes(); ++r) {
+            row.push_back(values.solutions[k]->reflex_excitations[static_cast<std::size_t>(r)]);
+        }
+    }
+    row.insert(row.end(), values.motion_torques_Nm.begin(), values.motion_torques_Nm.end());
     return row;
 }
 

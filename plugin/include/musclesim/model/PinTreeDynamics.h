@@ -53,6 +53,15 @@ public:
 
     int getNumFreeCoordinates() const { return m_num_free; }
 
+    /// What a reported sample reads, by plain code: calcDerivative at (t, y), after which
+    /// getMuscleSolution and getMomentArm describe that point. Throws as calcDerivative.
+    void calcOutputs(double t_s, const double* y);
+    /// Muscle `muscle`'s solution (model order) at the last calcOutputs or evaluation.
+    const MuscleSolution& getMuscleSolution(int muscle) const;
+    /// Its moment arm r = −∂L/∂q [m/rad] about `coordinate`'s pin (one of the model's
+    /// unwelded coordinates) at the last calcOutputs: the generalized force of unit tension.
+    double getMomentArm(int muscle, const BuiltCoordinate& coordinate) const;
+
 private:
     /// One mobilized body and the joint that moves it.
     struct Link {
@@ -123,6 +132,7 @@ private:
     std::vector<LinkState> m_state;
     std::vector<double> m_mass_matrix; ///< m_num_free², row-major, then its Cholesky factor
     std::vector<double> m_rhs;         ///< τ − C over the free coordinates, then q̈
+    std::vector<double> m_ydot;        ///< calcOutputs' derivative (unused)
 };
 
 } // namespace musclesim

@@ -129,6 +129,9 @@ public:
     ///
     /// Everything the muscle reports at this state.
     const MuscleOutputs& getOutputs(const SimTK::State& state) const;
+    /// The whole solution at this state (outputs, path, excitation, reflexes), solved first
+    /// unless the cache holds it (as realizeOutputs).
+    const MuscleSolution& getSolution(const SimTK::State& state) const;
     /// L and dL/dt of the path at this state.
     const PathKinematics& getPathKinematics(const SimTK::State& state) const;
     /// da/dt [1/s] at this state; 0 without an activation state.

@@ -12,6 +12,7 @@ moment_arm_<joint>. OpenSim labels follow OpenSim's conventions: states
 */
 
 #include "musclesim/model/BuiltModel.h"
+#include "musclesim/model/PinTreeDynamics.h"
 #include "musclesim/simulation/Trajectory.h"
 
 namespace musclesim {
@@ -22,6 +23,23 @@ Trajectory makeTrajectory(const BuiltModel& model);
 /// One row for `state` (realized through getSampleStage(model)), in makeTrajectory's column
 /// order.
 std::vector<double> sampleRow(const BuiltModel& model, const SimTK::State& state);
+
+/// The same row by plain code (model/PinTreeDynamics.h) at `state`'s time and y, which need
+/// not be realized: what simulate() samples with when it integrates by plain code.
+std::vector<double> sampleRow(const BuiltModel& model, PinTreeDynamics& dynamics,
+                              const SimTK::State& state);
+
+/// What a row is made of, however it was computed (sampleRow: from a realized State;
+/// PinTreeDynamics::sample: by plain code).
+struct SampleValues {
+    double time_s = 0.0;
+    std::vector<double> angles_rad, speeds_radps; ///< per unlocked coordinate, model order
+    std::vector<const MuscleSolution*> solutions; ///< per muscle
+    std::vector<double> moment_arms_m;            ///< muscle-major: [muscle][coordinate]
+    std::vector<double> motion_torques_Nm;        ///< per prescribed unlocked coordinate
+};
+/// The row of `values`, in makeTrajectory's column order.
+std::vector<double> assembleRow(const BuiltModel& model, const SampleValues& values);
 
 /// The stage sampleRow needs `state` realized through: Velocity (the coordinates and moment
 /// arms are known there, and sampleRow solves each muscle, which gives its outputs and reflex
