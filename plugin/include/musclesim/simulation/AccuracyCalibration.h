@@ -43,10 +43,13 @@ double calcIntegratorTolerance(IntegratorKind kind, double accuracy);
 double calcRunTolerance(const SimulationOptions& options);
 
 /// Automatic's choice: at equal accuracy bs23-rosw is the cheaper down to this setting on study
-/// simulation 1, with its long settled stretch (integration 21.7 against rk-merson's 50.9 ms at
-/// 1e-6, even at 1e-7: 50.6 against 52.4 ms, 134 against 62 ms at 1e-8; benchmarks/RESULTS.md),
-/// and rk-merson's fourth order below it; on the moving arms of benchmarks/accuracy_study.md
-/// rk-merson is the cheaper from 1e-5 on.
+/// simulation 1, with its long settled stretch, and rk-merson's fourth order below it; on the
+/// moving arms of benchmarks/accuracy_study.md rk-merson was the cheaper from 1e-5 on. Chosen
+/// when both evaluated through Simbody's realization (2026-12-17: integration 21.7 against
+/// 50.9 ms at 1e-6, 50.6 against 52.4 at 1e-7, 134 against 62 at 1e-8). With bs23-rosw's
+/// plain-code evaluations (2026-12-19, benchmarks/RESULTS.md) it is 26 against 112 ms at 1e-6,
+/// 52 against 106 at 1e-7 and 130 against 121 at 1e-8: the crossing has moved to ~1e-8, to be
+/// re-derived with the accuracy study (issue 17).
 constexpr double kAutomaticTightestLowOrderAccuracy = 1e-6;
 
 /// `kind` itself, or for Automatic bs23-rosw at accuracy >= kAutomaticTightestLowOrderAccuracy and
