@@ -28,9 +28,10 @@ for entry in "$@"; do
     valgrind --tool=callgrind --callgrind-out-file="${work}/cg.out" "${app}" run "${model}" \
         > /dev/null 2> "${work}/log"
     total="$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "${work}/log")"
-    realize="$(callgrind_annotate --inclusive=yes "${work}/cg.out" 2> /dev/null |
+    realize="$(callgrind_annotate --inclusive=yes --threshold=100 "${work}/cg.out" 2> /dev/null |
         grep -F '???:SimTK::System::realize(SimTK::State const&, SimTK::Stage) const [' |
-        head -n 1 | awk '{ gsub(",", "", $1); print $1 }')"
+        head -n 1 | awk '{ gsub(",", "", $1); print $1 }' || true)"
+    realize="${realize:-0}"
     realizations="$("${app}" run "${model}" 2>&1 | sed -n 's/.* \([0-9]*\) derivative evaluations.*/\1/p')"
     awk -v l="${label}" -v t="${total}" -v r="${realize}" -v n="${realizations}" 'BEGIN {
         printf "| %s | %.1f M | %.1f M | %d | %.0f |\n", l, t / 1e6, r / 1e6, n, r / n }'

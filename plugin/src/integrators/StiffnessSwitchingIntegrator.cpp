@@ -69,6 +69,7 @@ void StiffnessSwitchingIntegrator::setPrescribedMotionIsSteady(bool steady) {
 void StiffnessSwitchingIntegrator::setExplicitDerivative(ExplicitDerivative* derivative) {
     m_explicit.setExplicitDerivative(derivative);
     m_evaluator.setExplicitDerivative(derivative);
+    m_reports_by_derivative = derivative != nullptr;
 }
 
 void StiffnessSwitchingIntegrator::setJacobianRefreshInterval(int steps) {
@@ -424,7 +425,11 @@ const State& StiffnessSwitchingIntegrator::interpolateTo(double t_s) {
     if (m_state_has_history) {
         m_report_evaluator.adoptState(m_evaluator.getState()); // the history at the step's end
     }
-    if (!m_report_evaluator.realizeThrough(t_s, m_interpolated, m_report_stage)) {
+    if (m_reports_by_derivative) {
+        // Its reader computes by plain code from t and y (ExplicitDerivative.h): nothing to
+        // realize, and nothing that can fail here.
+        m_report_evaluator.setReportPoint(t_s, m_interpolated);
+    } else if (!m_report_evaluator.realizeThrough(t_s, m_interpolated, m_report_stage)) {
         m_evaluator.restore(m_t_s, m_y);
         m_report_state = &m_evaluator.getState();
         throw std::runtime_error(

@@ -84,7 +84,7 @@ std::unique_ptr<PinTreeDynamics> PinTreeDynamics::make(const BuiltModel& model) 
     const int q_start = state.getQStart() + state.getQStart(matter.getMySubsystemIndex());
     const int u_start = state.getUStart() + state.getUStart(matter.getMySubsystemIndex());
 
-    std::unique_ptr<PinTreeDynamics> d(new PinTreeDynamics(model));
+    std::unique_ptr<PinTreeDynamics> d(new PinTreeDynamics());
     d->m_nq = state.getNQ();
     d->m_nu = state.getNU();
     for (int b = 1; b < matter.getNumBodies(); ++b) {
@@ -131,11 +131,11 @@ std::unique_ptr<PinTreeDynamics> PinTreeDynamics::make(const BuiltModel& model) 
         }
         for (int k = 0; k < force.getNumReflexes(); ++k) {
             const MobilizedBody& joint = force.getReflex(k).joint;
-            muscle.reflex_q_y.push_back(joint.isEmptyHandle() ? -1
-                                                              : joint.getMobilizedBodyIndex() - 1);
+            muscle.reflex_links.push_back(
+                joint.isEmptyHandle() ? -1 : joint.getMobilizedBodyIndex() - 1);
         }
-        muscle.reflex_angles_rad.assign(muscle.reflex_q_y.size(), 0.0);
-        muscle.reflex_speeds_radps.assign(muscle.reflex_q_y.size(), 0.0);
+        muscle.reflex_angles_rad.assign(muscle.reflex_links.size(), 0.0);
+        muscle.reflex_speeds_radps.assign(muscle.reflex_links.size(), 0.0);
         num_z += force.getNumStates();
         d->m_muscles.push_back(std::move(muscle));
     }
@@ -304,9 +304,9 @@ void PinTreeDynamics::applyMuscles(double t_s, const double* y, double* ydot) {
             p_a = p_b;
             v_a = v_b;
         }
-        for (std::size_t k = 0; k < muscle.reflex_q_y.size(); ++k) {
-            if (muscle.reflex_q_y[k] >= 0) {
-                const Link& joint = m_links[muscle.reflex_q_y[k]];
+        for (std::size_t k = 0; k < muscle.reflex_links.size(); ++k) {
+            if (muscle.reflex_links[k] >= 0) {
+                const Link& joint = m_links[muscle.reflex_links[k]];
                 muscle.reflex_angles_rad[k] = y[joint.q_y];
                 muscle.reflex_speeds_radps[k] = y[joint.u_y];
             }

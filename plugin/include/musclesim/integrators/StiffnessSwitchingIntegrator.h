@@ -72,8 +72,9 @@ public:
     void setStateHasHistory(bool has_history) { m_state_has_history = has_history; }
     /// As BogackiShampineIntegrator::setPrescribedMotionIsSteady.
     void setPrescribedMotionIsSteady(bool steady);
-    /// As BogackiShampineIntegrator::setExplicitDerivative, for both methods' evaluations
-    /// (interpolated reports are still realized to the report stage).
+    /// As BogackiShampineIntegrator::setExplicitDerivative, for both methods' evaluations; an
+    /// interpolated report is then only set to its (t, y), not realized (its reader computes
+    /// by plain code too).
     void setExplicitDerivative(ExplicitDerivative* derivative);
     void setMode(Mode mode) { m_mode = mode; }
     /// The Jacobian is recomputed after this many accepted W steps (and after a rejected one);
@@ -97,7 +98,8 @@ public:
     /// Advances to exactly `t_report_s` (> the current report time) and returns the state there:
     /// an integrator state realized through Acceleration if a step ended there (at (t, y), not
     /// realized, with an explicit derivative), else the interpolated state realized through the
-    /// report stage. Calls `after_step(state)` after every accepted step, if given.
+    /// report stage (not realized, with an explicit derivative). Calls `after_step(state)` after
+    /// every accepted step, if given.
     template <class AfterStep>
     const SimTK::State& advanceTo(double t_report_s, AfterStep&& after_step);
     const SimTK::State& advanceTo(double t_report_s) {
@@ -148,6 +150,7 @@ private:
     double m_initial_step_s = 0.01;
     double m_max_step_s = std::numeric_limits<double>::infinity();
     bool m_state_has_history = false;
+    bool m_reports_by_derivative = false; // an explicit derivative is set: reports not realized
     double m_final_time_s = SimTK::Infinity;
     SimTK::Stage m_report_stage = SimTK::Stage::Acceleration;
 

@@ -38,6 +38,13 @@ public:
     /// outputs are complete at Dynamics). Counted as one realization.
     bool realizeThrough(double t_s, const SimTK::Vector& y, SimTK::Stage stage);
 
+    /// Sets the working state to (t, y) for a report whose reader evaluates it by plain code
+    /// (ExplicitDerivative.h): not realized, but counted as the evaluation it costs.
+    void setReportPoint(double t_s, const SimTK::Vector& y) {
+        restore(t_s, y);
+        ++m_realizations;
+    }
+
     /// Sets the working state to (t, y) without realizing it: the last accepted state left
     /// behind for a failure report.
     void restore(double t_s, const SimTK::Vector& y);

@@ -42,7 +42,8 @@ namespace musclesim {
 class PinTreeDynamics final : public ExplicitDerivative {
 public:
     /// The model's derivative, or null if it has something this class does not compute (the
-    /// file's comment). `model` must outlive the result.
+    /// file's comment). The result keeps handles to the model's muscles: `model` must outlive
+    /// it.
     static std::unique_ptr<PinTreeDynamics> make(const BuiltModel& model);
 
     bool evaluate(double t_s, const double* y, double* ydot) override;
@@ -69,7 +70,7 @@ private:
         SimTK::Transform X_PF, X_MB;
         bool pin = false;             ///< a pin (else a weld)
         bool fixed_in_ground = false; ///< welded to Ground through welds only: never moves
-        int q_y = -1;                 ///< the pin's q in y (u_y = q_y + nq)
+        int q_y = -1;                 ///< the pin's q in y
         int u_y = -1;                 ///< the pin's u in y
         int free_dof = -1;            ///< its row in the mass matrix, −1 if welded or locked
         double mass_kg = 0.0;
@@ -84,8 +85,8 @@ private:
     struct Muscle {
         MuscleForce force;
         std::vector<Point> points;
-        int z_y = -1;                ///< its first state in y
-        std::vector<int> reflex_q_y; ///< per reflex: the coordinate's q in y, −1 if none
+        int z_y = -1;                  ///< its first state in y
+        std::vector<int> reflex_links; ///< per reflex: the link of the pin it reads, −1 if none
         std::vector<double> reflex_angles_rad, reflex_speeds_radps;
         MuscleSolution solution;
     };
@@ -113,7 +114,7 @@ private:
         SimTK::Mat33 composite_inertia_O;
     };
 
-    explicit PinTreeDynamics(const BuiltModel& model) : m_model(model) {}
+    PinTreeDynamics() = default;
     void calcKinematics(const double* y);
     void calcLinkKinematics(const Link& link, const double* y, LinkState& s) const;
     void applyMuscles(double t_s, const double* y, double* ydot);
@@ -122,7 +123,6 @@ private:
     void applyPointForce(const Point& point, const SimTK::Vec3& p_G, const SimTK::Vec3& force_N);
     void solveAccelerations(const double* y, double* udot);
 
-    const BuiltModel& m_model;
     SimTK::Vec3 m_gravity_mps2;
     int m_nq = 0, m_nu = 0, m_num_free = 0;
     std::vector<Link> m_links;
