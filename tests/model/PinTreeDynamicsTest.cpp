@@ -217,36 +217,61 @@ TEST(PinTreeDynamics, AFailedMuscleSolveIsAFailedEvaluation) {
         MuscleSolveError);
 }
 
-TEST(PinTreeDynamics, AStudyRunMatchesTheRealizingRun) {
-    // Study simulation 1 at the default settings both ways: the derivatives agree to rounding,
-    // and so do the runs, step for step (the same evaluations). Bounds: ~10x the measured
-    // differences (2.8e-12 rad, 4e-8 N); OpenSim's own error at this setting is 1.1e-7 rad.
+/// The largest differences in elbow angle [rad] and fiber force [N] between study simulation 1
+/// by plain code and by realization, with `kind` at the default accuracy, and both runs'
+/// evaluation counts.
+struct RunDifference {
+    double angle_rad, force_N;
+    int plain_evaluations, realized_evaluations;
+};
+RunDifference compareStudyRuns(IntegratorKind kind) {
     const ModelSpec spec =
         io::readOsimFile(std::string(MUSCLESIM_DATA_DIR) + "/osim/paper_sim1.osim");
     const BuiltModel model(spec);
     SimulationOptions options;
-    options.integrator = IntegratorKind::Automatic;
+    options.integrator = kind;
     const SimulationResult plain = simulate(model, options);
     options.plain_code_dynamics = false;
     const SimulationResult realized = simulate(model, options);
-    ASSERT_TRUE(plain.completed);
-    ASSERT_TRUE(realized.completed);
+    EXPECT_TRUE(plain.completed);
+    EXPECT_TRUE(realized.completed);
     const Trajectory& a = plain.trajectory;
     const Trajectory& b = realized.trajectory;
-    ASSERT_EQ(a.getNumRows(), b.getNumRows());
-    double angle = 0.0, force = 0.0;
+    EXPECT_EQ(a.getNumRows(), b.getNumRows());
+    RunDifference d{0.0, 0.0, plain.statistics.derivative_evaluations,
+                    realized.statistics.derivative_evaluations};
     const std::size_t angle_column = a.findColumn("elbow_angle");
     const std::size_t force_column = a.findColumn("fiber_force");
-    for (std::size_t r = 0; r < a.getNumRows(); ++r) {
-        angle = std::max(angle, std::abs(a.get(r, angle_column) - b.get(r, angle_column)));
-        force = std::max(force, std::abs(a.get(r, force_column) - b.get(r, force_column)));
+    for (std::size_t r = 0; r < std::min(a.getNumRows(), b.getNumRows()); ++r) {
+        d.angle_rad =
+            std::max(d.angle_rad, std::abs(a.get(r, angle_column) - b.get(r, angle_column)));
+        d.force_N = std::max(d.force_N, std::abs(a.get(r, force_column) - b.get(r, force_column)));
     }
-    std::cout << "[ measured ] largest differences: elbow angle " << angle << " rad, fiber force "
-              << force << " N; evaluations " << plain.statistics.derivative_evaluations << " vs "
-              << realized.statistics.derivative_evaluations << "\n";
-    EXPECT_LT(angle, 3e-11);
-    EXPECT_LT(force, 4e-7);
-    EXPECT_EQ(plain.statistics.derivative_evaluations, realized.statistics.derivative_evaluations);
+    std::cout << "[ measured ] " << toString(kind) << ": largest differences: elbow angle "
+              << d.angle_rad << " rad, fiber force " << d.force_N << " N; evaluations "
+              << d.plain_evaluations << " vs " << d.realized_evaluations << "\n";
+    return d;
+}
+
+TEST(PinTreeDynamics, AStudyRunMatchesTheRealizingRun) {
+    // Study simulation 1 at the default settings both ways: the derivatives agree to rounding,
+    // and so do the runs, step for step (the same evaluations). Bounds: ~10x the measured
+    // differences (2.8e-12 rad, 4e-8 N); OpenSim's own error at this setting is 1.1e-7 rad.
+    const RunDifference d = compareStudyRuns(IntegratorKind::Automatic);
+    EXPECT_LT(d.angle_rad, 3e-11);
+    EXPECT_LT(d.force_N, 4e-7);
+    EXPECT_EQ(d.plain_evaluations, d.realized_evaluations);
+}
+
+TEST(PinTreeDynamics, ABs23RunStaysWithinItsErrorOfTheRealizingRun) {
+    // bs23 alone takes ~2,100 steps at the edge of its stability: there a rounding difference
+    // can turn one step's accept into a reject (measured: 7,024 against 6,970 evaluations), and
+    // the runs then part by their integration error. Bounds: the angle ~10x the measured
+    // 1.8e-9 rad; the force twice bs23's own error from OpenSim's exact run (1.1e-4 N, each run
+    // is within it; measured 7.9e-5 N).
+    const RunDifference d = compareStudyRuns(IntegratorKind::BogackiShampine);
+    EXPECT_LT(d.angle_rad, 2e-8);
+    EXPECT_LT(d.force_N, 2.2e-4);
 }
 
 } // namespace
