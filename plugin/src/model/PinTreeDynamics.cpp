@@ -189,7 +189,8 @@ void PinTreeDynamics::calcDerivative(double t_s, const double* y, double* ydot) 
 }
 
 void PinTreeDynamics::calcOutputs(double t_s, const double* y) {
-    calcDerivative(t_s, y, m_ydot.data());
+    calcKinematics(y); // a sample reads no acceleration: the forward dynamics can be left out
+    applyMuscles(t_s, y, m_ydot.data());
 }
 
 const MuscleSolution& PinTreeDynamics::getMuscleSolution(int muscle) const {

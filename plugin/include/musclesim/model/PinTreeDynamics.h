@@ -54,8 +54,9 @@ public:
 
     int getNumFreeCoordinates() const { return m_num_free; }
 
-    /// What a reported sample reads, by plain code: calcDerivative at (t, y), after which
-    /// getMuscleSolution and getMomentArm describe that point. Throws as calcDerivative.
+    /// What a reported sample reads, by plain code: the kinematics and muscles of
+    /// calcDerivative at (t, y) (not the accelerations), after which getMuscleSolution and
+    /// getMomentArm describe that point. Throws as calcDerivative.
     void calcOutputs(double t_s, const double* y);
     /// Muscle `muscle`'s solution (model order) at the last calcOutputs or evaluation.
     const MuscleSolution& getMuscleSolution(int muscle) const;
@@ -132,7 +133,7 @@ private:
     std::vector<LinkState> m_state;
     std::vector<double> m_mass_matrix; ///< m_num_free², row-major, then its Cholesky factor
     std::vector<double> m_rhs;         ///< τ − C over the free coordinates, then q̈
-    std::vector<double> m_ydot;        ///< calcOutputs' derivative (unused)
+    std::vector<double> m_ydot;        ///< calcOutputs' muscle-state derivatives (unused)
 };
 
 } // namespace musclesim
