@@ -21,7 +21,8 @@ public:
     /// motion is steady and whose State has no history. Not owned.
     void setExplicitDerivative(ExplicitDerivative* derivative) { m_derivative = derivative; }
 
-    /// Copies `state` as the working state, applies prescribed motion and realizes it to
+    /// Copies `state` as the working state (with an explicit derivative, into a working state of
+    /// the same system only its time and y), applies prescribed motion and realizes it to
     /// Acceleration; the realization count restarts at 1.
     void reset(const SimTK::State& state);
 
