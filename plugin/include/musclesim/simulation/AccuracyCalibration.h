@@ -47,9 +47,9 @@ double calcRunTolerance(const SimulationOptions& options);
 /// moving arms of benchmarks/accuracy_study.md rk-merson was the cheaper from 1e-5 on. Chosen
 /// when both evaluated through Simbody's realization (2026-12-17: integration 21.7 against
 /// 50.9 ms at 1e-6, 50.6 against 52.4 at 1e-7, 134 against 62 at 1e-8). With bs23-rosw's
-/// plain-code evaluations (2026-12-19, benchmarks/RESULTS.md) it is 26 against 112 ms at 1e-6,
-/// 52 against 106 at 1e-7 and 130 against 121 at 1e-8: the crossing has moved to ~1e-8, to be
-/// re-derived with the accuracy study (issue 17).
+/// plain-code evaluations (2026-12-19, benchmarks/RESULTS.md) it is 19.4 against 112 ms at
+/// 1e-6, 38.7 against 96.3 at 1e-7 and 97.8 against 156 at 1e-8: the crossing has moved to 1e-8
+/// or below, to be re-derived with the accuracy study (issue 17).
 constexpr double kAutomaticTightestLowOrderAccuracy = 1e-6;
 
 /// `kind` itself, or for Automatic bs23-rosw at accuracy >= kAutomaticTightestLowOrderAccuracy and
