@@ -96,6 +96,21 @@ private:
     mutable SimTK::ZIndex m_z{0};
 };
 
+/// A neighbour of the state's y: angles +1e-4 rad, speeds +1e-3 rad/s, muscle states +1e-6.
+SimTK::Vector neighbourOf(const SimTK::State& s) {
+    SimTK::Vector y = s.getY();
+    for (int i = 0; i < s.getNQ(); ++i) {
+        y[i] += 1e-4;
+    }
+    for (int i = s.getNQ(); i < s.getNQ() + s.getNU(); ++i) {
+        y[i] += 1e-3;
+    }
+    for (int i = s.getNQ() + s.getNU(); i < s.getNY(); ++i) {
+        y[i] += 1e-6;
+    }
+    return y;
+}
+
 /// What an integrator's evaluation is: a new time and new state variables (q, u and z all
 /// change at every stage of a step), so every stage from Time on is realized again, the
 /// position-dependent kinematics and articulated inertias included. The state alternates
@@ -104,16 +119,7 @@ private:
 void evaluateRepeatedly(benchmark::State& state, const SimTK::MultibodySystem& system,
                         SimTK::State s) {
     const SimTK::Vector y0 = s.getY();
-    SimTK::Vector y1 = y0;
-    for (int i = 0; i < s.getNQ(); ++i) {
-        y1[i] += 1e-4;
-    }
-    for (int i = s.getNQ(); i < s.getNQ() + s.getNU(); ++i) {
-        y1[i] += 1e-3;
-    }
-    for (int i = s.getNQ() + s.getNU(); i < s.getNY(); ++i) {
-        y1[i] += 1e-6;
-    }
+    const SimTK::Vector y1 = neighbourOf(s);
     double t = 0.0;
     bool odd = false;
     for (auto _ : state) {
@@ -137,16 +143,7 @@ void BM_DerivativeEvaluation_PinTreeDynamics(benchmark::State& state) {
     std::unique_ptr<PinTreeDynamics> dynamics = PinTreeDynamics::make(model);
     SimTK::State s = model.makeInitialState(true);
     const SimTK::Vector y0 = s.getY();
-    SimTK::Vector y1 = y0;
-    for (int i = 0; i < s.getNQ(); ++i) {
-        y1[i] += 1e-4;
-    }
-    for (int i = s.getNQ(); i < s.getNQ() + s.getNU(); ++i) {
-        y1[i] += 1e-3;
-    }
-    for (int i = s.getNQ() + s.getNU(); i < s.getNY(); ++i) {
-        y1[i] += 1e-6;
-    }
+    const SimTK::Vector y1 = neighbourOf(s);
     SimTK::Vector ydot(s.getNY());
     double t = 0.0;
     bool odd = false;

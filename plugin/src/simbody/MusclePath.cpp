@@ -46,22 +46,35 @@ PathKinematics MusclePath::calcKinematics(const State& state) const {
     return k;
 }
 
-void MusclePath::applyTension(const State& state, double tension_N,
-                              SimTK::Vector_<SimTK::SpatialVec>& body_forces_G) const {
-    Vec3 previous_G = m_points[0].body.findStationLocationInGround(state, m_points[0].p_BP);
-    for (std::size_t i = 1; i < m_points.size(); ++i) {
-        const PathPoint& a = m_points[i - 1];
-        const PathPoint& b = m_points[i];
+namespace {
+/// Calls visit(a, p_a_G, b, p_b_G, segment_G, length) for each segment along which the tension
+/// pulls point a toward b (one that has a length and joins two bodies; MODEL_SPEC §8).
+template <class Visit>
+void forEachPull(const std::vector<PathPoint>& points, const State& state, Visit&& visit) {
+    Vec3 previous_G = points[0].body.findStationLocationInGround(state, points[0].p_BP);
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        const PathPoint& a = points[i - 1];
+        const PathPoint& b = points[i];
         const Vec3 next_G = b.body.findStationLocationInGround(state, b.p_BP);
         const Vec3 segment = next_G - previous_G;
         const double length = segment.norm();
         if (length > 0.0 && a.body.getMobilizedBodyIndex() != b.body.getMobilizedBodyIndex()) {
-            const Vec3 force_G = (tension_N / length) * segment; // on a, toward b
-            a.body.applyForceToBodyPoint(state, a.p_BP, force_G, body_forces_G);
-            b.body.applyForceToBodyPoint(state, b.p_BP, -force_G, body_forces_G);
+            visit(a, previous_G, b, next_G, segment, length);
         }
         previous_G = next_G;
     }
+}
+} // namespace
+
+void MusclePath::applyTension(const State& state, double tension_N,
+                              SimTK::Vector_<SimTK::SpatialVec>& body_forces_G) const {
+    forEachPull(m_points, state,
+                [&](const PathPoint& a, const Vec3&, const PathPoint& b, const Vec3&,
+                    const Vec3& segment, double length) {
+                    const Vec3 force_G = (tension_N / length) * segment; // on a, toward b
+                    a.body.applyForceToBodyPoint(state, a.p_BP, force_G, body_forces_G);
+                    b.body.applyForceToBodyPoint(state, b.p_BP, -force_G, body_forces_G);
+                });
 }
 
 SimTK::Vector MusclePath::calcMomentArms(const State& state,
@@ -92,24 +105,17 @@ double MusclePath::calcMomentArmAboutPin(const State& state,
         return false;
     };
     double arm = 0.0;
-    Vec3 previous_G = m_points[0].body.findStationLocationInGround(state, m_points[0].p_BP);
-    for (std::size_t i = 1; i < m_points.size(); ++i) {
-        const PathPoint& a = m_points[i - 1];
-        const PathPoint& b = m_points[i];
-        const Vec3 next_G = b.body.findStationLocationInGround(state, b.p_BP);
-        const Vec3 segment = next_G - previous_G;
-        const double length = segment.norm();
-        if (length > 0.0 && a.body.getMobilizedBodyIndex() != b.body.getMobilizedBodyIndex()) {
-            const Vec3 force_G = segment / length; // on a, toward b (as applyTension)
-            if (isOutboard(a.body)) {
-                arm += ~(h % (previous_G - o)) * force_G;
-            }
-            if (isOutboard(b.body)) {
-                arm -= ~(h % (next_G - o)) * force_G;
-            }
-        }
-        previous_G = next_G;
-    }
+    forEachPull(m_points, state,
+                [&](const PathPoint& a, const Vec3& p_a_G, const PathPoint& b, const Vec3& p_b_G,
+                    const Vec3& segment, double length) {
+                    const Vec3 e = segment / length; // a's pull per unit tension
+                    if (isOutboard(a.body)) {
+                        arm += ~(h % (p_a_G - o)) * e;
+                    }
+                    if (isOutboard(b.body)) {
+                        arm -= ~(h % (p_b_G - o)) * e;
+                    }
+                });
     return arm;
 }
 
