@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -152,6 +153,49 @@ TEST(MillardFormulations, DampedVelocityBalancesFiberAndTendon) {
                          109.0 * 0.1 * out.normalized_fiber_velocity);
         EXPECT_DOUBLE_EQ(out.fiber_length_derivative_mps, out.fiber_velocity_mps);
     }
+}
+
+TEST(MillardFormulations, DampedVelocityIsTheEquilibriumRootAtRandomStates) {
+    // The solved ṽ against the root of MODEL_SPEC §6.3's residual found by bisection over the
+    // force-velocity curve's calcValue (independent of the solve in the curve's parameter), at
+    // random states from deep shortening to fast lengthening, with damping and pennation varied.
+    std::mt19937 random(17);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double largest_difference = 0.0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        MillardMuscleParameters p = studyBiceps();
+        p.fiber_damping = 0.001 + 0.5 * unit(random);
+        p.pennation_angle_at_optimal = 0.6 * unit(random);
+        const MillardMuscle muscle("biceps", p);
+        // Fiber within ±10% of the study's equilibrium (~0.21 m at L = 0.338 m): the tendon from
+        // slack to taut, ṽ from about −1 to far beyond +1.
+        const MuscleInputs in{0.01 + unit(random), 0.19 + 0.04 * unit(random),
+                              0.32 + 0.04 * unit(random), 0.0};
+        const MuscleOutputs out = muscle.calcOutputs(in);
+        if (out.clamped) {
+            continue;
+        }
+        const ForceVelocityCurve& f_v = muscle.getForceVelocityCurve();
+        const double F_o = p.max_isometric_force, cos_phi = out.cos_pennation_angle;
+        const auto residual_N = [&](double v) {
+            return F_o * (out.activation * out.active_force_length_multiplier * f_v.calcValue(v) +
+                          out.passive_force_multiplier + p.fiber_damping * v) *
+                       cos_phi -
+                   out.tendon_force_N;
+        };
+        double lo = -1e6, hi = 1e6; // small damping with pennation reaches ṽ ~ 5e4
+        for (int it = 0; it < 200 && hi - lo > 0.0; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (residual_N(mid) < 0.0 ? lo : hi) = mid;
+        }
+        EXPECT_LE(std::abs(residual_N(out.normalized_fiber_velocity)), 1e-10 * F_o) << trial;
+        // The residual's slope is at least F_o β cos φ: ṽ is within the tolerance over it.
+        const double bound = 1e-10 / (p.fiber_damping * cos_phi) + 1e-14;
+        EXPECT_NEAR(out.normalized_fiber_velocity, 0.5 * (lo + hi), bound) << trial;
+        largest_difference =
+            std::max(largest_difference, std::abs(out.normalized_fiber_velocity - 0.5 * (lo + hi)));
+    }
+    std::cout << "largest |ṽ − bisected root|: " << largest_difference << "\n";
 }
 
 TEST(MillardFormulations, RigidTendonSaturatesDampingSoTheFiberNeverPushes) {

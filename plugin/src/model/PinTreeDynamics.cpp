@@ -95,8 +95,9 @@ std::unique_ptr<PinTreeDynamics> PinTreeDynamics::make(const BuiltModel& model) 
         link.X_MB = ~body.getDefaultOutboardFrame();
         const MassProperties& mass = body.getDefaultMassProperties();
         link.mass_kg = mass.getMass();
-        link.com_B = mass.getMassCenter();
-        link.inertia_B = mass.calcCentralInertia().toMat33();
+        link.com_M = link.X_MB * mass.getMassCenter();
+        const Mat33& R_MB = link.X_MB.R().asMat33();
+        link.inertia_M = R_MB * mass.calcCentralInertia().toMat33() * ~R_MB;
         if (MobilizedBody::Pin::isInstanceOf(body)) {
             link.pin = true;
             link.q_y = q_start + body.getFirstQIndex(state);
@@ -153,11 +154,15 @@ std::unique_ptr<PinTreeDynamics> PinTreeDynamics::make(const BuiltModel& model) 
     const Vec3d& g = model.getSpec().gravity_mps2;
     d->m_gravity_mps2 = Vec3(g[0], g[1], g[2]);
     d->m_state.resize(d->m_links.size());
-    // Welds from Ground (the study arm's humerus) never move: their kinematics once, here.
+    // Welds from Ground (the study arm's humerus) never move: their kinematics once, here; so
+    // does the F frame of a joint on them.
     for (std::size_t i = 0; i < d->m_links.size(); ++i) {
         Link& link = d->m_links[i];
-        link.fixed_in_ground =
-            !link.pin && (link.parent < 0 || d->m_links[link.parent].fixed_in_ground);
+        link.parent_fixed = link.parent < 0 || d->m_links[link.parent].fixed_in_ground;
+        if (link.parent_fixed) {
+            link.X_GF = link.parent < 0 ? link.X_PF : d->m_state[link.parent].X_GB * link.X_PF;
+        }
+        link.fixed_in_ground = !link.pin && link.parent_fixed;
         if (link.fixed_in_ground) {
             d->calcLinkKinematics(link, nullptr, d->m_state[i]);
         }
@@ -246,26 +251,37 @@ void PinTreeDynamics::calcKinematics(const double* y) {
 }
 
 void PinTreeDynamics::calcLinkKinematics(const Link& link, const double* y, LinkState& s) const {
-    const bool on_ground = link.parent < 0;
-    const Transform X_GF = on_ground ? link.X_PF : m_state[link.parent].X_GB * link.X_PF;
-    const SpatialVec V_parent = on_ground ? SpatialVec(Vec3(0), Vec3(0)) : m_state[link.parent].V;
+    const Transform X_GF = link.parent_fixed ? link.X_GF : m_state[link.parent].X_GB * link.X_PF;
+    const SpatialVec V_parent =
+        link.parent_fixed ? SpatialVec(Vec3(0), Vec3(0)) : m_state[link.parent].V;
+    const Vec3& axis = X_GF.R().z().asVec3();
+    Transform X_GM; // the mobilizer's M frame
     if (link.pin) {
-        s.X_GB = X_GF * Transform(Rotation(y[link.q_y], ZAxis)) * link.X_MB;
-        const Vec3& axis = X_GF.R().z().asVec3();
+        // M = F turned by q about F's z axis: its x and y axes are F's turned in their plane.
+        const double q = y[link.q_y];
+        const double cos_q = std::cos(q), sin_q = std::sin(q);
+        const Vec3& x_F = X_GF.R().x().asVec3();
+        const Vec3& y_F = X_GF.R().y().asVec3();
+        Mat33 R_GM;
+        R_GM.col(0) = cos_q * x_F + sin_q * y_F;
+        R_GM.col(1) = cos_q * y_F - sin_q * x_F;
+        R_GM.col(2) = axis;
+        X_GM = Transform(Rotation(R_GM, true), X_GF.p());
         s.S = SpatialVec(axis, X_GF.p() % axis); // rotation about the axis through F's origin
         s.V = V_parent + s.S * y[link.u_y];
     } else {
-        s.X_GB = X_GF * link.X_MB;
+        X_GM = X_GF;
         s.S = SpatialVec(Vec3(0), Vec3(0));
         s.V = V_parent;
     }
-    const Vec3 com_G = s.X_GB * link.com_B;
-    const Mat33& R = s.X_GB.R().asMat33();
+    s.X_GB = X_GM * link.X_MB; // for the path points
+    const Vec3 com_G = X_GM * link.com_M;
+    const Mat33& R = X_GM.R().asMat33();
     s.mass_kg = link.mass_kg;
     s.first_moment_kgm = link.mass_kg * com_G;
     // Parallel axes: I_O = I_c + m (|c|² 1 − c cᵀ) = I_c − m [c×]².
     const Mat33 c_cross = crossMat(com_G);
-    s.inertia_O = R * link.inertia_B * ~R - link.mass_kg * (c_cross * c_cross);
+    s.inertia_O = R * link.inertia_M * ~R - link.mass_kg * (c_cross * c_cross);
     const Vec3 weight_N = link.mass_kg * m_gravity_mps2; // on the mass center
     s.weight = SpatialVec(com_G % weight_N, weight_N);
 }
@@ -337,10 +353,14 @@ void PinTreeDynamics::solveAccelerations(const double* y, double* udot) {
     // Recursive Newton-Euler with q̈ = 0, outward: each link's acceleration is its parent's plus
     // its pin's velocity product Ṡ u = V × S u; the force its joint transmits is
     // I a + V ×* I V minus the external forces (gravity, muscles) already in f.
+    // A link fixed in Ground takes no part: nothing it transmits reaches a free coordinate.
     for (int i = 0; i < n; ++i) {
         const Link& link = m_links[i];
+        if (link.fixed_in_ground) {
+            continue;
+        }
         LinkState& s = m_state[i];
-        s.a = link.parent < 0 ? SpatialVec(Vec3(0), Vec3(0)) : m_state[link.parent].a;
+        s.a = link.parent_fixed ? SpatialVec(Vec3(0), Vec3(0)) : m_state[link.parent].a;
         if (link.pin) {
             s.a += crossMotion(s.V, s.S * y[link.u_y]);
         }
@@ -367,7 +387,7 @@ void PinTreeDynamics::solveAccelerations(const double* y, double* udot) {
         if (link.free_dof >= 0) {
             m_rhs[link.free_dof] -= dotSpatial(s.S, s.f);
         }
-        if (link.parent >= 0) {
+        if (!link.parent_fixed) {
             LinkState& parent = m_state[link.parent];
             parent.f += s.f;
             parent.composite_mass_kg += s.composite_mass_kg;

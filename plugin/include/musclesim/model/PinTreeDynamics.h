@@ -65,18 +65,24 @@ public:
     double getMomentArm(int muscle, const BuiltCoordinate& coordinate) const;
 
 private:
-    /// One mobilized body and the joint that moves it.
+    /// One mobilized body and the joint that moves it. Its mass properties are held in its
+    /// mobilizer's M frame (which a pin turns about F's z axis), so its inertia follows from
+    /// one turn of F; its path points stay in its body frame B, as Simbody holds them, so
+    /// their positions round as Simbody's do.
     struct Link {
         int parent = -1; ///< index in m_links, −1 for Ground
         SimTK::Transform X_PF, X_MB;
         bool pin = false;             ///< a pin (else a weld)
         bool fixed_in_ground = false; ///< welded to Ground through welds only: never moves
-        int q_y = -1;                 ///< the pin's q in y
-        int u_y = -1;                 ///< the pin's u in y
-        int free_dof = -1;            ///< its row in the mass matrix, −1 if welded or locked
+        /// The parent never moves (Ground or fixed in Ground): F's pose X_GF is then constant.
+        bool parent_fixed = false;
+        SimTK::Transform X_GF; ///< F in Ground, when parent_fixed
+        int q_y = -1;          ///< the pin's q in y
+        int u_y = -1;          ///< the pin's u in y
+        int free_dof = -1;     ///< its row in the mass matrix, −1 if welded or locked
         double mass_kg = 0.0;
-        SimTK::Vec3 com_B;      ///< mass center in the body frame [m]
-        SimTK::Mat33 inertia_B; ///< about the mass center, in the body frame [kg m²]
+        SimTK::Vec3 com_M;      ///< mass center in M [m]
+        SimTK::Mat33 inertia_M; ///< about the mass center, in M's axes [kg m²]
     };
     /// A path point resolved to its link.
     struct Point {
