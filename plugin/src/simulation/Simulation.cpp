@@ -201,12 +201,12 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
         detail::makeStepper(system, stepping,
                             {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion(),
                              sample_stage, plain_code_dynamics.get()});
-    auto sample = [&](const State& state) {
-        if (plain_code_dynamics) {
-            return sampleRow(model, *plain_code_dynamics, state);
+    RowSampler sampler(model, plain_code_dynamics.get());
+    auto sample = [&](const State& state) -> const std::vector<double>& {
+        if (!plain_code_dynamics) {
+            system.realize(state, sample_stage);
         }
-        system.realize(state, sample_stage);
-        return sampleRow(model, state);
+        return sampler.sample(state);
     };
 
     std::vector<bool> clamp_reported(model.getMuscles().size(), false);

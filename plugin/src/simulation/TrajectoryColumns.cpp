@@ -162,47 +162,53 @@ Trajectory makeTrajectory(const BuiltModel& model) {
 }
 
 std::vector<double> sampleRow(const BuiltModel& model, const State& state) {
-    SampleValues values;
-    values.time_s = state.getTime();
-    const auto coordinates = unlockedCoordinates(model);
-    for (const BuiltCoordinate* c : coordinates) {
-        values.angles_rad.push_back(c->body.getOneQ(state, 0));
-        values.speeds_radps.push_back(c->body.getOneU(state, 0));
-        if (c->prescribed) {
-            values.motion_torques_Nm.push_back(calcPrescribedMotionTorque(c->body, state));
-        }
-    }
-    for (const MuscleForce& m : model.getMuscles()) {
-        values.solutions.push_back(&m.getSolution(state)); // solves it unless realized
-        for (const BuiltCoordinate* c : coordinates) {
-            values.moment_arms_m.push_back(m.calcMomentArm(state, c->body));
-        }
-    }
-    return assembleRow(model, values);
+    return RowSampler(model, nullptr).sample(state);
 }
 
 std::vector<double> sampleRow(const BuiltModel& model, PinTreeDynamics& dynamics,
                               const State& state) {
-    dynamics.calcOutputs(state.getTime(), state.getY().getContiguousScalarData());
-    SampleValues values;
-    values.time_s = state.getTime();
-    const auto coordinates = unlockedCoordinates(model);
-    for (const BuiltCoordinate* c : coordinates) {
-        values.angles_rad.push_back(c->body.getOneQ(state, 0));
-        values.speeds_radps.push_back(c->body.getOneU(state, 0));
-    }
-    for (std::size_t k = 0; k < model.getMuscles().size(); ++k) {
-        values.solutions.push_back(&dynamics.getMuscleSolution(static_cast<int>(k)));
-        for (const BuiltCoordinate* c : coordinates) {
-            values.moment_arms_m.push_back(dynamics.getMomentArm(static_cast<int>(k), *c));
-        }
-    }
-    return assembleRow(model, values);
+    return RowSampler(model, &dynamics).sample(state);
 }
 
-std::vector<double> assembleRow(const BuiltModel& model, const SampleValues& values) {
+RowSampler::RowSampler(const BuiltModel& model, PinTreeDynamics* dynamics)
+    : m_model(model), m_dynamics(dynamics), m_coordinates(unlockedCoordinates(model)) {}
+
+const std::vector<double>& RowSampler::sample(const State& state) {
+    SampleValues& values = m_values;
+    values.time_s = state.getTime();
+    values.angles_rad.clear();
+    values.speeds_radps.clear();
+    values.solutions.clear();
+    values.moment_arms_m.clear();
+    values.motion_torques_Nm.clear();
+    if (m_dynamics) {
+        m_dynamics->calcOutputs(state.getTime(), state.getY().getContiguousScalarData());
+    }
+    for (const BuiltCoordinate* c : m_coordinates) {
+        values.angles_rad.push_back(c->body.getOneQ(state, 0));
+        values.speeds_radps.push_back(c->body.getOneU(state, 0));
+        if (c->prescribed) { // (never with plain code: PinTreeDynamics::make refuses it)
+            values.motion_torques_Nm.push_back(calcPrescribedMotionTorque(c->body, state));
+        }
+    }
+    for (std::size_t k = 0; k < m_model.getMuscles().size(); ++k) {
+        const MuscleForce& m = m_model.getMuscles()[k];
+        const int muscle = static_cast<int>(k);
+        values.solutions.push_back(m_dynamics ? &m_dynamics->getMuscleSolution(muscle)
+                                              : &m.getSolution(state)); // solves unless realized
+        for (const BuiltCoordinate* c : m_coordinates) {
+            values.moment_arms_m.push_back(m_dynamics ? m_dynamics->getMomentArm(muscle, *c)
+                                                      : m.calcMomentArm(state, c->body));
+        }
+    }
+    assembleRow(m_model, values, m_row);
+    return m_row;
+}
+
+void assembleRow(const BuiltModel& model, const SampleValues& values, std::vector<double>& row) {
     const std::size_t num_coordinates = values.angles_rad.size();
-    std::vector<double> row{values.time_s};
+    row.clear();
+    row.push_back(values.time_s);
     for (const MuscleSolution* solution : values.solutions) {
         appendMuscleValues(row, *solution, kLeadingColumns);
     }
@@ -223,7 +229,6 @@ std::vector<double> assembleRow(const BuiltModel& model, const SampleValues& val
         }
     }
     row.insert(row.end(), values.motion_torques_Nm.begin(), values.motion_torques_Nm.end());
-    return row;
 }
 
 SimTK::Stage getSampleStage(const BuiltModel& model) {

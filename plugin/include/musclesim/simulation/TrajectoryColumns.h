@@ -29,8 +29,7 @@ std::vector<double> sampleRow(const BuiltModel& model, const SimTK::State& state
 std::vector<double> sampleRow(const BuiltModel& model, PinTreeDynamics& dynamics,
                               const SimTK::State& state);
 
-/// What a row is made of, however it was computed (sampleRow: from a realized State;
-/// PinTreeDynamics::sample: by plain code).
+/// What a row is made of, however it was computed (from a realized State or by plain code).
 struct SampleValues {
     double time_s = 0.0;
     std::vector<double> angles_rad, speeds_radps; ///< per unlocked coordinate, model order
@@ -38,8 +37,26 @@ struct SampleValues {
     std::vector<double> moment_arms_m;            ///< muscle-major: [muscle][coordinate]
     std::vector<double> motion_torques_Nm;        ///< per prescribed unlocked coordinate
 };
-/// The row of `values`, in makeTrajectory's column order.
-std::vector<double> assembleRow(const BuiltModel& model, const SampleValues& values);
+/// The row of `values`, in makeTrajectory's column order, into `row` (its capacity reused).
+void assembleRow(const BuiltModel& model, const SampleValues& values, std::vector<double>& row);
+
+/// Samples a model's rows as sampleRow does, into buffers it keeps: after the first row a
+/// sample allocates nothing (a run samples ~1,000 rows; each allocated ~12 small vectors).
+class RowSampler {
+public:
+    /// With `dynamics` (not owned), rows by plain code at an unrealized State; without, from
+    /// States realized through getSampleStage(model).
+    RowSampler(const BuiltModel& model, PinTreeDynamics* dynamics);
+    /// The row at `state`, valid until the next call.
+    const std::vector<double>& sample(const SimTK::State& state);
+
+private:
+    const BuiltModel& m_model;
+    PinTreeDynamics* m_dynamics;
+    std::vector<const BuiltCoordinate*> m_coordinates; ///< the unlocked ones
+    SampleValues m_values;
+    std::vector<double> m_row;
+};
 
 /// The stage sampleRow needs `state` realized through: Velocity (the coordinates and moment
 /// arms are known there, and sampleRow solves each muscle, which gives its outputs and reflex
