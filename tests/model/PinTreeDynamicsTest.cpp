@@ -217,6 +217,41 @@ TEST(PinTreeDynamics, AFailedMuscleSolveIsAFailedEvaluation) {
         MuscleSolveError);
 }
 
+TEST(PinTreeDynamics, ASampleAtTheLastEvaluatedPointIsThatPointsAndNoOther) {
+    // calcOutputs reuses the last evaluation only at exactly its (t, y): a sample there reads the
+    // same solution as one computed afresh, and a sample anywhere else is recomputed.
+    const BuiltModel model(makeArmModel(studyArmParameters()));
+    std::unique_ptr<PinTreeDynamics> plain = PinTreeDynamics::make(model);
+    ASSERT_NE(plain, nullptr);
+    const State state = model.makeInitialState(true);
+    SimTK::Vector y1 = state.getY(), y2 = state.getY(), ydot(y1.size());
+    const int fiber = state.getZStart() + model.getMuscles()[0].getFirstZIndex(state) + 1;
+    y2[fiber] *= 1.05; // a stretched tendon: a different tendon force
+    const double* p1 = y1.getContiguousScalarData();
+    const double* p2 = y2.getContiguousScalarData();
+    plain->calcOutputs(0.5, p1);
+    const double fresh_N = plain->getMuscleSolution(0).outputs.tendon_force_N;
+    plain->calcDerivative(0.5, p2, ydot.updContiguousScalarData());
+    const double at_y2_N = plain->getMuscleSolution(0).outputs.tendon_force_N;
+    ASSERT_NE(at_y2_N, fresh_N);
+    plain->calcOutputs(0.5, p1); // after an evaluation elsewhere: recomputed
+    EXPECT_EQ(plain->getMuscleSolution(0).outputs.tendon_force_N, fresh_N);
+    plain->calcDerivative(0.5, p1, ydot.updContiguousScalarData());
+    plain->calcOutputs(0.5, p1); // at the evaluated point: the same solution
+    EXPECT_EQ(plain->getMuscleSolution(0).outputs.tendon_force_N, fresh_N);
+    plain->calcDerivative(0.5, p2, ydot.updContiguousScalarData());
+    const double excitation_at_0_5 = plain->getMuscleSolution(0).excitation;
+    plain->calcOutputs(0.6, p2); // the same y at another time: recomputed (the step has begun)
+    EXPECT_GT(plain->getMuscleSolution(0).excitation, excitation_at_0_5);
+    plain->calcOutputs(0.5, p1);
+    y1[fiber] = NAN; // a failed evaluation (its solution half-written) leaves nothing to reuse
+    EXPECT_FALSE(plain->evaluate(0.5, p1, ydot.updContiguousScalarData()));
+    y1[fiber] = state.getY()[fiber];
+    plain->calcOutputs(0.5, p1);
+    EXPECT_EQ(plain->getMuscleSolution(0).outputs.tendon_force_N, fresh_N);
+    EXPECT_EQ(plain->getMuscleSolution(0).outputs.fiber_length_m, y1[fiber]); // (NaN if reused)
+}
+
 /// The largest differences in elbow angle [rad] and fiber force [N] between study simulation 1
 /// by plain code and by realization, with `kind` at the default accuracy, and both runs'
 /// evaluation counts.

@@ -170,6 +170,7 @@ std::unique_ptr<PinTreeDynamics> PinTreeDynamics::make(const BuiltModel& model) 
     d->m_mass_matrix.resize(static_cast<std::size_t>(d->m_num_free) * d->m_num_free);
     d->m_rhs.resize(d->m_num_free);
     d->m_ydot.resize(state.getNY());
+    d->m_computed_y.resize(state.getNY());
     return d;
 }
 
@@ -183,8 +184,10 @@ bool PinTreeDynamics::evaluate(double t_s, const double* y, double* ydot) {
 }
 
 void PinTreeDynamics::calcDerivative(double t_s, const double* y, double* ydot) {
+    m_computed_valid = false;
     calcKinematics(y);
     applyMuscles(t_s, y, ydot);
+    rememberComputedPoint(t_s, y);
     solveAccelerations(y, ydot + m_nq);
     for (const Link& link : m_links) {
         if (link.pin) {
@@ -194,8 +197,20 @@ void PinTreeDynamics::calcDerivative(double t_s, const double* y, double* ydot) 
 }
 
 void PinTreeDynamics::calcOutputs(double t_s, const double* y) {
+    if (m_computed_valid && t_s == m_computed_t_s &&
+        std::equal(m_computed_y.begin(), m_computed_y.end(), y)) {
+        return;
+    }
+    m_computed_valid = false;
     calcKinematics(y); // a sample reads no acceleration: the forward dynamics can be left out
     applyMuscles(t_s, y, m_ydot.data());
+    rememberComputedPoint(t_s, y);
+}
+
+void PinTreeDynamics::rememberComputedPoint(double t_s, const double* y) {
+    m_computed_t_s = t_s;
+    std::copy_n(y, m_computed_y.size(), m_computed_y.begin());
+    m_computed_valid = true;
 }
 
 const MuscleSolution& PinTreeDynamics::getMuscleSolution(int muscle) const {

@@ -56,7 +56,9 @@ public:
 
     /// What a reported sample reads, by plain code: the kinematics and muscles of
     /// calcDerivative at (t, y) (not the accelerations), after which getMuscleSolution and
-    /// getMomentArm describe that point. Throws as calcDerivative.
+    /// getMomentArm describe that point. Throws as calcDerivative. Nothing is recomputed when
+    /// the last evaluation was at exactly this (t, y), as at a step that ended on a sample
+    /// time (its last evaluation is its end): they are functions of (t, y) alone.
     void calcOutputs(double t_s, const double* y);
     /// Muscle `muscle`'s solution (model order) at the last calcOutputs or evaluation.
     const MuscleSolution& getMuscleSolution(int muscle) const;
@@ -129,6 +131,7 @@ private:
     SimTK::Vec3 pointVelocity(const Point& point, const SimTK::Vec3& p_G) const;
     void applyPointForce(const Point& point, const SimTK::Vec3& p_G, const SimTK::Vec3& force_N);
     void solveAccelerations(const double* y, double* udot);
+    void rememberComputedPoint(double t_s, const double* y);
 
     SimTK::Vec3 m_gravity_mps2;
     int m_nq = 0, m_nu = 0, m_num_free = 0;
@@ -140,6 +143,11 @@ private:
     std::vector<double> m_mass_matrix; ///< m_num_free², row-major, then its Cholesky factor
     std::vector<double> m_rhs;         ///< τ − C over the free coordinates, then q̈
     std::vector<double> m_ydot;        ///< calcOutputs' muscle-state derivatives (unused)
+    /// The (t, y) the kinematics and muscle solutions describe; valid only after a computation
+    /// that did not throw.
+    bool m_computed_valid = false;
+    double m_computed_t_s = 0.0;
+    std::vector<double> m_computed_y;
 };
 
 } // namespace musclesim
