@@ -43,7 +43,7 @@ ARMS = {
     "rigid tendon, fast step": ({"biceps.ignore_tendon_compliance": True}, FAST),
     "pennated fibers (0.3 rad), fast step": ({"biceps.pennation_angle_at_optimal": 0.3}, FAST),
 }
-# "auto", the default, is bs23-rosw down to 1e-6 and rk-merson below (not in the raw study: it
+# "auto", the default, is bs23-rosw down to 1e-7 and rk-merson below (not in the raw study: it
 # is defined by the calibrated settings).
 INTEGRATORS = ["auto", "bs23-rosw", "bs23", "rk-merson", "rk-feldberg", "rk3", "cpodes"]
 EXACT_ACCURACY = 1e-12

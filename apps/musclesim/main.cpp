@@ -64,7 +64,7 @@ void addAccuracyAndIntegrator(CLI::App& cmd, double& accuracy, SharedSimulationO
         ->check(kAccuracy)
         ->capture_default_str();
     cmd.add_option("--integrator", shared.integrator,
-                   "auto (bs23-rosw at accuracy 1e-6 and looser, rk-merson tighter: the faster at "
+                   "auto (bs23-rosw at accuracy 1e-7 and looser, rk-merson tighter: the faster at "
                    "that accuracy), bs23-rosw (musclesim's Bogacki-Shampine switching to a "
                    "Rosenbrock-W method where the model is stiff), bs23 (without switching), or "
                    "Simbody's rk-merson (OpenSim's), rk-feldberg, rk3, cpodes")

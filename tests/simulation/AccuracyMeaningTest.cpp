@@ -31,7 +31,7 @@ constexpr double kExactAccuracy = 1e-12;
 /// (17x in angle) over this family (benchmarks/accuracy_study_raw.csv): a ratio up to 4 is the
 /// reference's jitter, a trend beyond it a calibration that no longer holds. Measured worst
 /// ratios over the family and settings (benchmarks/accuracy_study.md): bs23-rosw 0.83 in force,
-/// 1.6 in angle (at 1e-3); auto the same down to 1e-6 and exactly 1 below (it is rk-merson).
+/// 1.6 in angle (at 1e-3); auto the same down to 1e-7 and exactly 1 below (it is rk-merson).
 constexpr double kJitterMargin = 4.0;
 
 const char* const kFastStep = "step:0.5,0.6,0.05,1"; // excitation 0.05 -> 1 in 0.1 s
@@ -95,8 +95,8 @@ Errors errorsOf(const SimulationResult& result, const SimulationResult& exact, d
 
 class AccuracyMeaning : public ::testing::TestWithParam<Arm> {};
 
-/// The default (auto: bs23-rosw down to 1e-6, rk-merson below) at every setting, and bs23-rosw
-/// itself down to 1e-8, two decades past where auto leaves it: its calibration is what makes the
+/// The default (auto: bs23-rosw down to 1e-7, rk-merson below) at every setting, and bs23-rosw
+/// itself down to 1e-8, a decade past where auto leaves it: its calibration is what makes the
 /// default's choice free of an accuracy cost. (At 1e-9 and 1e-10 bs23-rosw takes ~10 s per arm;
 /// benchmarks/accuracy_study.md shows it there.)
 TEST_P(AccuracyMeaning, TheDefaultIntegratorIsNoLessAccurateThanMersonAtEverySetting) {
@@ -162,8 +162,7 @@ TEST(AccuracyMeaningOutOfTheFamily, EveryIntegratorIsNoLessAccurateThanMersonOnT
                       << " / rk-merson error against OpenSim's, force "
                       << own.force_per_Fo / merson.force_per_Fo << ", angle "
                       << own.angle_rad / merson.angle_rad << "\n";
-            // Measured at most 0.48 (rk3's angle at 1e-7) but auto at 1e-7, which is rk-merson
-            // (exactly 1): the bound is the claim itself.
+            // Measured at most 0.48 (rk3's angle at 1e-7): the bound is the claim itself.
             EXPECT_LE(own.force_per_Fo, merson.force_per_Fo) << toString(kind) << " " << accuracy;
             EXPECT_LE(own.angle_rad, merson.angle_rad) << toString(kind) << " " << accuracy;
         }
@@ -194,12 +193,12 @@ TEST(AccuracyCalibration, MersonsToleranceIsTheSettingAndEveryOtherIsNoLooser) {
     }
 }
 
-TEST(AccuracyCalibration, AutoIsBs23RoswDownTo1e6AndMersonBelow) {
+TEST(AccuracyCalibration, AutoIsBs23RoswDownTo1e7AndMersonBelow) {
     EXPECT_EQ(resolveIntegrator(IntegratorKind::Automatic, 1e-5),
               IntegratorKind::BogackiShampineRosenbrock);
-    EXPECT_EQ(resolveIntegrator(IntegratorKind::Automatic, 1e-6),
+    EXPECT_EQ(resolveIntegrator(IntegratorKind::Automatic, 1e-7),
               IntegratorKind::BogackiShampineRosenbrock);
-    EXPECT_EQ(resolveIntegrator(IntegratorKind::Automatic, 9.9e-7),
+    EXPECT_EQ(resolveIntegrator(IntegratorKind::Automatic, 9.9e-8),
               IntegratorKind::RungeKuttaMerson);
     EXPECT_EQ(calcIntegratorTolerance(IntegratorKind::Automatic, 1e-5),
               calcIntegratorTolerance(IntegratorKind::BogackiShampineRosenbrock, 1e-5));

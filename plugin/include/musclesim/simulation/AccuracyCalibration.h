@@ -42,15 +42,15 @@ double calcIntegratorTolerance(IntegratorKind kind, double accuracy);
 /// `options.calibrate_accuracy` is false.
 double calcRunTolerance(const SimulationOptions& options);
 
-/// Automatic's choice: at equal accuracy bs23-rosw is the cheaper down to this setting on study
-/// simulation 1, with its long settled stretch, and rk-merson's fourth order below it; on the
-/// moving arms of benchmarks/accuracy_study.md rk-merson was the cheaper from 1e-5 on. Chosen
-/// when both evaluated through Simbody's realization (2026-12-17: integration 21.7 against
-/// 50.9 ms at 1e-6, 50.6 against 52.4 at 1e-7, 134 against 62 at 1e-8). With bs23-rosw's
-/// plain-code evaluations (2026-12-19, benchmarks/RESULTS.md) it is 19.4 against 112 ms at
-/// 1e-6, 38.7 against 96.3 at 1e-7 and 97.8 against 156 at 1e-8: the crossing has moved to 1e-8
-/// or below, to be re-derived with the accuracy study (issue 17).
-constexpr double kAutomaticTightestLowOrderAccuracy = 1e-6;
+/// Automatic's choice: bs23-rosw down to this setting, rk-merson's fourth order below it. Since
+/// bs23-rosw evaluates by plain code (model/PinTreeDynamics.h), on study simulation 1, with its
+/// long settled stretch, it is the faster down to 1e-8 at least (integration 19.4 against 112 ms
+/// at 1e-6, 38.7 against 96.3 at 1e-7, 97.8 against 156 at 1e-8; benchmarks/RESULTS.md of
+/// 2026-12-19); on the moving arms of benchmarks/accuracy_study.md (4 s, mostly the step) the
+/// two cost about the same at 1e-7 and rk-merson is the cheaper from 1e-8 on. Hence 1e-7: a
+/// tie on the moving arms, 2.5x on the study's. (1e-6 while both evaluated through Simbody's
+/// realization.)
+constexpr double kAutomaticTightestLowOrderAccuracy = 1e-7;
 
 /// `kind` itself, or for Automatic bs23-rosw at accuracy >= kAutomaticTightestLowOrderAccuracy and
 /// rk-merson below.
