@@ -104,6 +104,7 @@ musclesim_set_warnings(musclesim_plugin)
 add_library(musclesim_io
     src/io/AtomicFile.cpp
     src/io/CsvWriter.cpp
+    src/io/NumberLine.cpp
     src/io/Sto.cpp
     src/io/Plot.cpp
     src/io/Gnuplot.cpp

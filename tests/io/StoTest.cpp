@@ -6,13 +6,17 @@
 #include "musclesim/io/CsvWriter.h"
 #include "musclesim/io/Sto.h"
 #include "musclesim/model/ArmModels.h"
+#include "musclesim/physics/NumberText.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 namespace musclesim {
 namespace {
@@ -106,6 +110,60 @@ TEST(StoWriter, CsvCarriesTheShortNamesAndExactValues) {
     std::remove(path.c_str());
     EXPECT_EQ(table.getColumnNames(), result.trajectory.getColumnNames());
     EXPECT_EQ(table.getColumn("fiber_force"), result.trajectory.getColumn("fiber_force"));
+}
+
+TEST(StoWriter, EveryNumberIsItsSeventeenDigitTextWhateverItsSizeOrTheLineLength) {
+    // Each value as formatNumber(v, 17) spells it, on lines longer than the writer's first
+    // buffer (1,024 characters): 120 columns of ~24 characters each.
+    const std::vector<double> extremes = {0.0,
+                                          -0.0,
+                                          5e-324, // the smallest subnormal
+                                          -1.2345678901234567e-300,
+                                          1.7976931348623157e308,
+                                          0.1,
+                                          -2.0 / 3.0,
+                                          std::numeric_limits<double>::infinity(),
+                                          -std::numeric_limits<double>::infinity(),
+                                          std::numeric_limits<double>::quiet_NaN()};
+    constexpr std::size_t kColumns = 120;
+    std::vector<std::string> names;
+    for (std::size_t c = 0; c < kColumns; ++c) {
+        names.push_back("c" + std::to_string(c));
+    }
+    Trajectory trajectory(names);
+    std::vector<std::string> expected_lines;
+    for (std::size_t r = 0; r < 3; ++r) {
+        std::vector<double> row(kColumns);
+        std::string csv_line, sto_line;
+        for (std::size_t c = 0; c < kColumns; ++c) {
+            row[c] = c < extremes.size() ? extremes[c] : std::pow(-1.7, c) / (r + 3.0);
+            csv_line += (c ? "," : "") + formatNumber(row[c], 17);
+        }
+        trajectory.appendRow(row);
+        expected_lines.push_back(csv_line);
+    }
+    ASSERT_GT(expected_lines[0].size(), 2000u); // the buffer must have grown
+    const std::string csv_path = tempPath("extremes.csv"), sto_path = tempPath("extremes.sto");
+    io::writeCsv(trajectory, csv_path);
+    io::writeSto(trajectory, sto_path, "extremes");
+    const auto readLines = [](const std::string& path) {
+        std::ifstream file(path);
+        std::vector<std::string> lines;
+        for (std::string line; std::getline(file, line);) {
+            lines.push_back(line);
+        }
+        return lines;
+    };
+    const std::vector<std::string> csv = readLines(csv_path), sto = readLines(sto_path);
+    ASSERT_EQ(csv.size(), 1 + expected_lines.size()); // the header, then the rows
+    ASSERT_GE(sto.size(), expected_lines.size());
+    for (std::size_t r = 0; r < expected_lines.size(); ++r) {
+        EXPECT_EQ(csv[1 + r], expected_lines[r]) << "row " << r;
+        std::string tabbed = expected_lines[r];
+        std::replace(tabbed.begin(), tabbed.end(), ',', '\t');
+        EXPECT_EQ(sto[sto.size() - expected_lines.size() + r], tabbed) << "row " << r;
+    }
+    EXPECT_EQ(csv[1].substr(0, 40), "0,-0,4.9406564584124654e-324,-1.23456789"); // spot check
 }
 
 TEST(StoReader, MalformedFilesNameTheLine) {

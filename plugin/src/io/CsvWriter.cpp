@@ -1,7 +1,7 @@
 #include "musclesim/io/CsvWriter.h"
 
+#include "NumberLine.h"
 #include "musclesim/io/AtomicFile.h"
-#include "musclesim/physics/NumberText.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -18,13 +18,12 @@ void writeCsv(const Trajectory& trajectory, const std::string& path) {
             std::fprintf(file, c ? ",%s" : "%s", names[c].c_str());
         }
         std::fputc('\n', file);
+        detail::NumberLine line(',');
         for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
             for (std::size_t c = 0; c < names.size(); ++c) {
-                // As writeSto: 17 digits, locale-independent.
-                std::fprintf(file, c ? ",%s" : "%s",
-                             formatNumber(trajectory.get(r, c), 17).c_str());
+                line.add(trajectory.get(r, c));
             }
-            std::fputc('\n', file);
+            line.writeTo(file);
         }
     });
 }

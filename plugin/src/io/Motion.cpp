@@ -1,7 +1,7 @@
 #include "musclesim/io/Motion.h"
 
+#include "NumberLine.h"
 #include "musclesim/io/AtomicFile.h"
-#include "musclesim/physics/NumberText.h"
 
 #include <cmath>
 #include <cstdio>
@@ -48,13 +48,13 @@ void writeMotion(const Trajectory& trajectory, const std::string& path, const st
             std::fprintf(f, "\t%s", coordinate.c_str());
         }
         std::fputc('\n', f);
+        detail::NumberLine line('\t');
         for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
-            std::fprintf(f, "%s", formatNumber(trajectory.get(r, 0), 17).c_str());
+            line.add(trajectory.get(r, 0));
             for (std::size_t c : columns) {
-                std::fprintf(f, "\t%s",
-                             formatNumber(trajectory.get(r, c) * kDegreesPerRadian, 17).c_str());
+                line.add(trajectory.get(r, c) * kDegreesPerRadian);
             }
-            std::fputc('\n', f);
+            line.writeTo(f);
         }
     });
 }

@@ -1,5 +1,6 @@
 #include "musclesim/io/Sto.h"
 
+#include "NumberLine.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/physics/NumberText.h"
 
@@ -142,13 +143,12 @@ void writeSto(const Trajectory& trajectory, const std::string& path, const std::
             std::fprintf(f, c ? "\t%s" : "%s", labels[c].c_str());
         }
         std::fputc('\n', f);
+        detail::NumberLine line('\t'); // 17 significant digits: they read back exactly
         for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
             for (std::size_t c = 0; c < labels.size(); ++c) {
-                // 17 significant digits read back as the same double; to_chars, not printf,
-                // so the decimal point does not follow the process's locale.
-                std::fprintf(f, c ? "\t%s" : "%s", formatNumber(trajectory.get(r, c), 17).c_str());
+                line.add(trajectory.get(r, c));
             }
-            std::fputc('\n', f);
+            line.writeTo(f);
         }
     });
 }

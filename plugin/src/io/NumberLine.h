@@ -1,0 +1,31 @@
+#pragma once
+// A line of numbers for the table writers (internal to the io library): each number with 17
+// significant digits, the bytes formatNumber(value, 17) gives, appended to one reused buffer and
+// written with a single fwrite per line. A run's table is ~30,000 numbers; through fprintf("%s")
+// of a std::string each, writing it cost more instructions than simulating the run.
+
+#include <cstddef>
+#include <cstdio>
+#include <vector>
+
+namespace musclesim::io::detail {
+
+class NumberLine {
+public:
+    /// `separator` goes between numbers (',' for CSV, '\t' for OpenSim's tables).
+    explicit NumberLine(char separator) : m_separator(separator), m_text(1024) {}
+
+    /// Appends `value` (after the separator unless it is the line's first).
+    void add(double value);
+
+    /// Writes the line and a newline to `file` and starts a new line. Write errors are left to
+    /// the caller's ferror() check (AtomicFile.h does it).
+    void writeTo(std::FILE* file);
+
+private:
+    char m_separator;
+    std::vector<char> m_text; // grown, never shrunk: its first m_length chars are the line
+    std::size_t m_length = 0;
+};
+
+} // namespace musclesim::io::detail
