@@ -99,11 +99,15 @@ void addSetOption(CLI::App& cmd, std::vector<std::string>& settings) {
         "/jointset/elbow/elbow_coord_0.default_value=1.2, radius.mass_center=\"0 0.08 0\"");
 }
 
-void addModelCommand(CLI::App& app, musclesim::app::ModelCommandOptions& options) {
+void addModelCommand(CLI::App& app, musclesim::app::ModelCommandOptions& options,
+                     const std::string& chosen) {
     CLI::App* cmd = app.add_subcommand(
         "model", "List every property musclesim reads from a model file (defaults included), or "
                  "with --out write the model, --set settings applied, as an OpenSim 4.5.2 "
                  "document that OpenSim opens");
+    if (cmd->get_name() != chosen) {
+        return; // only the chosen subcommand's options are built (see main)
+    }
     cmd->add_option("MODEL", options.model_path, "The .osim model file")->required();
     addSetOption(*cmd, options.settings);
     cmd->add_option("--out", options.output_path,
@@ -111,13 +115,16 @@ void addModelCommand(CLI::App& app, musclesim::app::ModelCommandOptions& options
 }
 
 void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulationOptions& shared,
-                   bool& no_equilibrate) {
+                   bool& no_equilibrate, const std::string& chosen) {
     CLI::App* cmd = app.add_subcommand(
         "run",
         "Simulate an OpenSim model file (.osim), muscles equilibrated at t = 0 as "
         "OpenSim's Manager does. By default --integrator auto (there bs23-rosw) at OpenSim's "
         "accuracy 1e-5: errors no larger than OpenSim's own run's, in a fraction of its time; "
         "--integrator rk-merson uses OpenSim's method too");
+    if (cmd->get_name() != chosen) {
+        return; // only the chosen subcommand's options are built (see main)
+    }
     cmd->add_option("MODEL", run.model_path, "The .osim model file")->required();
     addSimulationOptions(*cmd, run.simulation, shared, "Simulated time [s]");
     cmd->add_option("--excitation", run.excitations,
@@ -158,10 +165,13 @@ void addRunCommand(CLI::App& app, musclesim::app::RunOptions& run, SharedSimulat
 }
 
 void addSweepCommand(CLI::App& app, musclesim::app::SweepCommandOptions& options,
-                     SharedSimulationOptions& shared) {
+                     SharedSimulationOptions& shared, const std::string& chosen) {
     CLI::App* cmd = app.add_subcommand(
         "sweep", "Run a model many times over a list (--runs) and/or grid (--grid) of parameter "
                  "sets, on several threads, optionally one shard of a larger sweep");
+    if (cmd->get_name() != chosen) {
+        return; // only the chosen subcommand's options are built (see main)
+    }
     musclesim::sweep::SweepOptions& sweep = options.sweep;
     cmd->add_option("MODEL", sweep.model_path, "The .osim model file")->required();
     cmd->add_option(
@@ -200,11 +210,15 @@ void addSweepCommand(CLI::App& app, musclesim::app::SweepCommandOptions& options
         "Every run's excitation unless its row gives one: [MUSCLE=]FORM as run's --excitation");
 }
 
-void addSweepMergeCommand(CLI::App& app, musclesim::app::SweepMergeOptions& options) {
+void addSweepMergeCommand(CLI::App& app, musclesim::app::SweepMergeOptions& options,
+                          const std::string& chosen) {
     CLI::App* cmd = app.add_subcommand(
         "sweep-merge", "Combine the shards of one sweep (the --out-dir folders of its "
                        "--shard K/N runs) into the summary.csv one process would write, checking "
                        "that every run is there exactly once and all shards are of one sweep");
+    if (cmd->get_name() != chosen) {
+        return; // only the chosen subcommand's options are built (see main)
+    }
     cmd->add_option("DIR", options.folders, "Folders holding the shards' outputs")->required();
     cmd->add_option("--out-dir", options.output_directory,
                     "Folder for the merged summary.csv and its manifest sweep.txt (may be one "
@@ -252,7 +266,7 @@ void addClinicalTestOptions(CLI::App& cmd, musclesim::app::ClinicalTestOptions& 
 }
 
 void addStretchCommand(CLI::App& app, musclesim::app::StretchCommandOptions& options,
-                       SharedSimulationOptions& shared) {
+                       SharedSimulationOptions& shared, const std::string& chosen) {
     CLI::App* cmd = app.add_subcommand(
         "stretch",
         "The virtual clinical stretch test: a motor moves the relaxed joint from --from to --to "
@@ -261,6 +275,9 @@ void addStretchCommand(CLI::App& app, musclesim::app::StretchCommandOptions& opt
         "and torques, a summary (onset angle, peak and plateau reflex torque per speed, and the "
         "onset angle regressed on speed: TSRT and mu) and figures into --out-dir. The arm moves "
         "in a horizontal plane (gravity off) unless --gravity");
+    if (cmd->get_name() != chosen) {
+        return; // only the chosen subcommand's options are built (see main)
+    }
     addClinicalTestOptions(*cmd, options, shared);
     cmd->add_option("--speeds", options.speeds_degps,
                     "Stretch speeds [deg/s], comma-separated, each > 0")
@@ -290,7 +307,7 @@ void addStretchCommand(CLI::App& app, musclesim::app::StretchCommandOptions& opt
 }
 
 void addPendulumCommand(CLI::App& app, musclesim::app::PendulumCommandOptions& options,
-                        SharedSimulationOptions& shared) {
+                        SharedSimulationOptions& shared, const std::string& chosen) {
     CLI::App* cmd = app.add_subcommand(
         "pendulum",
         "The pendulum (drop) test: the joint let go at rest from --release under the model's "
@@ -298,6 +315,9 @@ void addPendulumCommand(CLI::App& app, musclesim::app::PendulumCommandOptions& o
         "them; writes both runs, a summary (first swing, number of swings, resting angle) and a "
         "figure into --out-dir. Pose the other joints with --set (e.g. the study arm's upper arm "
         "horizontal: --set /jointset/shoulder/shoulder_coord_0.default_value=-1.5708)");
+    if (cmd->get_name() != chosen) {
+        return; // only the chosen subcommand's options are built (see main)
+    }
     addClinicalTestOptions(*cmd, options, shared);
     cmd->add_option("--release", options.release_deg, "The angle let go from [deg]")
         ->check(kFiniteDegrees)
@@ -328,46 +348,55 @@ int main(int argc, char** argv) {
                  "dynamics on Simbody, matching OpenSim 4.5.2. Exit codes: 0 success, 1 bad "
                  "input, 3 a simulation stopped early (the rows so far are written)"};
     app.require_subcommand(1);
+    // Only the subcommand named first on the command line gets its options built: the others
+    // are listed by name and description (all the top-level --help shows), and a first word
+    // that names none is an error whatever options they have. Building every subcommand's
+    // options took CLI11 ~1 M instructions, 3% of a default run.
+    const std::string chosen = argc > 1 ? argv[1] : "";
 
     musclesim::app::RunOptions run_options;
     SharedSimulationOptions run_shared;
     bool no_equilibrate = false;
-    addRunCommand(app, run_options, run_shared, no_equilibrate);
+    addRunCommand(app, run_options, run_shared, no_equilibrate, chosen);
 
     musclesim::app::ModelCommandOptions model_options;
-    addModelCommand(app, model_options);
+    addModelCommand(app, model_options, chosen);
 
     musclesim::app::SweepCommandOptions sweep_options;
     SharedSimulationOptions sweep_shared;
-    addSweepCommand(app, sweep_options, sweep_shared);
+    addSweepCommand(app, sweep_options, sweep_shared, chosen);
 
     musclesim::app::SweepMergeOptions merge_options;
-    addSweepMergeCommand(app, merge_options);
+    addSweepMergeCommand(app, merge_options, chosen);
 
     musclesim::app::StretchCommandOptions stretch_options;
     SharedSimulationOptions stretch_shared;
-    addStretchCommand(app, stretch_options, stretch_shared);
+    addStretchCommand(app, stretch_options, stretch_shared, chosen);
 
     musclesim::app::PendulumCommandOptions pendulum_options;
     SharedSimulationOptions pendulum_shared;
-    addPendulumCommand(app, pendulum_options, pendulum_shared);
+    addPendulumCommand(app, pendulum_options, pendulum_shared, chosen);
 
     musclesim::app::StudyOptions study_options;
     SharedSimulationOptions study_shared;
     CLI::App* study = app.add_subcommand(
         "study", "Run the study's three simulations: tables, figures and a summary in results/");
-    study->add_option("--out-dir", study_options.output_directory, "Folder for the results")
-        ->capture_default_str();
-    study->add_option("--model", study_options.model_path, "The study's arm (.osim)")
-        ->capture_default_str();
-    addAccuracyAndIntegrator(*study, study_options.accuracy, study_shared);
+    if (chosen == "study") {
+        study->add_option("--out-dir", study_options.output_directory, "Folder for the results")
+            ->capture_default_str();
+        study->add_option("--model", study_options.model_path, "The study's arm (.osim)")
+            ->capture_default_str();
+        addAccuracyAndIntegrator(*study, study_options.accuracy, study_shared);
+    }
 
     musclesim::app::DemoOptions demo_options;
     CLI::App* demo = app.add_subcommand(
         "demo", "Print and tabulate activation step responses and the Millard curves");
-    demo->add_option("--out-dir", demo_options.output_directory,
-                     "Folder for demo_activation.csv and demo_curves.csv")
-        ->capture_default_str();
+    if (chosen == "demo") {
+        demo->add_option("--out-dir", demo_options.output_directory,
+                         "Folder for demo_activation.csv and demo_curves.csv")
+            ->capture_default_str();
+    }
 
     try {
         app.parse(argc, argv);
