@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Do two builds of the app compute bit-identical results? Runs the same cases with this build's
 # app and BASELINE_APP (e.g. one built against Simbody without cmake/simbody-patches, or an older
-# commit) and compares every table they write byte for byte (tables carry 17 significant digits,
-# which read back as the same doubles, so equal bytes are equal numbers).
+# commit) and compares every table they write, number for number: each number is rewritten with
+# 17 significant digits first, so a build writing the shortest exact digits ("0.3") and one
+# writing 17 ("0.29999999999999999") compare equal exactly when their doubles are equal; all
+# other text must match byte for byte.
 #
 #   BASELINE_APP=/path/to/other/build/bin/musclesim bash benchmarks/same_results.sh [BUILD_DIR]
 #
@@ -18,6 +20,25 @@ if [[ -z "${BASELINE_APP:-}" || ! -x "${BASELINE_APP}" ]]; then
 fi
 work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
+
+# The table with every number in 17 significant digits (awk reads each as the nearest double,
+# as any exact writer's digits are; text fields such as headers stay as they are).
+canonical() { # FILE
+    awk -F '[,\t]' '{
+        line = $0; out = ""
+        while (match(line, /[,\t]/)) {
+            out = out field(substr(line, 1, RSTART - 1)) substr(line, RSTART, 1)
+            line = substr(line, RSTART + 1)
+        }
+        print out field(line)
+    }
+    function field(text) {
+        if (text ~ /^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$/) {
+            return sprintf("%.17g", text + 0)
+        }
+        return text
+    }' "$1"
+}
 
 differ=0
 cases=0
@@ -36,8 +57,9 @@ compare() {
     for file in "${a}"/*; do
         case "${file}" in *.png | *.gif) continue ;; esac
         found=1
-        if ! cmp -s <(grep -vF -e "${app}" -e "${a}" "${file}") \
-            <(grep -vF -e "${BASELINE_APP}" -e "${b}" "${b}/$(basename "${file}")"); then
+        if ! cmp -s <(grep -vF -e "${app}" -e "${a}" "${file}" | canonical /dev/stdin) \
+            <(grep -vF -e "${BASELINE_APP}" -e "${b}" "${b}/$(basename "${file}")" |
+                canonical /dev/stdin); then
             same=0
             echo "DIFFERENT  ${name}: $(basename "${file}")"
         fi

@@ -40,7 +40,7 @@ int runSweepCommand(const SweepCommandOptions& options) {
     const std::size_t in_shard = end - first;
     if (sweep_options.save == sweep::SaveMode::Full && sweep_options.columns.empty() &&
         in_shard > kRunsBeforeAVolumeNote) {
-        // ~44 bytes per value at 17 digits; the study arm's 14 columns at 1001 rows: ~440 KB.
+        // ~16 bytes a value; the study arm's 26 columns at 1001 rows: ~0.42 MB.
         std::fprintf(stderr,
                      "musclesim sweep: note: %zu runs each write their whole table (about 0.4 MB "
                      "for a 10 s, one-muscle run); --save summary keeps only the summary, "

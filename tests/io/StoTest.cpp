@@ -94,7 +94,7 @@ TEST(StoWriter, WritesWhatItReadsBack) {
     ASSERT_EQ(table.rows.size(), result.trajectory.getNumRows());
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
         for (std::size_t c = 0; c < table.labels.size(); ++c) {
-            ASSERT_EQ(table.rows[r][c], result.trajectory.get(r, c)); // 17 digits: exact
+            ASSERT_EQ(table.rows[r][c], result.trajectory.get(r, c)); // shortest exact digits
         }
     }
 }
@@ -112,13 +112,14 @@ TEST(StoWriter, CsvCarriesTheShortNamesAndExactValues) {
     EXPECT_EQ(table.getColumn("fiber_force"), result.trajectory.getColumn("fiber_force"));
 }
 
-TEST(StoWriter, EveryNumberIsItsSeventeenDigitTextWhateverItsSizeOrTheLineLength) {
-    // Each value as formatNumber(v, 17) spells it, on lines longer than the writer's first
-    // buffer (1,024 characters): 120 columns of ~24 characters each.
+TEST(StoWriter, EveryNumberIsItsShortestExactTextWhateverItsSizeOrTheLineLength) {
+    // Each value as formatNumber(v) spells it (the fewest digits that read back exactly), on
+    // lines longer than the writer's first buffer (1,024 characters): 120 columns of ~20
+    // characters each.
     const std::vector<double> extremes = {0.0,
                                           -0.0,
                                           5e-324, // the smallest subnormal
-                                          -1.2345678901234567e-300,
+                                          -1.2345678901234568e-300,
                                           1.7976931348623157e308,
                                           0.1,
                                           -2.0 / 3.0,
@@ -137,7 +138,7 @@ TEST(StoWriter, EveryNumberIsItsSeventeenDigitTextWhateverItsSizeOrTheLineLength
         std::string csv_line, sto_line;
         for (std::size_t c = 0; c < kColumns; ++c) {
             row[c] = c < extremes.size() ? extremes[c] : std::pow(-1.7, c) / (r + 3.0);
-            csv_line += (c ? "," : "") + formatNumber(row[c], 17);
+            csv_line += (c ? "," : "") + formatNumber(row[c]);
         }
         trajectory.appendRow(row);
         expected_lines.push_back(csv_line);
@@ -163,7 +164,8 @@ TEST(StoWriter, EveryNumberIsItsSeventeenDigitTextWhateverItsSizeOrTheLineLength
         std::replace(tabbed.begin(), tabbed.end(), ',', '\t');
         EXPECT_EQ(sto[sto.size() - expected_lines.size() + r], tabbed) << "row " << r;
     }
-    EXPECT_EQ(csv[1].substr(0, 40), "0,-0,4.9406564584124654e-324,-1.23456789"); // spot check
+    EXPECT_EQ(csv[1].substr(0, 60), // spot check: the shortest exact forms
+              "0,-0,5e-324,-1.2345678901234568e-300,1.7976931348623157e+308");
 }
 
 TEST(StoReader, MalformedFilesNameTheLine) {

@@ -1,8 +1,9 @@
 #pragma once
-// A line of numbers for the table writers (internal to the io library): each number with 17
-// significant digits, the bytes formatNumber(value, 17) gives, appended to one reused buffer and
-// written with a single fwrite per line. A run's table is ~30,000 numbers; through fprintf("%s")
-// of a std::string each, writing it cost more instructions than simulating the run.
+// A line of numbers for the table writers (internal to the io library): each number in the
+// fewest digits that read back as the same double (formatNumber(value)'s bytes: "0.3", not
+// "0.29999999999999999"), appended to one reused buffer and written with a single fwrite per
+// line. A run's table is ~26,000 numbers; through fprintf("%s") of a 17-digit std::string each,
+// writing the default run's .sto took 18.7 M instructions, more than half of simulating it.
 
 #include <cstddef>
 #include <cstdio>

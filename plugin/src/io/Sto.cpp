@@ -143,7 +143,7 @@ void writeSto(const Trajectory& trajectory, const std::string& path, const std::
             std::fprintf(f, c ? "\t%s" : "%s", labels[c].c_str());
         }
         std::fputc('\n', f);
-        detail::NumberLine line('\t'); // 17 significant digits: they read back exactly
+        detail::NumberLine line('\t'); // the shortest digits that read back exactly
         for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
             for (std::size_t c = 0; c < labels.size(); ++c) {
                 line.add(trajectory.get(r, c));

@@ -1,7 +1,7 @@
 #pragma once
 /** @file
 Writes a Trajectory as CSV: a header line of column names, then one line per row, every number
-with the 17 significant digits that read back as the same double.
+in the fewest digits that read back as the same double ("0.3", "1.5707963267948966").
 */
 
 #include "musclesim/simulation/Simulation.h"
