@@ -17,6 +17,7 @@ trap 'rm -rf "${work}"' EXIT
 echo "Instructions of \`musclesim run data/osim/paper_sim1.osim\` (the default), $(date -u +%Y-%m-%d)"
 echo "(\`bash benchmarks/run_instructions.sh\`, callgrind)"
 echo
+writing=()
 echo "| app | whole process | in System::realize | realizations | per realization |"
 echo "|---|---|---|---|---|"
 for entry in "$@"; do
@@ -35,4 +36,16 @@ for entry in "$@"; do
     realizations="$("${app}" run "${model}" 2>&1 | sed -n 's/.* \([0-9]*\) derivative evaluations.*/\1/p')"
     awk -v l="${label}" -v t="${total}" -v r="${realize}" -v n="${realizations}" 'BEGIN {
         printf "| %s | %.1f M | %.1f M | %d | %.0f |\n", l, t / 1e6, r / 1e6, n, r / n }'
+    # The same run writing its table (--out run.sto), as the README's commands do.
+    valgrind --tool=callgrind --callgrind-out-file="${work}/cg.out" "${app}" run "${model}" \
+        --out "${work}/run.sto" > /dev/null 2> "${work}/log"
+    with_table="$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "${work}/log")"
+    writing+=("$(awk -v l="${label}" -v t="${total}" -v w="${with_table}" -v b="$(wc -c < "${work}/run.sto")" 'BEGIN {
+        printf "| %s | %.1f M | %.1f M | %.1f M | %.0f kB |", l, t / 1e6, w / 1e6, (w - t) / 1e6, b / 1e3 }')")
 done
+echo
+echo "The same run with \`--out run.sto\` (the table of 1001 rows written):"
+echo
+echo "| app | without | with --out | writing | the .sto |"
+echo "|---|---|---|---|---|"
+printf '%s\n' "${writing[@]}"

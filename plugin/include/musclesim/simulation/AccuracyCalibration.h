@@ -44,11 +44,11 @@ double calcRunTolerance(const SimulationOptions& options);
 
 /// Automatic's choice: bs23-rosw down to this setting, rk-merson's fourth order below it. Since
 /// bs23-rosw evaluates by plain code (model/PinTreeDynamics.h), on study simulation 1, with its
-/// long settled stretch, it is the faster down to 1e-8 at least (integration 19.4 against 112 ms
-/// at 1e-6, 38.7 against 96.3 at 1e-7, 97.8 against 156 at 1e-8; benchmarks/RESULTS.md of
-/// 2026-12-19); on the moving arms of benchmarks/accuracy_study.md (4 s, mostly the step) the
+/// long settled stretch, it is the faster down to 1e-8 at least (integration 21.9 against 134 ms
+/// at 1e-6, 50.2 against 132 at 1e-7, 107 against 157 at 1e-8; benchmarks/RESULTS.md of
+/// 2026-12-20); on the moving arms of benchmarks/accuracy_study.md (4 s, mostly the step) the
 /// two cost about the same at 1e-7 and rk-merson is the cheaper from 1e-8 on. Hence 1e-7: a
-/// tie on the moving arms, 2.5x on the study's. (1e-6 while both evaluated through Simbody's
+/// tie on the moving arms, 2.6x on the study's. (1e-6 while both evaluated through Simbody's
 /// realization.)
 constexpr double kAutomaticTightestLowOrderAccuracy = 1e-7;
 
