@@ -135,9 +135,11 @@ TEST(StoWriter, EveryNumberIsItsShortestExactTextWhateverItsSizeOrTheLineLength)
     std::vector<std::string> expected_lines;
     for (std::size_t r = 0; r < 3; ++r) {
         std::vector<double> row(kColumns);
-        std::string csv_line, sto_line;
+        std::string csv_line;
         for (std::size_t c = 0; c < kColumns; ++c) {
-            row[c] = c < extremes.size() ? extremes[c] : std::pow(-1.7, c) / (r + 3.0);
+            row[c] = c < extremes.size()
+                         ? extremes[c]
+                         : std::pow(-1.7, static_cast<double>(c)) / (static_cast<double>(r) + 3.0);
             csv_line += (c ? "," : "") + formatNumber(row[c]);
         }
         trajectory.appendRow(row);

@@ -4,7 +4,8 @@ project(musclesim_consumer LANGUAGES CXX)
 
 set(MUSCLESIM_CONSUME "find_package" CACHE STRING "find_package or add_subdirectory")
 if(MUSCLESIM_CONSUME STREQUAL "add_subdirectory")
-    add_subdirectory(${MUSCLESIM_SOURCE_DIR} musclesim)
+    # As docs/EMBEDDING.md recommends: only the libraries linked below are built.
+    add_subdirectory(${MUSCLESIM_SOURCE_DIR} musclesim EXCLUDE_FROM_ALL)
 else()
     find_package(musclesim 0.1 CONFIG REQUIRED)
 endif()
