@@ -329,15 +329,17 @@ TEST_F(AppCli, AMidRunFailureKeepsTheRowsAndSaysWhere) {
 }
 
 TEST_F(AppCli, AKilledRunLeavesNoTruncatedFile) {
-    // A long run killed while it integrates (or writes) must not leave a file under the final
-    // name: outputs are written to a temporary name and renamed when complete.
+    // A long run killed while it integrates must not leave a file under the final name: outputs
+    // are written to a temporary name and renamed when complete. 1000 s by rk-merson take ~11 s
+    // on this project's 2-core VM, 20x the 0.5 s before the kill (the default integrator now
+    // finishes them, its table written, in ~0.5 s: the kill came too late in some runs).
     const std::string command = std::string(MUSCLESIM_APP) + " run " + model() +
-                                " --t-end 1000 --out " + path("long.csv") + " > /dev/null 2>&1 & " +
-                                "pid=$!; sleep 0.5; kill -9 $pid; wait $pid 2>/dev/null; true";
+                                " --t-end 1000 --integrator rk-merson --out " + path("long.csv") +
+                                " > /dev/null 2>&1 & pid=$!; sleep 0.5; kill -9 $pid; wait $pid "
+                                "2>/dev/null; true";
     ASSERT_EQ(std::system(command.c_str()), 0);
     EXPECT_FALSE(fs::exists(path("long.csv")));
-    // And a finished write leaves no temporary file behind. (The killed run's may remain: the
-    // kill can land while it writes, its 1000 s being integrated in ~0.7 s.)
+    // And a finished write leaves no temporary file behind.
     ASSERT_EQ(run("run " + model() + " --t-end 0.1 --out " + path("short.csv")).exit_code, 0);
     for (const auto& entry : fs::directory_iterator(m_dir)) {
         EXPECT_EQ(entry.path().filename().string().find("short.csv.partial-"), std::string::npos)
