@@ -24,7 +24,7 @@ trap 'rm -rf "${work}"' EXIT
 # The table with every number in 17 significant digits (awk reads each as the nearest double,
 # as any exact writer's digits are; text fields such as headers stay as they are).
 canonical() { # FILE
-    awk -F '[,\t]' '{
+    awk '{
         line = $0; out = ""
         while (match(line, /[,\t]/)) {
             out = out field(substr(line, 1, RSTART - 1)) substr(line, RSTART, 1)

@@ -20,8 +20,8 @@ void NumberLine::add(double value) {
         *out++ = m_separator;
     }
     // As formatNumber(value): to_chars, so the decimal point does not follow the locale. The
-    // shortest form round-trips as 17 digits do, in ~60% of the instructions (Ryu's shortest
-    // digits against its fixed-precision ones) and ~4% fewer bytes.
+    // shortest form round-trips as 17 digits do, in fewer instructions (the default run's .sto:
+    // 13.6 M against 18.7 M at 17 digits, benchmarks/run_instructions.md) and ~4% fewer bytes.
     const auto result = std::to_chars(out, m_text.data() + m_text.size(), value);
     m_length = static_cast<std::size_t>(result.ptr - m_text.data());
 }

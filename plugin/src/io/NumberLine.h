@@ -3,7 +3,8 @@
 // fewest digits that read back as the same double (formatNumber(value)'s bytes: "0.3", not
 // "0.29999999999999999"), appended to one reused buffer and written with a single fwrite per
 // line. A run's table is ~26,000 numbers; through fprintf("%s") of a 17-digit std::string each,
-// writing the default run's .sto took 18.7 M instructions, more than half of simulating it.
+// writing the default run's .sto took 45.3 M instructions, more than simulating it; now 13.6 M
+// (benchmarks/run_instructions.md).
 
 #include <cstddef>
 #include <cstdio>
