@@ -22,6 +22,9 @@ target_compile_definitions(musclesim PRIVATE
 find_package(Threads REQUIRED)
 target_link_libraries(musclesim PRIVATE musclesim::sweep CLI11::CLI11 Threads::Threads)
 musclesim_set_warnings(musclesim)
+# An executable's code is position-independent in another way than the library's (-fPIE, not
+# -fPIC), so it cannot load the library's precompiled Simbody.h; 10 of these 14 files include it.
+target_precompile_headers(musclesim PRIVATE <Simbody.h>)
 if(MUSCLESIM_APP_IS_STATIC) # cmake/StaticApp.cmake says why and when
     target_link_options(musclesim PRIVATE ${MUSCLESIM_STATIC_APP_LINK_OPTIONS})
 endif()

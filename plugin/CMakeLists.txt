@@ -97,6 +97,11 @@ else()
     target_compile_definitions(musclesim_plugin PUBLIC NDEBUG) # a Release build, also in Debug
 endif()
 musclesim_set_warnings(musclesim_plugin)
+# Simbody.h is ~10 s of parsing in every file that includes it (15 s under the sanitizers' flags,
+# measured with -ftime-report), and 20 of these 24 files do: it is parsed once, into a precompiled
+# header that the file formats and the sweep engine reuse (their flags are the same). Embedders
+# who would rather not can configure with -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON.
+target_precompile_headers(musclesim_plugin PRIVATE <Simbody.h>)
 
 # The file formats, a separate target so embedders need not link them.
 # tinyxml2 (found by the top-level CMakeLists) parses .osim files: small, maintained, and it keeps
@@ -132,6 +137,13 @@ set_target_properties(musclesim_io PROPERTIES OUTPUT_NAME musclesim_io EXPORT_NA
 target_link_libraries(musclesim_io PUBLIC musclesim_plugin PRIVATE tinyxml2::tinyxml2)
 target_include_directories(musclesim_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 musclesim_set_warnings(musclesim_io)
+# Only these five of the file formats include Simbody; the others would spend ~2 s each loading the
+# ~200 MB precompiled header for nothing, and stay unable to use Simbody without including it.
+target_precompile_headers(musclesim_io REUSE_FROM musclesim_plugin)
+get_target_property(io_sources_without_simbody musclesim_io SOURCES)
+list(REMOVE_ITEM io_sources_without_simbody src/io/AnimatedGif.cpp src/io/ArmScene.cpp
+     src/io/CsvWriter.cpp src/io/ResultTable.cpp src/io/Sto.cpp)
+set_source_files_properties(${io_sources_without_simbody} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # The sweep engine (plan, shards, thread pool, summary), above the file formats: the app's
 # `sweep` and anything else that drives sweeps link it.
@@ -149,6 +161,7 @@ set_target_properties(musclesim_sweep PROPERTIES OUTPUT_NAME musclesim_sweep EXP
                                                  POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(musclesim_sweep PUBLIC musclesim_io PRIVATE Threads::Threads)
 musclesim_set_warnings(musclesim_sweep)
+target_precompile_headers(musclesim_sweep REUSE_FROM musclesim_plugin)
 
 # ---- install and package export ----
 include(GNUInstallDirs)

@@ -8,11 +8,23 @@ target_compile_definitions(musclesim_test_support PUBLIC
     MUSCLESIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data" MUSCLESIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_features(musclesim_test_support PUBLIC cxx_std_17)
 
+# Simbody.h and gtest.h precompiled once for all the tests below (each is one file, and parsing
+# Simbody.h alone takes ~10 s of each, 15 s under the sanitizers): an object library whose only
+# job is to own the precompiled header, with the same flags as the tests.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/precompiled_headers.cpp
+     CONTENT "// Owns the tests' precompiled headers (tests/CMakeLists.txt).\n")
+add_library(musclesim_test_precompiled_headers OBJECT
+            ${CMAKE_CURRENT_BINARY_DIR}/precompiled_headers.cpp)
+target_link_libraries(musclesim_test_precompiled_headers PRIVATE musclesim::plugin GTest::gtest)
+target_precompile_headers(musclesim_test_precompiled_headers PRIVATE <Simbody.h> <gtest/gtest.h>)
+musclesim_set_warnings(musclesim_test_precompiled_headers) # -Wpedantic changes predefined macros
+
 # musclesim_add_test(<layer> <name>): tests/<layer>/<name>.cpp against the whole library.
 function(musclesim_add_test layer name)
     add_executable(${name} ${layer}/${name}.cpp)
     target_link_libraries(${name} PRIVATE musclesim::plugin musclesim::io musclesim_test_support
                                           GTest::gtest GTest::gtest_main)
+    target_precompile_headers(${name} REUSE_FROM musclesim_test_precompiled_headers)
     musclesim_set_warnings(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
