@@ -11,6 +11,11 @@ option(MUSCLESIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJEC
 option(MUSCLESIM_BUILD_APPS "Build the musclesim command-line app" ${PROJECT_IS_TOP_LEVEL})
 option(MUSCLESIM_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(MUSCLESIM_BUILD_PYTHON "Build the Python module (needs pybind11)" ${PROJECT_IS_TOP_LEVEL})
+# Extra compile options for the tests' and the app's own files, after the build type's: the sanitize
+# preset compiles them at -O0 (the library keeps -O1), which halves their build under the
+# sanitizers and leaves the tests' run time as it was, since what they run is the library's code.
+set(MUSCLESIM_TEST_AND_APP_COMPILE_OPTIONS "" CACHE STRING
+    "Extra compile options for the tests' and the app's own files (e.g. -O0)")
 
 if(PROJECT_IS_TOP_LEVEL)
     if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -25,6 +25,7 @@ musclesim_set_warnings(musclesim)
 # An executable's code is position-independent in another way than the library's (-fPIE, not
 # -fPIC), so it cannot load the library's precompiled Simbody.h; 10 of these 14 files include it.
 target_precompile_headers(musclesim PRIVATE <Simbody.h>)
+target_compile_options(musclesim PRIVATE ${MUSCLESIM_TEST_AND_APP_COMPILE_OPTIONS})
 if(MUSCLESIM_APP_IS_STATIC) # cmake/StaticApp.cmake says why and when
     target_link_options(musclesim PRIVATE ${MUSCLESIM_STATIC_APP_LINK_OPTIONS})
 endif()

@@ -18,6 +18,9 @@ add_library(musclesim_test_precompiled_headers OBJECT
 target_link_libraries(musclesim_test_precompiled_headers PRIVATE musclesim::plugin GTest::gtest)
 target_precompile_headers(musclesim_test_precompiled_headers PRIVATE <Simbody.h> <gtest/gtest.h>)
 musclesim_set_warnings(musclesim_test_precompiled_headers) # -Wpedantic changes predefined macros
+# As the tests below: -O0 would change a predefined macro too (__OPTIMIZE__).
+target_compile_options(musclesim_test_precompiled_headers PRIVATE
+                       ${MUSCLESIM_TEST_AND_APP_COMPILE_OPTIONS})
 
 # musclesim_add_test(<layer> <name>): tests/<layer>/<name>.cpp against the whole library.
 function(musclesim_add_test layer name)
@@ -25,6 +28,7 @@ function(musclesim_add_test layer name)
     target_link_libraries(${name} PRIVATE musclesim::plugin musclesim::io musclesim_test_support
                                           GTest::gtest GTest::gtest_main)
     target_precompile_headers(${name} REUSE_FROM musclesim_test_precompiled_headers)
+    target_compile_options(${name} PRIVATE ${MUSCLESIM_TEST_AND_APP_COMPILE_OPTIONS})
     musclesim_set_warnings(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -34,6 +38,7 @@ endfunction()
 # Simbody" a build error to break, not a convention.
 function(musclesim_add_physics_test name)
     add_executable(${name} physics/${name}.cpp)
+    target_compile_options(${name} PRIVATE ${MUSCLESIM_TEST_AND_APP_COMPILE_OPTIONS})
     target_link_libraries(${name} PRIVATE musclesim::physics musclesim_test_support
                                           GTest::gtest GTest::gtest_main)
     musclesim_set_warnings(${name})
