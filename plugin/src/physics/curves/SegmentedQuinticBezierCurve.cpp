@@ -152,7 +152,7 @@ double SegmentedQuinticBezierCurve::solveParameter(const Segment& s, double x) c
     double u;
     if (s.seed_inverse_slope[j] > 0.0 && s.seed_inverse_slope[j + 1] > 0.0) {
         // Cubic Hermite in x through (x0, u0) and (x1, u1) with du/dx = 1 / X'(u) at both ends:
-        // the seed's error is O(h^4), so Newton below usually needs one or two iterations.
+        // the seed's error is O(h^4), so Newton below usually needs one iteration.
         const double h00 = (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t);
         const double h10 = t * (1.0 - t) * (1.0 - t);
         const double h01 = t * t * (3.0 - 2.0 * t);

@@ -91,7 +91,9 @@ private:
     /// Precomputed per-segment data: power-basis coefficients (c[0] + c[1] u + ... + c[5] u^5) and
     /// the seed table.
     struct Segment {
-        static constexpr int kSeedIntervals = 32;
+        // 64: the seed is then close enough that Newton needs one iteration for 90% of the
+        // default study run's u-solves and two for 2% (with 32: 40% and 54%).
+        static constexpr int kSeedIntervals = 64;
         QuinticBezierSegment control; // as given, for getSegments()
         std::array<double, 6> x_coefficients;
         std::array<double, 6> y_coefficients;
