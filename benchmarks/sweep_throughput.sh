@@ -13,14 +13,23 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-${repo}/build}"
 app="${build}/bin/musclesim"
 model="${repo}/models/study_arm.osim"
+if [[ -n "${BASELINE_APP:-}" && ! -x "${BASELINE_APP}" ]]; then
+    echo "BASELINE_APP=${BASELINE_APP}: not an executable (give another build's bin/musclesim)" >&2
+    exit 1
+fi
 work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
 
 elapsed_ms() { # threads save [app]
     rm -rf "${work}/sweep"
     local start=${EPOCHREALTIME/./}
+    # A sweep that fails must stop the script, not leave a time: errexit does not reach into $(...).
     "${3:-${app}}" sweep "${model}" --grid biceps.max_isometric_force=50:200:64 --threads "$1" \
-        ${2:+--save "$2"} --out-dir "${work}/sweep" >/dev/null 2>&1
+        ${2:+--save "$2"} --out-dir "${work}/sweep" >"${work}/sweep.log" 2>&1 || {
+        echo "the sweep of ${3:-${app}} failed:" >&2
+        tail -n 5 "${work}/sweep.log" >&2
+        exit 1
+    }
     local end=${EPOCHREALTIME/./}
     echo $(((end - start) / 1000))
 }

@@ -92,7 +92,8 @@ private:
     /// the seed table.
     struct Segment {
         // 64: the seed is then close enough that Newton needs one iteration for 90% of the
-        // default study run's u-solves and two for 2% (with 32: 40% and 54%).
+        // default study run's u-solves and two for 2% (with 32: 40% and 54%; counted once with a
+        // temporary counter, not kept; the run's instructions: benchmarks/run_instructions.md).
         static constexpr int kSeedIntervals = 64;
         QuinticBezierSegment control; // as given, for getSegments()
         std::array<double, 6> x_coefficients;
