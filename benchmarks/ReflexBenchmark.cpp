@@ -1,7 +1,7 @@
 // What a reflex costs: one stretch-test run of the study's arm (the elbow moved from 120° to 20°
 // at 90°/s, relaxed, gravity off, the app's default bs23-rosw at 1e-7, outputs every 5 ms), with
 // no reflex, with a TSRT reflex (λ 60°, μ 0.25 s, 1 per rad) undelayed, and with the same reflex
-// delayed by 30 ms. The target: the delayed run at most 2x the run without reflex.
+// delayed by 30 ms. benchmarks/run_benchmarks.sh reports each against the run without reflex.
 //
 //   build/bin/musclesim_reflex_benchmark --benchmark_repetitions=5
 

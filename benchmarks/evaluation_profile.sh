@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Where one derivative evaluation of the study arm goes, in instructions (callgrind: repeatable,
-# unlike times on this VM): BM_DerivativeEvaluation_Musclesim under valgrind, each of Simbody's
+# unlike times): BM_DerivativeEvaluation_Musclesim under valgrind, each of Simbody's
 # realization stages and musclesim's parts inclusive, per evaluation (per System::realize call);
 # then BM_DerivativeEvaluation_PinTreeDynamics, the plain-code evaluation musclesim's own
 # integrators use, by its parts.
@@ -8,6 +8,7 @@
 #   bash benchmarks/evaluation_profile.sh [BUILD_DIR] > benchmarks/evaluation_profile.txt
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "${repo}/benchmarks/machine_stamp.sh"
 build="${1:-${repo}/build}"
 work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
@@ -16,7 +17,7 @@ valgrind --tool=callgrind --callgrind-out-file="${work}/cg.out" \
     --benchmark_filter='BM_DerivativeEvaluation_Musclesim' --benchmark_min_time=3 \
     > /dev/null 2> "${work}/valgrind.log"
 callgrind_annotate --inclusive=yes --tree=calling "${work}/cg.out" > "${work}/tree.txt" 2> /dev/null
-echo "Instructions per derivative evaluation, $(date -u +%Y-%m-%d), commit $(git -C "${repo}" rev-parse --short HEAD)"
+echo "Instructions per derivative evaluation, $(machine_stamp "${repo}")"
 echo "(\`bash benchmarks/evaluation_profile.sh\`: callgrind over BM_DerivativeEvaluation_Musclesim, inclusive)"
 echo
 # The inclusive count of a function (its first line in the tree: "  N (x%)  * ...name...").

@@ -7,13 +7,14 @@
 #   bash benchmarks/memory.sh [BUILD_DIR] > benchmarks/memory.md
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "${repo}/benchmarks/machine_stamp.sh"
 app="${1:-${repo}/build}/bin/musclesim"
 model="${repo}/models/study_arm.osim"
 work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
 peak_kb() { /usr/bin/time -f "%M" "$@" 2>&1 >/dev/null | tail -n 1; }
 
-echo "Peak resident memory, $(date -u +%Y-%m-%d), commit $(git -C "${repo}" rev-parse --short HEAD)"
+echo "Peak resident memory, $(machine_stamp "${repo}")"
 echo "(\`bash benchmarks/memory.sh\`; GNU time's maximum resident set size)"
 echo
 echo "| what | peak resident memory |"

@@ -9,6 +9,7 @@
 # ru_minflt + ru_majflt from wait4, so no profiler is needed. Medians of 5.
 set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "${repo_dir}/benchmarks/machine_stamp.sh"
 build_dir="${1:-${repo_dir}/build}"
 app="${build_dir}/bin/musclesim"
 work="$(mktemp -d)"
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
 }
 EOF
 cc -O2 -o "${work}/faults" "${work}/faults.c"
-echo "Page faults on this machine, $(date -u +%Y-%m-%d), commit $(git -C "${repo_dir}" rev-parse --short HEAD)"
+echo "Page faults, $(machine_stamp "${repo_dir}")"
 echo "(\`bash benchmarks/page_faults.sh\`: medians of 5; the fault count from wait4's rusage)"
 echo
 echo "| what | median |"

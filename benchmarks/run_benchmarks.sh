@@ -23,6 +23,7 @@ if [[ -n "${BASELINE_APP:-}" && ! -x "${BASELINE_APP}" ]]; then
     echo "BASELINE_APP=${BASELINE_APP}: not an executable (give another build's bin/musclesim)" >&2
     exit 1
 fi
+source "${repo_dir}/benchmarks/machine_stamp.sh"
 work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
 
@@ -36,6 +37,8 @@ run() { # name program filter
 run physics musclesim_physics_benchmark '.'
 run evaluation musclesim_simulation_benchmark 'DerivativeEvaluation'
 run whole musclesim_simulation_benchmark 'StudySim1_(Musclesim|EquationsFloor)'
+run muscles musclesim_simulation_benchmark 'StudySim1_SplitBiceps'
+run reflex musclesim_reflex_benchmark 'StretchRun'
 
 # Whole-process wall time of the app (what a user waits for), median of 21 runs, timed by bash's
 # own clock (no process is forked to read it).
@@ -87,9 +90,7 @@ if [[ -n "${BASELINE_APP:-}" ]]; then
 | this build's default run (${this_evaluations} evaluations), alternating with it | ${tp} ms | ${ti} ms |
 | ratio baseline / this build | $(awk -v a="${bp}" -v b="${tp}" 'BEGIN { printf "%.2fx", a / b }') | $(awk -v a="${bi}" -v b="${ti}" 'BEGIN { printf "%.2fx", a / b }') |"
 fi
-opensim_line="OpenSim was not measured in this run (no OPENSIM_ORACLE command given). Measured elsewhere,
-side by side on 2026-12-15: OpenSim 4.5.2's forward tool took 8.1x as long as musclesim's default run
-(283 ms against 34 ms); see the README."
+opensim_line="OpenSim was not measured in this run (no OPENSIM_ORACLE command given)."
 if [[ -n "${OPENSIM_ORACLE:-}" ]]; then
     echo "timing OpenSim: ${OPENSIM_ORACLE}, alternating with the default run" >&2
     oracle_times=() default_times=()
@@ -139,7 +140,7 @@ whole_rows='function within_opensim() {
 {
     echo "# musclesim benchmarks"
     echo
-    echo "Measured $(date -u +%Y-%m-%d) on $(nproc) cores ($(uname -m)), by \`bash benchmarks/run_benchmarks.sh\`."
+    echo "Measured $(machine_stamp "${repo_dir}"), by \`bash benchmarks/run_benchmarks.sh\`."
     simbody_dir="$(sed -n 's/^Simbody_DIR:[A-Z]*=//p' "${build_dir}/CMakeCache.txt")"
     if [[ "${simbody_dir}" == /usr/* ]]; then
         echo "Simbody: Debian's libsimbody-dev $(dpkg-query -W -f='${Version}' libsimbody-dev 2>/dev/null || echo '?') (${simbody_dir})."
@@ -165,7 +166,7 @@ whole_rows='function within_opensim() {
     echo "## Whole 10 s study simulation 1"
     echo
     echo "Arguments of BM_StudySim1_Musclesim: -10 log10(accuracy) (50: 1e-5, the default; the setting is calibrated,"
-    echo "the same meaning for every integrator: README, What --accuracy means); whether outputs"
+    echo "the same meaning for every integrator: docs/ACCURACY.md); whether outputs"
     echo "are interpolated (1) or every 10 ms sample ends an integrator step (0); the integrator (0 rk-merson,"
     echo "1 rk-feldberg, 2 rk3, 3 cpodes: Simbody's; 4 bs23, 5 bs23-rosw: musclesim's; 6 auto, the default). Errors are the largest differences from"
     echo "OpenSim's accuracy-1e-9 run at its 10 ms rows; \"OpenSim's\" marks the runs whose three errors"
@@ -204,6 +205,21 @@ whole_rows='function within_opensim() {
     echo "| \`musclesim run paper_sim1.osim\` (the default: auto at 1e-5, so bs23-rosw) | ${process_default} ms |"
     echo "| \`musclesim run paper_sim1.osim --integrator bs23\` | ${process_bs23} ms |"
     echo "| \`musclesim run paper_sim1.osim --integrator rk-merson\` (OpenSim's settings) | ${process_opensim} ms |"
+    echo
+    echo "## Cost per muscle (BM_StudySim1_SplitBiceps/N: the study's biceps split into N equal muscles, the same motion)"
+    echo
+    echo "| benchmark | wall time | evaluations |"
+    echo "|---|---|---|"
+    awk -F, "${whole_rows}"'{ printf "| %s | %.1f ms | %d |\n", $1, $4, $(column["evaluations"]) }' \
+        "${work}/muscles.csv"
+    echo
+    echo "## Cost of a reflex (BM_StretchRun/D: a 90 °/s stretch of the relaxed study arm; D = -1 no reflex, else a TSRT reflex delayed by D ms)"
+    echo
+    echo "| benchmark | wall time | evaluations | against no reflex |"
+    echo "|---|---|---|---|"
+    awk -F, "${whole_rows}"'{ t[NR] = $4; n[NR] = $1; e[NR] = $(column["evaluations"]); if ($1 ~ /\/-1$/) base = $4 }
+        END { for (i = 1; i <= NR; ++i) if (i in n) printf "| %s | %.1f ms | %d | %.2fx |\n", n[i], t[i], e[i], t[i] / base }' \
+        "${work}/reflex.csv"
     if [[ -n "${baseline_lines}" ]]; then
         echo
         echo "## Side by side with BASELINE_APP (\`${BASELINE_APP}\`), 21 alternating pairs, medians"

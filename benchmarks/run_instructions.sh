@@ -2,11 +2,12 @@
 # Instructions one default run of study simulation 1 executes, for each app given (builds of
 # different commits, or against Simbody with and without cmake/simbody-patches): callgrind's
 # total for the whole process and its part inside System::realize, with the run's realization
-# count. Instruction counts repeat exactly from run to run, unlike times on this VM.
+# count. Instruction counts repeat exactly from run to run, unlike times.
 #
 #   bash benchmarks/run_instructions.sh "LABEL=APP" ... > benchmarks/run_instructions.md
 set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "${repo_dir}/benchmarks/machine_stamp.sh"
 model="${repo_dir}/data/osim/paper_sim1.osim"
 if [[ $# -eq 0 ]]; then
     echo "usage: bash benchmarks/run_instructions.sh \"LABEL=APP\" ..." >&2
@@ -14,11 +15,13 @@ if [[ $# -eq 0 ]]; then
 fi
 work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
-echo "Instructions of \`musclesim run data/osim/paper_sim1.osim\` (the default), $(date -u +%Y-%m-%d)"
-echo "(\`bash benchmarks/run_instructions.sh\`, callgrind)"
+echo "Instructions of \`musclesim run data/osim/paper_sim1.osim\` (the default), $(machine_stamp "${repo_dir}")"
+echo "(\`bash benchmarks/run_instructions.sh\`, callgrind). Evaluations: the derivative evaluations the run"
+echo "reports; musclesim's integrators make them by plain code (model/PinTreeDynamics.h), so the part"
+echo "inside Simbody's System::realize is what is left: the run's start and the changes of method."
 echo
 writing=()
-echo "| app | whole process | in System::realize | realizations | per realization |"
+echo "| app | whole process | in System::realize | evaluations | realize per evaluation |"
 echo "|---|---|---|---|---|"
 for entry in "$@"; do
     label="${entry%%=*}" app="${entry#*=}"

@@ -9,7 +9,8 @@
 #   BASELINE_APP=/path/to/other/build/bin/musclesim bash benchmarks/same_results.sh [BUILD_DIR]
 #
 # Cases: every model in models/ with every integrator, a delayed reflex (a state with history),
-# the stretch test and the pendulum test. Prints one line per case; exit 1 if any differ.
+# the study, a sweep (its summary, record, manifest and every run's table), the stretch test and
+# the pendulum test. Prints one line per case; exit 1 if any differ.
 set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${1:-${repo_dir}/build}"
@@ -53,17 +54,22 @@ compare() {
     cases=$((cases + 1))
     # Figures and animations are left out (their bytes may embed tool versions), and so are the
     # header lines that name the app or the output folder (the command that made a table).
-    local file found=0 same=1
-    for file in "${a}"/*; do
+    local file relative order found=0 same=1
+    while IFS= read -r file; do
         case "${file}" in *.png | *.gif) continue ;; esac
         found=1
-        if ! cmp -s <(grep -vF -e "${app}" -e "${a}" "${file}" | canonical /dev/stdin) \
-            <(grep -vF -e "${BASELINE_APP}" -e "${b}" "${b}/$(basename "${file}")" |
-                canonical /dev/stdin); then
+        relative="${file#"${a}"/}"
+        # A shard's completion record lists runs in the order they finished, which the threads
+        # decide: its lines are compared as a set.
+        order=cat
+        case "${relative}" in progress_shard_*) order=sort ;; esac
+        if ! cmp -s <(grep -vF -e "${app}" -e "${a}" "${file}" | canonical /dev/stdin | ${order}) \
+            <(grep -vF -e "${BASELINE_APP}" -e "${b}" "${b}/${relative}" 2> /dev/null |
+                canonical /dev/stdin | ${order}); then
             same=0
-            echo "DIFFERENT  ${name}: $(basename "${file}")"
+            echo "DIFFERENT  ${name}: ${relative}"
         fi
-    done
+    done < <(find "${a}" -type f | sort)
     if [[ "${found}" -eq 0 ]]; then
         echo "NO OUTPUT  ${name}"
         same=0
@@ -82,6 +88,9 @@ done
 compare study_arm_delayed_reflex run "${repo_dir}/models/study_arm.osim" \
     --reflex "tsrt:threshold_deg=60,stretch=decreasing,gain_per_rad=2,delay_ms=30" --out OUT/run.sto
 compare spastic_arm_stretch stretch "${repo_dir}/models/spastic_arm.osim" --out-dir OUT
+compare study study --out-dir OUT
+compare study_arm_sweep sweep "${repo_dir}/models/study_arm.osim" --threads 2 \
+    --grid biceps.max_isometric_force=80:160:3 --grid biceps.fiber_damping=0:0.2:2 --out-dir OUT
 compare spastic_arm_pendulum pendulum "${repo_dir}/models/spastic_arm.osim" --release 90 \
     --out-dir OUT
 

@@ -3,13 +3,14 @@
 # folders): the same 64 runs of the study arm (10 s, the default auto at 1e-5, strengths
 # 50-200 N) on 1 and on 2 threads, alternating, 5 times each, with --save full and summary.
 # Prints a Markdown table: the median wall time of each and the speed-up of 2 threads over 1.
-# With BASELINE_APP (another build's bin/musclesim, e.g. of the commit issue 17 started from),
+# With BASELINE_APP (another build's bin/musclesim, e.g. of the commit a change started from),
 # also that app's sweep of the same runs on 1 thread, alternating with this build's, and the
 # ratios (a baseline without --save writes every run's table, as --save full does).
 #
 #   [BASELINE_APP=...] bash benchmarks/sweep_throughput.sh [BUILD_DIR] > benchmarks/sweep_throughput.md
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "${repo}/benchmarks/machine_stamp.sh"
 build="${1:-${repo}/build}"
 app="${build}/bin/musclesim"
 model="${repo}/models/study_arm.osim"
@@ -35,7 +36,7 @@ elapsed_ms() { # threads save [app]
 }
 median() { printf '%s\n' "$@" | sort -n | awk '{ t[NR] = $1 } END { print t[int((NR + 1) / 2)] }'; }
 
-echo "Sweep throughput, $(date -u +%Y-%m-%d), $(nproc) cores, commit $(git -C "${repo}" rev-parse --short HEAD)"
+echo "Sweep throughput, $(machine_stamp "${repo}")"
 echo "(\`bash benchmarks/sweep_throughput.sh\`: 64 runs of 10 s, median of 5 alternating runs)"
 echo
 echo "| --save | 1 thread | 2 threads | speed-up | per run, 1 thread |"

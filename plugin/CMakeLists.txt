@@ -1,4 +1,6 @@
 # The musclesim library, in layers (docs/ARCHITECTURE.md):
+# - musclesim::base — what every layer shares and that needs only the standard library: parameter
+#   errors, numbers as text, the numeric constants of OpenSim and Simbody.
 # - musclesim::physics — the muscle as plain code of scalars (activation dynamics, Millard curves,
 #   pennation, the equilibrium solve, excitation functions). It links nothing and is compiled
 #   without Simbody's include directories, so a physics file that includes Simbody fails to build.
@@ -6,6 +8,21 @@
 #   description, integrators, simulation, logging).
 # - musclesim::io — file formats (below), so embedders need not link them.
 # Exported for find_package(musclesim) and add_subdirectory alike.
+add_library(musclesim_base
+    src/base/NumberText.cpp
+    src/base/ParameterError.cpp
+)
+add_library(musclesim::base ALIAS musclesim_base)
+set_target_properties(musclesim_base PROPERTIES
+    OUTPUT_NAME musclesim_base
+    EXPORT_NAME base
+    POSITION_INDEPENDENT_CODE ON)
+target_compile_features(musclesim_base PUBLIC cxx_std_17)
+target_include_directories(musclesim_base PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+musclesim_set_warnings(musclesim_base)
+
 add_library(musclesim_physics
     src/physics/CoordinateLimit.cpp
     src/physics/Excitation.cpp
@@ -22,8 +39,6 @@ add_library(musclesim_physics
     src/physics/MillardMuscle.cpp
     src/physics/MillardSolution.cpp
     src/physics/MillardEquilibrium.cpp
-    src/physics/NumberText.cpp
-    src/physics/ParameterError.cpp
     src/physics/curves/CurveCorner.cpp
     src/physics/curves/ForceVelocityKnots.cpp
     src/physics/curves/SegmentedQuinticBezierCurve.cpp
@@ -45,6 +60,7 @@ target_include_directories(musclesim_physics
         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE
         ${CMAKE_CURRENT_SOURCE_DIR}/src/physics)
+target_link_libraries(musclesim_physics PUBLIC musclesim_base)
 musclesim_set_warnings(musclesim_physics)
 
 add_library(musclesim_plugin
@@ -167,7 +183,7 @@ target_precompile_headers(musclesim_sweep REUSE_FROM musclesim_plugin)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS musclesim_physics musclesim_plugin musclesim_io musclesim_sweep EXPORT musclesimTargets
+install(TARGETS musclesim_base musclesim_physics musclesim_plugin musclesim_io musclesim_sweep EXPORT musclesimTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -51,8 +51,9 @@ foreach(test ActivationDynamicsTest ExcitationTest CurveReferenceTest CurveInvar
         RampAndHoldTest)
     musclesim_add_physics_test(${test})
 endforeach()
-# Every public physics header compiles on its own against musclesim::physics alone.
+# Every public base and physics header compiles on its own against musclesim::physics alone.
 file(GLOB_RECURSE physics_headers RELATIVE ${PROJECT_SOURCE_DIR}/plugin/include
+     ${PROJECT_SOURCE_DIR}/plugin/include/musclesim/base/*.h
      ${PROJECT_SOURCE_DIR}/plugin/include/musclesim/physics/*.h)
 set(physics_header_sources)
 foreach(header ${physics_headers})
@@ -112,3 +113,32 @@ add_test(NAME app.demo COMMAND musclesim demo --out-dir ${CMAKE_CURRENT_BINARY_D
 set_tests_properties(app.demo PROPERTIES PASS_REGULAR_EXPRESSION "Wrote .*demo_curves.csv")
 add_test(NAME app.no_subcommand COMMAND musclesim)
 set_tests_properties(app.no_subcommand PROPERTIES WILL_FAIL TRUE)
+
+# The repository checks (tests/repository/): every #include against docs/ARCHITECTURE.md's layer
+# table, every cited path against the repository, and the test that each check catches what it
+# exists to catch (a violation planted in a copy of the tree). They run with the interpreter the
+# Python module is built for (cmake/setup.sh names Debian's, which has pytest) when one is named.
+if(Python_EXECUTABLE AND NOT Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE "${Python_EXECUTABLE}")
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME repository.layers
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/repository/check_layers.py
+                     ${PROJECT_SOURCE_DIR})
+    add_test(NAME repository.references
+             COMMAND ${Python3_EXECUTABLE}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/repository/check_references.py ${PROJECT_SOURCE_DIR})
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
+                    RESULT_VARIABLE musclesim_no_pytest OUTPUT_QUIET ERROR_QUIET)
+    if(musclesim_no_pytest EQUAL 0)
+        add_test(NAME repository.checks_catch_planted_violations
+                 COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                         ${CMAKE_CURRENT_SOURCE_DIR}/repository)
+    else()
+        message(STATUS "musclesim: repository.checks_catch_planted_violations not registered "
+                       "(no pytest for ${Python3_EXECUTABLE})")
+    endif()
+else()
+    message(STATUS "musclesim: the repository checks need a Python 3 interpreter; not registered")
+endif()

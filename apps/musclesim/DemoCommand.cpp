@@ -97,7 +97,7 @@ void activationDemo(const std::filesystem::path& directory) {
 
 void curveDemo(const std::filesystem::path& directory) {
     // As the default (damped) muscle resolves them: active force-length floor 0, force-velocity
-    // end slopes 0, the inverse with end slopes half the near-vmax slopes (MODEL_SPEC §1.3).
+    // end slopes 0, the inverse with end slopes half the near-vmax slopes (docs/PHYSICS.md §1.2).
     ActiveForceLengthParameters active_parameters;
     active_parameters.minimum_value = 0.0;
     const ActiveForceLengthCurve active(active_parameters);

@@ -1,8 +1,8 @@
 #include "StretchCommand.h"
 
 #include "StretchReport.h"
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/AtomicFile.h"
-#include "musclesim/physics/NumberText.h"
 
 #include <cmath>
 #include <cstdio>

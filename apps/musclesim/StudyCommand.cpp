@@ -3,6 +3,7 @@
 #include "Outputs.h"
 #include "Provenance.h"
 #include "StudySpasticity.h"
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/Animation.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/OsimReader.h"
@@ -10,7 +11,6 @@
 #include "musclesim/io/ResultTable.h"
 #include "musclesim/io/Sto.h"
 #include "musclesim/model/ArmModels.h"
-#include "musclesim/physics/NumberText.h"
 #include "musclesim/simulation/TrajectoryStatistics.h"
 
 #include <array>

@@ -4,8 +4,8 @@
 // of the spastic biceps on the study's arm (StretchReport.h).
 //
 // The two biceps differ only in their tonic stretch reflex threshold (TSRT, Levin and Feldman's λ
-// model; SPASTICITY.md A6.1), each a TSRT law with μ = 0.25 s (stroke subjects' mean), gain 1 per
-// rad, a 30 ms transmission delay, the summed excitation clamped to [0, 1]:
+// model; Calota, Feldman and Levin 2008), each a TSRT law with μ = 0.25 s (stroke subjects' mean),
+// gain 1 per rad, a 30 ms transmission delay, the summed excitation clamped to [0, 1]:
 // - spastic: λ = 85° of elbow flexion, at the severe end of the stroke range 33-88° (simulation
 //   1's arm never extends below 79°, so a milder threshold would never act in it): stretching
 //   the elbow past it, or quickly towards it, excites the biceps;

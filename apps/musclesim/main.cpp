@@ -14,8 +14,8 @@
 #include "SweepCommand.h"
 #include "SweepMergeCommand.h"
 
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/ReflexText.h"
-#include "musclesim/physics/NumberText.h"
 
 #include <CLI/CLI.hpp>
 

@@ -2,13 +2,13 @@
 // same excitation and reflex forms, same messages), simulated with the GIL released, its result as
 // NumPy arrays that view the C++ table without copying.
 
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/ControlsFile.h"
 #include "musclesim/io/ExcitationText.h"
 #include "musclesim/io/ModelListing.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/ReflexText.h"
 #include "musclesim/io/ResultTable.h"
-#include "musclesim/physics/NumberText.h"
 #include "musclesim/simulation/AccuracyCalibration.h"
 #include "musclesim/simulation/PendulumTest.h"
 #include "musclesim/simulation/Simulation.h"

@@ -6,9 +6,9 @@
 #include "support/CsvTable.h"
 #include "support/TempFolder.h"
 
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/Plot.h"
 #include "musclesim/io/Sto.h"
-#include "musclesim/physics/NumberText.h"
 
 #include <gtest/gtest.h>
 
@@ -74,7 +74,7 @@ TEST_F(AppCli, RunAtAccuracy1e9ReproducesOpenSim) {
     const auto force = ours.getColumn("fiber_force"),
                ref_force = reference.getColumn("fiber_force");
     for (std::size_t i = 0; i < angle.size(); ++i) {
-        EXPECT_NEAR(angle[i], ref_angle[i], 1e-5) << i; // the bounds
+        EXPECT_NEAR(angle[i], ref_angle[i], 1e-5) << i; // a whole run's promised agreement
         EXPECT_NEAR(force[i], ref_force[i], 1e-4) << i;
     }
 }
@@ -358,7 +358,15 @@ TEST_F(AppCli, StudyFillsTheResultsFolder) {
     std::ifstream summary(path("results/study_summary.md"));
     const std::string text((std::istreambuf_iterator<char>(summary)),
                            std::istreambuf_iterator<char>());
-    EXPECT_TRUE(contains(text, "| 1 (0.5, 3, 0.3, 1) | 79.44° at 0.47 s")) << text;
+    // The table the README and docs/STUDY.md show, row for row.
+    for (const char* row : {"| 1 (0.5, 3, 0.3, 1) | 79.44° at 0.47 s | 108.14° at 3.00 s | 108.13° "
+                            "| 23.69 N at 0.33 s |",
+                            "| 2 (3, 7, 0.3, 1) | 79.44° at 0.47 s | 108.13° at 6.96 s | 108.13° | "
+                            "23.69 N at 0.33 s |",
+                            "| 3 (1, 10, 0.5, 1) | 89.78° at 0.03 s | 108.13° at 9.96 s | 108.13° "
+                            "| 27.76 N at 0.04 s |"}) {
+        EXPECT_TRUE(contains(text, row)) << row << "\n" << text;
+    }
     EXPECT_TRUE(contains(text, "What the study reports")) << text;
     // Every run's last row is at 10 s.
     EXPECT_EQ(test::CsvTable::read(path("results/study_sim3.csv")).getColumn("time").back(), 10.0);

@@ -10,10 +10,10 @@
 #include "support/InterpolationRefusal.h"
 #include "support/UnactuatedArm.h"
 
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
 #include "musclesim/integrators/StepControl.h"
 #include "musclesim/model/ArmModels.h"
-#include "musclesim/physics/ParameterError.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <gtest/gtest.h>

@@ -5,10 +5,10 @@
 
 #include "support/TempFolder.h"
 
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/Sto.h"
 #include "musclesim/model/BuiltModel.h"
-#include "musclesim/physics/NumberText.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <gtest/gtest.h>

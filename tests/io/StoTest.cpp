@@ -3,10 +3,10 @@
 #include "support/CsvTable.h"
 #include "support/TempFolder.h"
 
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/CsvWriter.h"
 #include "musclesim/io/Sto.h"
 #include "musclesim/model/ArmModels.h"
-#include "musclesim/physics/NumberText.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <gtest/gtest.h>

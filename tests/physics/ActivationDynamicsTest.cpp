@@ -3,8 +3,8 @@
 
 #include "support/CsvTable.h"
 
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/physics/ActivationDynamics.h"
-#include "musclesim/physics/ParameterError.h"
 
 #include <gtest/gtest.h>
 
@@ -40,7 +40,7 @@ TEST(ActivationDynamicsReference, MatchesOpenSimDerivativeOnEveryGridPoint) {
             // Same operations as OpenSim: an exact zero should come out as zero (1e-15 allowed).
             EXPECT_NEAR(actual, 0.0, 1e-15) << "a = " << a << ", u = " << u;
         } else {
-            // 1e-12 relative: a few ulps of a handful of operations; the bound.
+            // 1e-12 relative: a few ulps of a handful of operations.
             EXPECT_NEAR(actual, expected, 1e-12 * std::abs(expected))
                 << "a = " << a << ", u = " << u;
         }
@@ -315,7 +315,7 @@ TEST(ActivationParameterValidation, RejectsOutOfRangeValuesWithActionableMessage
 }
 
 TEST(ActivationParameterValidation, AcceptsZeroMinimumActivation) {
-    // The damped and rigid-tendon muscles allow a_min = 0 (MODEL_SPEC §13).
+    // The damped and rigid-tendon muscles allow a_min = 0 (docs/PHYSICS.md §1.2).
     ActivationParameters p;
     p.minimum_activation = 0.0;
     const ActivationDynamics model(p);

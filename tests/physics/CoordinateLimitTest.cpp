@@ -3,7 +3,7 @@
 // spring torque, damping phased in like the stiffness, and the properties it refuses.
 
 #include "musclesim/physics/CoordinateLimit.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <gtest/gtest.h>
 

@@ -71,7 +71,8 @@ TEST(CurveAnchors, HoldExactly) {
     EXPECT_NEAR(fpe.calcValue(1.7), 1.0, kTol);
 }
 
-// ---- The spec's self-check values (MODEL_SPEC §3.11, an independent evaluation) -----------------
+// ---- The spec's self-check values (computed by hand from docs/PHYSICS.md §3, not by OpenSim)
+// -----------------
 
 struct SpecSample {
     std::string curve;
@@ -119,7 +120,7 @@ TEST(CurveSpecSamples, AgreeWithIndependentEvaluation) {
 }
 
 TEST(CurveSpecSamples, ControlPointsOfTheDefaultTendonCurve) {
-    // MODEL_SPEC §3.11, 10 significant digits.
+    // Computed by hand from docs/PHYSICS.md §3.7, 10 significant digits.
     const auto segments = TendonForceLengthCurve().getSegments();
     ASSERT_EQ(segments.size(), 2u);
     EXPECT_NEAR(segments[0].x[1], 1.001856061, 1e-9);

@@ -1,7 +1,7 @@
 // Bad curve parameters are refused with a message that names the curve, the parameter, the value
-// and what is allowed. Each rule of MODEL_SPEC §3.5-§3.9 has its case.
+// and what is allowed. Each rule of docs/PHYSICS.md §3.3-§3.7 has its case.
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/physics/curves/ActiveForceLengthCurve.h"
 #include "musclesim/physics/curves/FiberForceLengthCurve.h"
 #include "musclesim/physics/curves/ForceVelocityInverseCurve.h"

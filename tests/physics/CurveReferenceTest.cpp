@@ -19,7 +19,7 @@
 namespace musclesim {
 namespace {
 
-// The issue asks 1e-9 / 1e-7 / 1e-5. Reached (max over every grid point of all 15 tables, printed
+// Promised: 1e-9 / 1e-7 / 1e-5. Reached (max over every grid point of all 15 tables, printed
 // by this test): value 4.9e-13, first derivative 5.1e-11, second derivative 1.2e-7, all three worst
 // on the tendon curve's toe just above slack, where its second derivative is ~5e3 and changes fast:
 // OpenSim stops its u-solve at |X(u) - x| <= 2.2e-14, and that x error times the steep slope (and

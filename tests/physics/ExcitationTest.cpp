@@ -1,8 +1,8 @@
-// Excitation sources: OpenSim's StepFunction against its closed form (MODEL_SPEC §11), its
+// Excitation sources: OpenSim's StepFunction against its closed form (docs/PHYSICS.md §9), its
 // validation messages, and the reversed step OpenSim accepts (with musclesim's warning).
 
 #include "musclesim/physics/Excitation.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // extrapolation (a ControlSetController's reading of a controls file), the knots at which
 // functions jump, and the validation every function does at construction.
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/physics/functions/ClosedFormFunctions.h"
 #include "musclesim/physics/functions/ControlLinear.h"
 #include "musclesim/physics/functions/PiecewiseFunctions.h"

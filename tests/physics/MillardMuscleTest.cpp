@@ -2,7 +2,7 @@
 // formulations' defining relations, the minimum-length clamp, pennation, and energy.
 
 #include "musclesim/physics/MillardMuscle.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <gtest/gtest.h>
 
@@ -25,7 +25,8 @@ MillardMuscleParameters studyBiceps() {
     return p;
 }
 
-// ---- Configuration resolution (MODEL_SPEC §1.3) ------------------------------------------------
+// ---- Configuration resolution (docs/PHYSICS.md §1.2)
+// ------------------------------------------------
 
 TEST(MillardConfiguration, DampedDefaultResolvesTheActiveForceLengthFloorToZero) {
     // The physics core logs nothing (it cannot: musclesim::physics does not link the log);
@@ -115,7 +116,7 @@ TEST(MillardConfiguration, RefusesWhatOpenSimRefuses) {
     p.force_velocity.concentric_slope_near_vmax = 1e-9;
     EXPECT_EQ(errorOf(p), "biceps: ForceVelocityCurve.concentric_slope_near_vmax = 1e-09 is out "
                           "of range; allowed: concentric_slope_near_vmax >= 1.49e-8");
-    // The damped model accepts a zero minimum activation (MODEL_SPEC §13).
+    // The damped model accepts a zero minimum activation (docs/PHYSICS.md §1.2).
     p = studyBiceps();
     p.activation.minimum_activation = 0.0;
     p.min_control = 0.0;
@@ -156,8 +157,8 @@ TEST(MillardFormulations, DampedVelocityBalancesFiberAndTendon) {
 }
 
 TEST(MillardFormulations, DampedVelocityIsTheEquilibriumRootAtRandomStates) {
-    // The solved ṽ against the root of MODEL_SPEC §6.3's residual found by bisection over the
-    // force-velocity curve's calcValue (independent of the solve in the curve's parameter), at
+    // The solved ṽ against the root of the residual of docs/PHYSICS.md §5.2 found by bisection over
+    // the force-velocity curve's calcValue (independent of the solve in the curve's parameter), at
     // random states from deep shortening to fast lengthening, with damping and pennation varied.
     std::mt19937 random(17);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -178,8 +179,9 @@ TEST(MillardFormulations, DampedVelocityIsTheEquilibriumRootAtRandomStates) {
         const ForceVelocityCurve& f_v = muscle.getForceVelocityCurve();
         const double F_o = p.max_isometric_force, cos_phi = out.cos_pennation_angle;
         const auto residual_N = [&](double v) {
-            return F_o * (out.activation * out.active_force_length_multiplier * f_v.calcValue(v) +
-                          out.passive_force_multiplier + p.fiber_damping * v) *
+            return F_o *
+                       (out.activation * out.active_force_length_multiplier * f_v.calcValue(v) +
+                        out.passive_force_multiplier + p.fiber_damping * v) *
                        cos_phi -
                    out.tendon_force_N;
         };

@@ -2,7 +2,7 @@
 // speed between its corners, and its speed and acceleration are the exact derivatives of its
 // angle (Simbody requires that of a prescribed motion), continuous across every corner.
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/physics/motions/PrescribedAngle.h"
 
 #include <gtest/gtest.h>

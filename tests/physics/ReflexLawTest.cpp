@@ -2,7 +2,7 @@
 // threshold case included, and their parameter checks.
 
 #include "musclesim/physics/reflexes/ReflexLaw.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <gtest/gtest.h>
 

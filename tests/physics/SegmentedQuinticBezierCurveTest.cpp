@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <cmath>
 #include <vector>

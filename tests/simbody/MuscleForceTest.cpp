@@ -5,8 +5,8 @@
 #include "support/FailingExcitation.h"
 #include "support/UnactuatedArm.h"
 
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/model/ArmModels.h"
-#include "musclesim/physics/ParameterError.h"
 #include "musclesim/simulation/Simulation.h"
 #include "musclesim/support/Log.h"
 
@@ -166,7 +166,7 @@ TEST(MuscleForceStates, OneMuscleSolutionPerRealizationAndANewOneWhenZChanges) {
     *count = 0;
     model.getSystem().realize(state, Stage::Acceleration);
     // The force (calcForce) and the state derivatives (realizeDynamics) share one solution:
-    // the "no repeated curve evaluation within one realization".
+    // no curve is evaluated twice within one realization.
     EXPECT_EQ(*count, 1);
     const double force_at_0_2_N = biceps.getOutputs(state).fiber_force_N;
     EXPECT_EQ(*count, 1);

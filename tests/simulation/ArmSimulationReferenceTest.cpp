@@ -67,14 +67,14 @@ std::vector<SimulationCase> reflexCases() {
 
 struct Tolerance {
     const char* column;
-    double asked;   // the issue's bound
-    double reached; // this test's bound: ~10x the worst error measured over the four runs
+    double promised; // the agreement a whole run at accuracy 1e-9 must reach
+    double reached;  // this test's bound: ~10x the worst error measured over the four runs
 };
 
 // Measured worst over the four runs: elbow angle 1.8e-9 rad, activation 4.5e-9, fiber length
 // 5.4e-10 m, fiber and tendon force 1.5e-6 N, fiber velocity 1.4e-7 m/s (all on the README arm) --
 // the size of OpenSim's own reproducibility (5.5e-9 rad, 2.3e-8, 1.4e-9 m, 3.6e-6 N:
-// shared/reference/README.md). The bounds are ~10x the measured errors, well inside the issue's.
+// data/README.md). The bounds are ~10x the measured errors, well inside the promised ones.
 // The five excitation-function runs stay inside them (worst: SimmSpline, 2.9e-9 rad, activation
 // 1.9e-8, 3.0e-10 m, 1.1e-6 N, around its fastest rise at ~3 s; excitations equal to the bit).
 constexpr Tolerance kTolerances[] = {
@@ -84,15 +84,15 @@ constexpr Tolerance kTolerances[] = {
     {"fiber_velocity", 1e-5, 1.5e-6},
 };
 
-constexpr bool reachedWithinAsked() {
+constexpr bool reachedWithinPromised() {
     for (const Tolerance& t : kTolerances) {
-        if (t.reached > t.asked) {
+        if (t.reached > t.promised) {
             return false;
         }
     }
     return true;
 }
-static_assert(reachedWithinAsked(), "a bound looser than the issue asks");
+static_assert(reachedWithinPromised(), "a bound looser than promised");
 
 class ArmSimulationReference : public ::testing::TestWithParam<SimulationCase> {};
 

@@ -2,8 +2,8 @@
 // rigid pendulum's exact solution says, and a spastic reflex braking and damping the swings.
 
 #include "musclesim/simulation/PendulumTest.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/io/OsimReader.h"
-#include "musclesim/physics/ParameterError.h"
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 // balanced against the muscle's in the holds. Bad input is refused by name.
 
 #include "musclesim/simulation/StretchTest.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/io/OsimReader.h"
-#include "musclesim/physics/ParameterError.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 const std::string kStudyArm = std::string(MUSCLESIM_MODELS_DIR) + "/study_arm.osim";
 
-// A stroke-typical spastic biceps (SPASTICITY.md A6.1: TSRT 33-88°, μ 0.13-0.36 s).
+// A stroke-typical spastic biceps (Calota, Feldman and Levin 2008: TSRT 33-88°, μ 0.13-0.36 s).
 constexpr double kThreshold_rad = 40.0 * kDeg;
 constexpr double kSensitivity_s = 0.25;
 constexpr double kGain_per_rad = 1.0;

@@ -9,7 +9,7 @@
 //   I q̈ = −m g d sin q + r T,  with I the radius inertia about the elbow and d its mass-center
 //   distance from the elbow, T the tendon force.
 // Integrated by Runge-Kutta-Merson (4th order, 5 stages, embedded error estimate) with Simbody's
-// step-size controller (MODEL_SPEC §12).
+// step-size controller (docs/PHYSICS.md §10).
 
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/physics/MillardMuscle.h"

@@ -2,9 +2,9 @@
 // What simulate() says when asked for interpolated outputs from an integrator that does not
 // offer them.
 
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/model/BuiltModel.h"
-#include "musclesim/physics/ParameterError.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <string>

@@ -1,7 +1,7 @@
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
 
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/integrators/StepControl.h"
-#include "musclesim/physics/ParameterError.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "musclesim/integrators/StepControl.h"
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@ using namespace SimTK;
 
 namespace {
 
-// Simbody's step-size controller (MODEL_SPEC §12).
+// Simbody's step-size controller (docs/PHYSICS.md §10).
 constexpr double kSafety = 0.9;
 constexpr double kMaxGrowth = 5.0;
 constexpr double kMaxShrink = 0.1;

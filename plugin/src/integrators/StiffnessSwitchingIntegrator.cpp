@@ -2,7 +2,7 @@
 
 #include "musclesim/integrators/StepControl.h"
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <algorithm>
 #include <cmath>

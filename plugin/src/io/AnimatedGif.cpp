@@ -6,7 +6,7 @@
 
 #include "Gnuplot.h"
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 
 #include "musclesim/io/Animation.h"
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 #include "musclesim/simulation/TrajectoryColumns.h"
 
 #include <algorithm>

@@ -2,8 +2,8 @@
 
 #include "OsimElement.h"
 
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/io/Sto.h"
-#include "musclesim/physics/ParameterError.h"
 #include "musclesim/physics/functions/ControlLinear.h"
 #include "musclesim/physics/functions/PiecewiseFunctions.h"
 #include "musclesim/simbody/GcvSpline.h"

@@ -1,8 +1,8 @@
 #include "musclesim/io/ExcitationText.h"
 
+#include "musclesim/base/NumberText.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/io/ControlsFile.h"
-#include "musclesim/physics/NumberText.h"
-#include "musclesim/physics/ParameterError.h"
 #include "musclesim/physics/functions/ClosedFormFunctions.h"
 #include "musclesim/physics/functions/PiecewiseFunctions.h"
 #include "musclesim/physics/functions/SimmSpline.h"

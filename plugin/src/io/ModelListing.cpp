@@ -1,6 +1,6 @@
 #include "musclesim/io/ModelListing.h"
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 
 #include <optional>
 

@@ -2,10 +2,10 @@
 
 #include "OsimFunctions.h"
 
+#include "musclesim/base/NumberText.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/io/ControlsFile.h"
 #include "musclesim/io/ReflexText.h"
-#include "musclesim/physics/NumberText.h"
-#include "musclesim/physics/ParameterError.h"
 #include "musclesim/support/Log.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "OsimElement.h"
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 
 #include <sstream>
 

@@ -1,6 +1,6 @@
 #include "OsimFunctions.h"
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/physics/functions/ClosedFormFunctions.h"
 #include "musclesim/physics/functions/PiecewiseFunctions.h"
 #include "musclesim/physics/functions/SimmSpline.h"

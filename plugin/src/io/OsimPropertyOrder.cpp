@@ -1,7 +1,6 @@
 // OpenSim 4.5.2's order of the properties musclesim reads, per object type: the order of the
 // classes' property declarations, base class first, as OpenSim's Object::print writes them (the
-// files in data/osim/ and the order of the defaults OpenSim lists in ../shared/reference's
-// defaults.txt show it). Only the relative order matters.
+// files in data/osim/ and data/simulations_t2/ show it). Only the relative order matters.
 
 #include "OsimPropertyOrder.h"
 

@@ -6,7 +6,7 @@
 #include "OsimFunctions.h"
 #include "OsimSettings.h"
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <cstdlib>
 #include <map>

@@ -5,7 +5,7 @@
 
 #include "OsimPropertyOrder.h"
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 
 #include <sstream>
 

@@ -2,7 +2,7 @@
 
 #include "Gnuplot.h"
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 
 #include <cstdio>
 

@@ -1,9 +1,9 @@
 #include "musclesim/io/ResultTable.h"
 
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/CsvWriter.h"
 #include "musclesim/io/Sto.h"
-#include "musclesim/physics/NumberText.h"
 
 #include <cstdio>
 #include <stdexcept>

@@ -1,8 +1,8 @@
 #include "musclesim/io/Sto.h"
 
 #include "NumberLine.h"
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/AtomicFile.h"
-#include "musclesim/physics/NumberText.h"
 
 #include <algorithm>
 #include <cstdio>

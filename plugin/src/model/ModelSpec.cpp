@@ -1,6 +1,6 @@
 #include "musclesim/model/ModelSpec.h"
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "musclesim/physics/ActivationDynamics.h"
 
-#include "musclesim/physics/NumericConstants.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/NumericConstants.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <algorithm>
 
@@ -46,8 +46,8 @@ ActivationDynamics::ActivationDynamics() : ActivationDynamics(ActivationParamete
 ActivationDynamics::ActivationDynamics(const ActivationParameters& parameters)
     : m_parameters(parameters) {
     const ActivationParameters& p = m_parameters;
-    // OpenSim's own bounds (MODEL_SPEC §2): time constants at least SignificantReal, a_min at most
-    // 1 − SignificantReal. NaN fails every comparison and is rejected too.
+    // OpenSim's own bounds (docs/PHYSICS.md §2): time constants at least SignificantReal, a_min at
+    // most 1 − SignificantReal. NaN fails every comparison and is rejected too.
     requireParameter(p.activation_time_constant_s >= kSignificantReal, kComponent,
                      "activation_time_constant", p.activation_time_constant_s,
                      "activation_time_constant > 0 s (at least 2e-14 s)");

@@ -1,7 +1,7 @@
 #include "MillardConfiguration.h"
 
-#include "musclesim/physics/NumericConstants.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/NumericConstants.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <algorithm>
 

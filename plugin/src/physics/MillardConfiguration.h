@@ -1,6 +1,6 @@
 #pragma once
-// OpenSim's configuration resolution of the Millard muscle (MODEL_SPEC §1.3), done once when the
-// muscle is built. Internal to the library.
+// OpenSim's configuration resolution of the Millard muscle (docs/PHYSICS.md §1.2), done once when
+// the muscle is built. Internal to the library.
 
 #include "musclesim/physics/MillardMuscle.h"
 

@@ -1,10 +1,10 @@
-// The Millard muscle's initial equilibrium (MODEL_SPEC §9.2): OpenSim's damped Newton, and
+// The Millard muscle's initial equilibrium (docs/PHYSICS.md §7): OpenSim's damped Newton, and
 // musclesim's bracketing fallback where OpenSim would give up.
 
 #include "MillardSolution.h"
+#include "musclesim/base/NumberText.h"
+#include "musclesim/base/NumericConstants.h"
 #include "musclesim/physics/MillardMuscle.h"
-#include "musclesim/physics/NumberText.h"
-#include "musclesim/physics/NumericConstants.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,8 +2,8 @@
 
 #include "MillardConfiguration.h"
 #include "MillardSolution.h"
-#include "musclesim/physics/NumericConstants.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/NumericConstants.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@ namespace musclesim {
 namespace {
 
 /// The activation model of a muscle that ignores activation dynamics keeps its own default
-/// minimum (OpenSim skips propagating the muscle's, MODEL_SPEC §2 and §15.4).
+/// minimum (OpenSim skips propagating the muscle's, docs/PHYSICS.md §2).
 const ActivationParameters kActivationSubModelDefaults{};
 
 } // namespace

@@ -1,7 +1,7 @@
 #include "MillardSolution.h"
 
-#include "musclesim/physics/NumberText.h"
-#include "musclesim/physics/NumericConstants.h"
+#include "musclesim/base/NumberText.h"
+#include "musclesim/base/NumericConstants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -168,7 +168,8 @@ void applyVelocityLevel(const MillardMuscle& muscle, const MuscleInputs& in,
     double v_t = rigid ? 0.0
                        : in.path_lengthening_speed_mps - v_mps * g.cos_pennation +
                              l * g.sin_pennation * phi_dot;
-    // A fiber at its minimum length that would shorten further is held there (MODEL_SPEC §6.4).
+    // A fiber at its minimum length that would shorten further is held there (docs/PHYSICS.md
+    // §5.3).
     const double l_min = muscle.getMinimumFiberLength();
     const bool clamped = (l <= l_min && v_mps <= 0.0) || l < l_min;
     if (clamped) {

@@ -1,6 +1,6 @@
 #pragma once
-// The stages of one evaluation of the Millard muscle (MODEL_SPEC §5-§7), as plain functions of the
-// muscle and its inputs, so each stage reads like its section of the specification. Internal to
+// The stages of one evaluation of the Millard muscle (docs/PHYSICS.md §5), as plain functions of
+// the muscle and its inputs, so each stage reads like its section of the specification. Internal to
 // the library: MillardMuscle::calcOutputs runs them in order; calcInitialEquilibrium shares the
 // geometry.
 
@@ -8,7 +8,7 @@
 
 namespace musclesim::detail {
 
-/// The muscle's geometry at one fiber length (MODEL_SPEC §5).
+/// The muscle's geometry at one fiber length (docs/PHYSICS.md §5.1).
 struct FiberGeometry {
     double fiber_length_m;
     double pennation_angle_rad;

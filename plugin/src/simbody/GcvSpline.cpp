@@ -1,7 +1,7 @@
 #include "musclesim/simbody/GcvSpline.h"
 
-#include "musclesim/physics/NumberText.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/NumberText.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/physics/functions/FunctionData.h"
 
 #include <Simbody.h>

@@ -48,7 +48,7 @@ PathKinematics MusclePath::calcKinematics(const State& state) const {
 
 namespace {
 /// Calls visit(a, p_a_G, b, p_b_G, segment_G, length) for each segment along which the tension
-/// pulls point a toward b (one that has a length and joins two bodies; MODEL_SPEC §8).
+/// pulls point a toward b (one that has a length and joins two bodies; docs/PHYSICS.md §6).
 template <class Visit>
 void forEachPull(const std::vector<PathPoint>& points, const State& state, Visit&& visit) {
     Vec3 previous_G = points[0].body.findStationLocationInGround(state, points[0].p_BP);

@@ -6,7 +6,7 @@
 #include "musclesim/simulation/AccuracyCalibration.h"
 #include "musclesim/simulation/TrajectoryColumns.h"
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/support/Log.h"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
 #include "Stepper.h"
 
+#include "musclesim/base/NumberText.h"
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
 #include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
-#include "musclesim/physics/NumberText.h"
 #include "musclesim/simulation/AccuracyCalibration.h"
 
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "musclesim/simulation/StretchTest.h"
 
 #include "ReflexesOffAndOn.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "musclesim/simulation/TrajectoryStatistics.h"
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <cmath>
 #include <stdexcept>

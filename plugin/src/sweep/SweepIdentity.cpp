@@ -2,7 +2,7 @@
 
 #include "musclesim/simulation/AccuracyCalibration.h"
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 
 #include <cstdint>
 #include <cstdio>

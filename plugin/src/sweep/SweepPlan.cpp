@@ -1,7 +1,7 @@
 #include "musclesim/sweep/SweepPlan.h"
 
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/ExcitationText.h"
-#include "musclesim/physics/NumberText.h"
 
 #include <cmath>
 #include <fstream>

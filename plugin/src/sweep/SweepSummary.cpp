@@ -1,7 +1,7 @@
 #include "musclesim/sweep/SweepSummary.h"
 
+#include "musclesim/base/NumberText.h"
 #include "musclesim/io/AtomicFile.h"
-#include "musclesim/physics/NumberText.h"
 
 #include <cstdio>
 

@@ -25,7 +25,7 @@ namespace musclesim {
 /// `Motion`) is applied at every stage unless it is declared steady. The constructor refuses
 /// anything else, naming the reason.
 ///
-/// Semantics kept from Simbody (MODEL_SPEC §12): an exception while evaluating a trial stage
+/// Semantics kept from Simbody (docs/PHYSICS.md §10): an exception while evaluating a trial stage
 /// rejects the step as if its error were infinite (step ×0.1); a step that can no longer advance
 /// time throws std::runtime_error.
 class BogackiShampineIntegrator {

@@ -1,6 +1,6 @@
 #pragma once
-// The pieces of Simbody's step-size control (MODEL_SPEC §12) that musclesim's integrators share,
-// and where a step ends: for writing an integrator, not for calling one.
+// The pieces of Simbody's step-size control (docs/PHYSICS.md §10) that musclesim's integrators
+// share, and where a step ends: for writing an integrator, not for calling one.
 
 #include <Simbody.h>
 

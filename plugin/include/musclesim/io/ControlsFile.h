@@ -3,7 +3,7 @@
 Controls files: excitations recorded or optimized elsewhere (OpenSim's CMC, a MATLAB or Python
 script), a `.sto` table with a `time` column and one column per actuator, labelled by its
 name or path. OpenSim reads them three ways, which disagree beyond the table's times
-(EXCITATION_FUNCTIONS.md B12); musclesim reproduces each:
+(docs/EXCITATIONS.md, Controls files); musclesim reproduces each:
 
 | reader | between rows | beyond the last / before the first |
 |---|---|---|

@@ -10,7 +10,7 @@ arm (its Tables 1 and 2). Tests, benchmarks and the study command build them fro
 namespace musclesim {
 
 /// The two-body humerus/radius arm of OpenSim's README and of the study, parameterized as in the
-/// reference data (shared/reference/README.md): segment lengths, masses, mass centers measured
+/// reference data (data/README.md): segment lengths, masses, mass centers measured
 /// from the proximal end, central inertias, muscle attachments measured from the proximal joint.
 struct ArmParameters {
     double humerus_mass_kg, radius_mass_kg;

@@ -23,9 +23,9 @@ between bodies:
 - q̇ = u (Simbody's pin), and each muscle's ż from MuscleForce::solve with its path's length and
   speed from the same body kinematics.
 
-It agrees with Simbody's realization to rounding (tests/PinTreeDynamicsTest.cpp). make() refuses
-(returns null) what it does not do: a time-varying prescribed angle, a delayed reflex (its inputs
-live in the State's history), or a state variable it does not know.
+It agrees with Simbody's realization to rounding (tests/model/PinTreeDynamicsTest.cpp). make()
+refuses (returns null) what it does not do: a time-varying prescribed angle, a delayed reflex (its
+inputs live in the State's history), or a state variable it does not know.
 */
 
 #include "musclesim/integrators/ExplicitDerivative.h"

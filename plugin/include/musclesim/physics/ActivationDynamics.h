@@ -3,7 +3,7 @@
 First-order muscle activation dynamics (Thelen 2003; Winters 1995), as OpenSim 4.5.2's
 MuscleFirstOrderActivationDynamicModel computes it, plus the two forms the seed documents describe.
 
-Equation (MODEL_SPEC §2). With the clamped activation ā = clamp(a_min, a, 1):
+Equation (docs/PHYSICS.md §2). With the clamped activation ā = clamp(a_min, a, 1):
 
     τ(u, x) = τ_a (c0 + c1 x)        if u > x   (activation)
             = τ_d / (c0 + c1 x)      otherwise (deactivation)
@@ -11,7 +11,7 @@ Equation (MODEL_SPEC §2). With the clamped activation ā = clamp(a_min, a, 1):
 
 where a is the activation state, u the excitation, τ_a and τ_d the activation and deactivation
 time constants, c0 = 0.5 and c1 = 1.5 Thelen's coefficients. What x and u_d are depends on the
-formulation (MODEL_SPEC §2.1):
+formulation (docs/PHYSICS.md §2.1):
 
 | formulation           | x                               | u_d                  | steady state |
 |-----------------------|---------------------------------|----------------------|---------------------|

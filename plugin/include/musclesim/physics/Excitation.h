@@ -2,7 +2,7 @@
 /** @file
 Excitation sources: the muscle's neural command u(t) [normalized, 0 = none, 1 = full] as a
 function of time. musclesim evaluates the source at the state's time and uses the value raw, as
-OpenSim's PrescribedController does (MODEL_SPEC §2, §11): no clamping.
+OpenSim's PrescribedController does (docs/PHYSICS.md §2, §9): no clamping.
 
 Implement ExcitationSource to drive a muscle with anything else (a feedback controller reads the
 state through MuscleForce instead).
@@ -77,7 +77,7 @@ private:
 /// OpenSim's StepFunction (Simbody's Function::Step): start_value before transition_start_time,
 /// end_value after transition_end_time, and between them the quintic smooth step
 /// S(ξ) = 10ξ³ − 15ξ⁴ + 6ξ⁵ of ξ = (t − t0)/(t1 − t0), whose first and second derivatives vanish at
-/// both ends (MODEL_SPEC §11). Defaults are OpenSim's.
+/// both ends (docs/PHYSICS.md §9). Defaults are OpenSim's.
 class StepExcitation final : public ExcitationSource {
 public:
     struct Parameters {

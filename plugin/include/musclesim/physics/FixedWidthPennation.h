@@ -1,7 +1,7 @@
 #pragma once
 /** @file
 Fixed-width (constant-height parallelogram) pennation, as OpenSim 4.5.2's
-MuscleFixedWidthPennationModel (MODEL_SPEC §4). The fiber keeps a constant height
+MuscleFixedWidthPennationModel (docs/PHYSICS.md §4). The fiber keeps a constant height
 h = l_o sin(α_o) above the tendon, so its pennation angle is φ = asin(h / l) for fiber length l,
 capped at the maximum pennation angle φ_max (which bounds the fiber length from below, since
 h / sin(φ_max) is the shortest fiber that satisfies the cap).

@@ -2,7 +2,7 @@
 /** @file
 The Millard 2012 equilibrium muscle (Millard, Uchida, Seth, Delp 2013, J. Biomech. Eng.
 135(2):021005, doi:10.1115/1.4023390) as OpenSim 4.5.2's Millard2012EquilibriumMuscle computes it
-(MODEL_SPEC §1.3, §4-§10). Plain code of scalars: no Simbody state. MuscleForce maps a Simbody
+(docs/PHYSICS.md §1.2, §4-§8). Plain code of scalars: no Simbody state. MuscleForce maps a Simbody
 state onto calcOutputs() and back.
 
 A Hill-type fiber (active force a f_L(l̃) f_V(ṽ), passive elastic f_PE(l̃), damping β ṽ, all times
@@ -13,17 +13,17 @@ along the tendon:
     F_o (ā f_L f_V(ṽ) + f_PE + β ṽ) cos φ = F_o f_SE(l̃_T)
 
 Three formulations, chosen by `ignore_tendon_compliance` and `fiber_damping` as in OpenSim:
-- ElasticDamped (β >= 0.001, OpenSim's default): Newton on ṽ (MODEL_SPEC §6.3). State: fiber
+- ElasticDamped (β >= 0.001, OpenSim's default): Newton on ṽ (docs/PHYSICS.md §5.2). State: fiber
   length.
 - ElasticUndamped (β < 0.001, resolved to 0): ṽ from the inverse force-velocity curve
-  (MODEL_SPEC §6.2); needs ā > 0 and f_L > 0, hence a_min >= 0.01 and f_L's floor >= 0.1.
-- RigidTendon: tendon length fixed at slack; no fiber-length state (MODEL_SPEC §6.1).
+  (docs/PHYSICS.md §5.2); needs ā > 0 and f_L > 0, hence a_min >= 0.01 and f_L's floor >= 0.1.
+- RigidTendon: tendon length fixed at slack; no fiber-length state (docs/PHYSICS.md §5.2).
 
 Units: lengths m, velocities m/s, forces N, stiffnesses N/m, powers W, energies J, angles rad.
 "Normalized" fiber length and velocity are divided by l_o and l_o v_max; tendon length by l_s;
 forces by F_o.
 
-Construction resolves the configuration as OpenSim's finalize does (MODEL_SPEC §1.3): it may
+Construction resolves the configuration as OpenSim's finalize does (docs/PHYSICS.md §1.2): it may
 change the active force-length floor and the force-velocity end slopes, and sets damping below
 0.001 to 0. Each change is recorded (getConfigurationNotes()), with its message, for the caller to
 report: the physics core logs nothing (MuscleForce logs the notes when the muscle joins a system,
@@ -50,7 +50,7 @@ struct ResolvedMillardConfiguration;
 }
 
 /// Every property of OpenSim's Millard2012EquilibriumMuscle that affects its dynamics, with
-/// OpenSim 4.5.2's defaults (MODEL_SPEC §1). Field names are OpenSim's property names.
+/// OpenSim 4.5.2's defaults (docs/PHYSICS.md §1.1). Field names are OpenSim's property names.
 struct MillardMuscleParameters {
     double max_isometric_force = 1000.0;     ///< F_o [N], > 0
     double optimal_fiber_length = 0.1;       ///< l_o [m], > 0
@@ -80,7 +80,7 @@ struct MillardMuscleParameters {
 enum class MillardFormulation { ElasticDamped, ElasticUndamped, RigidTendon };
 const char* toString(MillardFormulation formulation);
 
-/// A value the configuration resolution changed (MODEL_SPEC §1.3).
+/// A value the configuration resolution changed (docs/PHYSICS.md §1.2).
 struct ConfigurationNote {
     std::string property;          ///< e.g. "ActiveForceLengthCurve.minimum_value"
     double given;                  ///< the value before resolution
@@ -99,7 +99,7 @@ struct MuscleInputs {
     double path_lengthening_speed_mps; ///< dL/dt [m/s]
 };
 
-/// Everything OpenSim reports for this muscle (MODEL_SPEC §10), after §5-§7.
+/// Everything OpenSim reports for this muscle (docs/PHYSICS.md §8), after §5-§7.
 struct MuscleOutputs {
     double activation;                       ///< ā, the clamped activation used [normalized]
     double fiber_length_m;                   ///< l (>= the minimum fiber length)
@@ -141,14 +141,15 @@ struct MuscleOutputs {
     bool clamped;                            ///< fiber at its minimum length and not lengthening
 };
 
-/// Raised when the damped fiber-velocity Newton does not converge (MODEL_SPEC §6.3) or an input
-/// is outside where the model is defined. Inside an integrator trial step the step is rejected.
+/// Raised when the damped fiber-velocity Newton does not converge (docs/PHYSICS.md §5.2) or an
+/// input is outside where the model is defined. Inside an integrator trial step the step is
+/// rejected.
 class MuscleSolveError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
 
-/// Outcome of the initial-equilibrium solve (MODEL_SPEC §9.2).
+/// Outcome of the initial-equilibrium solve (docs/PHYSICS.md §7).
 struct EquilibriumResult {
     enum class Status {
         Converged,            ///< |residual| < tolerance
@@ -176,7 +177,7 @@ class MillardMuscle {
 public:
     /// A muscle with OpenSim's defaults.
     MillardMuscle();
-    /// Validates and resolves `parameters` (MODEL_SPEC §1.3); `name` appears in messages.
+    /// Validates and resolves `parameters` (docs/PHYSICS.md §1.2); `name` appears in messages.
     /// Throws InvalidParameterError naming the parameter when one is out of range.
     MillardMuscle(std::string name, const MillardMuscleParameters& parameters);
 
@@ -204,20 +205,20 @@ public:
 
     bool hasActivationState() const { return !m_parameters.ignore_activation_dynamics; }
     bool hasFiberLengthState() const { return m_formulation != MillardFormulation::RigidTendon; }
-    /// l_min [m]: max(min_norm_active_fiber_length l_o, the pennation bound) (MODEL_SPEC §4.3).
+    /// l_min [m]: max(min_norm_active_fiber_length l_o, the pennation bound) (docs/PHYSICS.md §4).
     double getMinimumFiberLength() const { return m_minimum_fiber_length_m; }
     /// The initial activation state: clamp(a_min, default_activation, 1).
     double getDefaultActivationState() const;
     /// The initial fiber-length state: max(default_fiber_length, l_min).
     double getDefaultFiberLengthState() const;
 
-    /// Solves the muscle at one instant (MODEL_SPEC §5-§7). Throws MuscleSolveError if the
+    /// Solves the muscle at one instant (docs/PHYSICS.md §5). Throws MuscleSolveError if the
     /// fiber-velocity solve fails or the state is outside the model's domain.
     void calcOutputs(const MuscleInputs& inputs, MuscleOutputs& outputs) const;
     MuscleOutputs calcOutputs(const MuscleInputs& inputs) const;
 
     /// The fiber length at which fiber and tendon are in static equilibrium (f_V = 1, no
-    /// damping) at `activation` and path length L, by OpenSim's damped Newton (MODEL_SPEC §9.2).
+    /// damping) at `activation` and path length L, by OpenSim's damped Newton (docs/PHYSICS.md §7).
     /// Where OpenSim's Newton fails with the fiber above its lower bound (OpenSim throws
     /// MuscleCannotEquilibrate), musclesim bisects between the minimum fiber length and the
     /// length that leaves the tendon slack, which always ends: in equilibrium, or with the fiber

@@ -3,7 +3,7 @@
 OpenSim's GCVSpline (Woltring's GCVSPL) as an excitation source. OpenSim fits it with Simbody's
 SplineFitter and evaluates it with Simbody's copy of Woltring's SPLDER; so does musclesim, so the
 two agree to the last bit. That is why it lives beside the Simbody force element rather than in the
-physics core, which links nothing (EXCITATION_FUNCTIONS.md B10).
+physics core, which links nothing (docs/EXCITATIONS.md).
 
 - half_order m = 1, 2, 3, 4 (degree 2m − 1 = 1, 3, 5, 7); error_variance >= 0 (0, OpenSim's
   default, interpolates; a negative value, which OpenSim reads as "choose by generalized

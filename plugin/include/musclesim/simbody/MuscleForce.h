@@ -28,7 +28,7 @@ Typical use:
     biceps.equilibrate(state); // OpenSim's equilibrateMuscles for this muscle
 @endcode
 
-Numerical trouble follows OpenSim (MODEL_SPEC §12-§13): a fiber at its minimum length is clamped
+Numerical trouble follows OpenSim (docs/PHYSICS.md §10): a fiber at its minimum length is clamped
 (getOutputs(state).clamped); a fiber-velocity solve that fails throws MuscleSolveError, which
 Simbody's integrators treat as a failed trial step.
 */
@@ -142,8 +142,8 @@ public:
                          int mobility = 0) const;
 
     /// Solves the initial fiber equilibrium at the state's activation and path length and
-    /// stores it (OpenSim's equilibrateMuscles for this muscle, MODEL_SPEC §9). The state must be
-    /// realized to Stage::Position. Throws MuscleCannotEquilibrateError if it fails.
+    /// stores it (OpenSim's equilibrateMuscles for this muscle, docs/PHYSICS.md §7). The state must
+    /// be realized to Stage::Position. Throws MuscleCannotEquilibrateError if it fails.
     EquilibriumResult equilibrate(SimTK::State& state) const;
 
     /// The muscle's equations without a State, for an evaluator that computes the system's

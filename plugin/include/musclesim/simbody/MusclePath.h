@@ -7,7 +7,7 @@ Frame notation: p_BP is point P's location in body B's frame [m]; quantities "in
 in Ground. The path length L is the sum of segment lengths; its lengthening speed dL/dt the sum of
 the segments' relative point velocities along their unit vectors. A tension T >= 0 pulls each
 pair of consecutive points toward each other: point i receives T·e_i and point i+1 receives −T·e_i,
-with e_i the unit vector from point i to point i+1 (MODEL_SPEC §8).
+with e_i the unit vector from point i to point i+1 (docs/PHYSICS.md §6).
 */
 
 #include <Simbody.h>

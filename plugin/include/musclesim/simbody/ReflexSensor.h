@@ -5,7 +5,7 @@ that Simbody's Measure_<double>::Delay can hold its history in the State: the de
 t is the sensor's value at t − d, interpolated linearly in the history of accepted steps (before
 the start: the initial value). The history is an auto-update discrete variable committed only
 when a step is accepted, so trial and rejected evaluations never enter it and copying a State
-copies it (SPASTICITY.md A3.3).
+copies it (the way Simbody's Measure::Delay keeps its history).
 
 A sensor depends on Stage::Dynamics: it reads the muscle's solution, which depends on the
 fiber-length state as well as on q and u.

@@ -8,8 +8,8 @@ namespace musclesim {
 /// least as close to the exact solution as Runge-Kutta-Merson (OpenSim's integrator) at the same
 /// setting a, in fiber force and in elbow angle. Each integrator controls its own local error
 /// estimate, and those estimates are not equally sharp: at the same tolerance the 3(2) pair's
-/// global error falls more slowly than Merson's as the setting is tightened (issue 17's
-/// accuracy study, benchmarks/accuracy_study.md). So each integrator other than Merson is given
+/// global error falls more slowly than Merson's as the setting is tightened (the accuracy
+/// study, benchmarks/accuracy_study_raw.md). So each integrator other than Merson is given
 /// the tolerance
 ///
 ///     tolerance = max(floor, min(a, scale × a^exponent))
@@ -42,14 +42,11 @@ double calcIntegratorTolerance(IntegratorKind kind, double accuracy);
 /// `options.calibrate_accuracy` is false.
 double calcRunTolerance(const SimulationOptions& options);
 
-/// Automatic's choice: bs23-rosw down to this setting, rk-merson's fourth order below it. Since
-/// bs23-rosw evaluates by plain code (model/PinTreeDynamics.h), on study simulation 1, with its
-/// long settled stretch, it is the faster down to 1e-8 at least (integration 21.9 against 134 ms
-/// at 1e-6, 50.2 against 132 at 1e-7, 107 against 157 at 1e-8; benchmarks/RESULTS.md of
-/// 2026-12-20); on the moving arms of benchmarks/accuracy_study.md (4 s, mostly the step) the
-/// two cost about the same at 1e-7 and rk-merson is the cheaper from 1e-8 on. Hence 1e-7: a
-/// tie on the moving arms, 2.6x on the study's. (1e-6 while both evaluated through Simbody's
-/// realization.)
+/// Automatic's choice: bs23-rosw down to this setting, rk-merson's fourth order below it. On
+/// study simulation 1, with its long settled stretch, bs23-rosw is the cheaper down to 1e-8 at
+/// least (benchmarks/RESULTS.md); on the moving arms of benchmarks/accuracy_study.md (4 s, mostly
+/// the step) the two cost about the same at 1e-7 and rk-merson is the cheaper from 1e-8 on.
+/// Hence 1e-7, where neither family of arms pays more than the other's method would cost.
 constexpr double kAutomaticTightestLowOrderAccuracy = 1e-7;
 
 /// `kind` itself, or for Automatic bs23-rosw at accuracy >= kAutomaticTightestLowOrderAccuracy and

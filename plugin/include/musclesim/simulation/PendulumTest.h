@@ -1,6 +1,6 @@
 #pragma once
 /** @file
-The pendulum (drop) test (SPASTICITY.md A6.5, A7 item 6b; Wartenberg's test, Feng and Mak 2002
+The pendulum (drop) test (Wartenberg's test, Feng and Mak 2002
 for the elbow): the limb is held at a release angle, let go under gravity with the muscles relaxed,
 and left to swing; once with the model's reflexes removed and once with them. A spastic reflex
 brakes the first swing, shortens and damps the swings, and may shift where the limb comes to rest.

@@ -1,11 +1,11 @@
 #pragma once
 /** @file
-Forward simulation of a BuiltModel, as OpenSim's Manager does it (MODEL_SPEC §12): an
+Forward simulation of a BuiltModel, as OpenSim's Manager does it (docs/PHYSICS.md §10): an
 error-controlled Simbody integrator (Runge-Kutta-Merson by default) from the initial state (muscles
 equilibrated at t = 0 unless asked not to), with outputs sampled at a fixed interval into a table
 of named columns.
 
-Numerical trouble follows OpenSim (MODEL_SPEC §12-§13): a fiber reaching its minimum length is
+Numerical trouble follows OpenSim (docs/PHYSICS.md §10): a fiber reaching its minimum length is
 clamped and reported once per muscle as a warning with the time and state, and the run goes on; a
 muscle solve that fails inside a trial step makes Simbody reject the step and retry smaller; only
 when the integrator cannot advance does the run stop, and then the result keeps every row computed
@@ -68,7 +68,7 @@ struct SimulationOptions {
     bool interpolate_outputs = false;
     /// No integrator step longer than this [s]. simulate() lowers it to a quarter of the
     /// shortest reflex delay of the model, so a delayed value is always interpolated in the
-    /// recorded history, never extrapolated (SPASTICITY.md A3.3).
+    /// recorded history, never extrapolated.
     double max_step_s = std::numeric_limits<double>::infinity();
     /// true: musclesim's own integrators (bs23, bs23-rosw, auto) evaluate the derivative of a
     /// model of pins and welds by plain code (model/PinTreeDynamics.h), realizing Simbody's

@@ -1,6 +1,6 @@
 #pragma once
 /** @file
-The virtual clinical stretch test (SPASTICITY.md A6.6, A7 item 6): a motor moves a relaxed joint
+The virtual clinical stretch test (docs/CLINICAL_TESTS.md): a motor moves a relaxed joint
 through a constant-velocity ramp-and-hold (physics/motions/PrescribedAngle.h) at several speeds,
 once with the model's reflexes removed (passive) and once with them, and the test reports what a
 clinic measures: the torque the motor needs, the reflex's part of it, the angle at which the

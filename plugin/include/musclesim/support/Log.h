@@ -1,8 +1,8 @@
 #pragma once
 /** @file
 Where musclesim reports what it did on the user's behalf: configuration it resolved as OpenSim does
-(MODEL_SPEC §1.3), and numerical events in a simulation. Messages go to a sink; the default sink
-prints warnings to stderr and drops informational messages. Embedders replace the sink to route
+(docs/PHYSICS.md §1.2), and numerical events in a simulation. Messages go to a sink; the default
+sink prints warnings to stderr and drops informational messages. Embedders replace the sink to route
 messages into their own logging. The sink may be called from any thread; it is called under a lock.
 */
 

@@ -1,8 +1,8 @@
 #include "musclesim/physics/curves/ActiveForceLengthCurve.h"
 
 #include "CurveCorner.h"
-#include "musclesim/physics/NumericConstants.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/NumericConstants.h"
+#include "musclesim/base/ParameterError.h"
 
 namespace musclesim {
 

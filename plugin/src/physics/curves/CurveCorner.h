@@ -1,6 +1,6 @@
 #pragma once
 // Building block of the Millard curves: one quintic Bézier "corner" segment between two points
-// with given slopes (MODEL_SPEC §3.1-§3.2). Internal to the library.
+// with given slopes (docs/PHYSICS.md §3.1). Internal to the library.
 
 #include "musclesim/physics/curves/SegmentedQuinticBezierCurve.h"
 
@@ -15,7 +15,7 @@ struct CurveKnot {
     double slope; // dy/dx at (x, y)
 };
 
-/// Corner parameter c = 0.1 + 0.8 k for a user curviness k in [0, 1] (MODEL_SPEC §3.1).
+/// Corner parameter c = 0.1 + 0.8 k for a user curviness k in [0, 1] (docs/PHYSICS.md §3.1).
 inline double cornerParameterFromCurviness(double curviness) {
     return 0.1 + 0.8 * curviness;
 }

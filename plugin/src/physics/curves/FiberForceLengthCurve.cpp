@@ -1,7 +1,7 @@
 #include "musclesim/physics/curves/FiberForceLengthCurve.h"
 
 #include "CurveCorner.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <algorithm>
 

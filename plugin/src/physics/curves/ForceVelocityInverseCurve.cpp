@@ -1,8 +1,8 @@
 #include "musclesim/physics/curves/ForceVelocityInverseCurve.h"
 
 #include "ForceVelocityKnots.h"
-#include "musclesim/physics/NumericConstants.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/NumericConstants.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <utility>
 

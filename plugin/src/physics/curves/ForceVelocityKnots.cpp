@@ -1,6 +1,6 @@
 #include "ForceVelocityKnots.h"
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 namespace musclesim::detail {
 

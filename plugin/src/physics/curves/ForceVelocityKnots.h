@@ -1,5 +1,5 @@
 #pragma once
-// The key points shared by the force-velocity curve and its inverse (MODEL_SPEC §3.6-§3.7).
+// The key points shared by the force-velocity curve and its inverse (docs/PHYSICS.md §3.4-§3.5).
 // Internal to the library.
 
 #include "CurveCorner.h"

@@ -1,7 +1,7 @@
 #include "musclesim/physics/curves/SegmentedQuinticBezierCurve.h"
 
-#include "musclesim/physics/NumericConstants.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/NumericConstants.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@ namespace musclesim {
 
 namespace {
 
-/// OpenSim's u-solve tolerance: |X(u) − x| ≤ 100 ε, absolute in x units (MODEL_SPEC §3.4.1).
+/// OpenSim's u-solve tolerance: |X(u) − x| ≤ 100 ε, absolute in x units (docs/PHYSICS.md §3.2).
 constexpr double kParameterTolerance = 100.0 * kEpsilon;
 /// Newton iterations allowed on a segment without a bisection safeguard (OpenSim's limit).
 constexpr int kMaxNewtonIterations = 20;

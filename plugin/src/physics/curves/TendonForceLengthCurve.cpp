@@ -1,7 +1,7 @@
 #include "musclesim/physics/curves/TendonForceLengthCurve.h"
 
 #include "CurveCorner.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 namespace musclesim {
 

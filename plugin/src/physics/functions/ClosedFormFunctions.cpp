@@ -1,7 +1,7 @@
 #include "musclesim/physics/functions/ClosedFormFunctions.h"
 
-#include "musclesim/physics/NumberText.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/NumberText.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <cmath>
 

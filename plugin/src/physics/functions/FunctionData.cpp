@@ -1,6 +1,6 @@
 #include "musclesim/physics/functions/FunctionData.h"
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <cmath>
 #include <string>

@@ -1,6 +1,6 @@
 #include "musclesim/physics/functions/SimmSpline.h"
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 #include "musclesim/physics/functions/FunctionData.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "musclesim/physics/motions/PrescribedAngle.h"
 
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #include "musclesim/physics/reflexes/ReflexLaw.h"
 
-#include "musclesim/physics/NumberText.h"
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/NumberText.h"
+#include "musclesim/base/ParameterError.h"
 
 #include <algorithm>
 #include <cmath>

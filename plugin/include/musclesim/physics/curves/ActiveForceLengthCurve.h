@@ -3,7 +3,7 @@
 Millard 2012 active force-length curve f_L(l̃): the normalized isometric force an active fiber
 produces at normalized length l̃ = l / l_o (l_o the optimal fiber length). Five quintic Bézier
 segments: a steep ascending limb, a shallow ascending limb, a plateau ending at f_L(1) = 1, and a
-descending limb, constant at `minimum_value` outside [min, max] (MODEL_SPEC §3.5).
+descending limb, constant at `minimum_value` outside [min, max] (docs/PHYSICS.md §3.3).
 
 Reference: Millard, Uchida, Seth, Delp (2013), J. Biomech. Eng. 135(2):021005,
 doi:10.1115/1.4023390. Parameters and defaults are OpenSim 4.5.2's ActiveForceLengthCurve.
@@ -26,7 +26,8 @@ struct ActiveForceLengthParameters {
     /// Slope of the shallow ascending limb [normalized force / normalized length]; default 0.8616.
     double shallow_ascending_slope = 0.8616;
     /// The curve's floor [normalized force], >= 0. OpenSim's stored default is 0.1; the damped and
-    /// rigid-tendon muscles resolve it to 0 and the undamped one to at least 0.1 (MODEL_SPEC §1.3).
+    /// rigid-tendon muscles resolve it to 0 and the undamped one to at least 0.1 (docs/PHYSICS.md
+    /// §1.2).
     double minimum_value = 0.1;
 };
 
@@ -35,8 +36,8 @@ class ActiveForceLengthCurve : public SegmentedQuinticBezierCurve {
 public:
     /// The curve with OpenSim's defaults (minimum_value 0.1, as stored before muscle resolution).
     ActiveForceLengthCurve();
-    /// Validates `parameters` (MODEL_SPEC §3.5); throws InvalidParameterError naming the first one
-    /// out of range.
+    /// Validates `parameters` (docs/PHYSICS.md §3.3); throws InvalidParameterError naming the first
+    /// one out of range.
     explicit ActiveForceLengthCurve(const ActiveForceLengthParameters& parameters);
 
     const ActiveForceLengthParameters& getParameters() const { return m_parameters; }

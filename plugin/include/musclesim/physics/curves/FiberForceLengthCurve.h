@@ -2,8 +2,8 @@
 /** @file
 Millard 2012 passive fiber force-length curve f_PE(l̃): the normalized elastic force of a fiber
 stretched to normalized length l̃ = l / l_o. Zero up to 1 + strain_at_zero_force, 1 at
-1 + strain_at_one_norm_force, linear beyond; two quintic Bézier segments (MODEL_SPEC §3.8). Its
-integral ∫ f_PE dl̃ is the fiber's normalized elastic potential energy (MODEL_SPEC §3.10).
+1 + strain_at_one_norm_force, linear beyond; two quintic Bézier segments (docs/PHYSICS.md §3.6). Its
+integral ∫ f_PE dl̃ is the fiber's normalized elastic potential energy (docs/PHYSICS.md §3.8).
 
 Reference: Millard et al. (2013), doi:10.1115/1.4023390; OpenSim 4.5.2's FiberForceLengthCurve.
 */

@@ -3,7 +3,8 @@
 Millard 2012 force-velocity curve f_V(ṽ): the factor by which fiber velocity scales active force,
 of normalized fiber velocity ṽ = v / (l_o v_max) (v_max the maximum contraction velocity in optimal
 fiber lengths per second; ṽ < 0 shortening). f_V(-1) = 0, f_V(0) = 1, f_V(1) = the eccentric
-force multiplier; four quintic Bézier segments, straight lines outside [-1, 1] (MODEL_SPEC §3.6).
+force multiplier; four quintic Bézier segments, straight lines outside [-1, 1] (docs/PHYSICS.md
+§3.4).
 
 Reference: Millard et al. (2013), doi:10.1115/1.4023390; OpenSim 4.5.2's ForceVelocityCurve.
 */
@@ -16,7 +17,7 @@ namespace musclesim {
 /// in normalized force per normalized velocity.
 struct ForceVelocityParameters {
     /// Slope at ṽ = -1; range [0, concentric_slope_near_vmax). Default 0 (the undamped muscle
-    /// raises it to 0.5 concentric_slope_near_vmax, MODEL_SPEC §1.3).
+    /// raises it to 0.5 concentric_slope_near_vmax, docs/PHYSICS.md §1.2).
     double concentric_slope_at_vmax = 0.0;
     /// Slope at ṽ = -0.9; range (concentric_slope_at_vmax, 1]. Default 0.25.
     double concentric_slope_near_vmax = 0.25;

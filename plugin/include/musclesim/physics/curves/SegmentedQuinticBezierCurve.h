@@ -1,6 +1,6 @@
 #pragma once
 /** @file
-The smooth segmented curve every Millard curve is made of (MODEL_SPEC §3.3-§3.4, §3.10): a chain
+The smooth segmented curve every Millard curve is made of (docs/PHYSICS.md §3.2, §3.8): a chain
 of quintic Bézier segments in the plane, with straight-line extrapolation outside its domain.
 
 Each segment k is the parametric curve (X_k(u), Y_k(u)), u ∈ [0, 1], given by six control points.
@@ -8,7 +8,7 @@ To evaluate y(x) the segment holding x is found, X_k(u) = x is solved for u, and
     y = Y_k(u),   y' = Y_k'/X_k',   y'' = (Y_k'' X_k' − Y_k' X_k'') / X_k'^3.
 Outside the domain [x_a, x_b] the curve is the line through its end point with its end slope.
 
-The u-solve is Newton's method to |X_k(u) − x| ≤ 100 ε (OpenSim's tolerance, MODEL_SPEC §3.4.1),
+The u-solve is Newton's method to |X_k(u) − x| ≤ 100 ε (OpenSim's tolerance, docs/PHYSICS.md §3.2),
 seeded from a table of X_k at equally spaced u and, on segments whose x control points increase
 (every Millard curve), safeguarded by bisection so it cannot fail. OpenSim seeds from a fitted
 spline instead; any converged seed gives y within |y'| · 4e-14 of OpenSim's.
@@ -16,7 +16,7 @@ spline instead; any converged seed gives y within |y'| · 4e-14 of OpenSim's.
 The integral ∫_{x_a}^{x} y dx (for potential energy) is exact: on a segment it is ∫ Y_k X_k' du,
 a polynomial of degree 10 in u. (OpenSim integrates numerically and fits a spline; both agree to
 that spline's accuracy.) Beyond x_b it continues as ∫ of the extrapolation line; below x_a too
-(OpenSim's left extrapolation drops a square, MODEL_SPEC §15.6; for the passive-fiber and tendon
+(OpenSim's left extrapolation drops a square, docs/PHYSICS.md §3.8; for the passive-fiber and tendon
 curves, the only ones with an integral, y_a = s_a = 0 and the two agree).
 
 Evaluation allocates nothing and does no string work; errors (a u-solve that does not converge on a
@@ -112,7 +112,8 @@ private:
 
     /// Value and derivatives at x; the second only if asked (0 otherwise).
     CurveValue evaluate(double x, bool with_second_derivative) const;
-    /// Where x falls: -1 below the domain, n above it, else the segment index (MODEL_SPEC §3.4).
+    /// Where x falls: -1 below the domain, n above it, else the segment index (docs/PHYSICS.md
+    /// §3.2).
     int findSegment(double x) const;
     /// Solves X_k(u) = x for u on segment k.
     double solveParameter(const Segment& segment, double x) const;

@@ -3,8 +3,8 @@
 Millard 2012 tendon force-length curve f_SE(l̃_T): normalized tendon force of normalized tendon
 length l̃_T = l_T / l_s (l_s the tendon slack length). Zero when slack (l̃_T < 1), a toe region of
 two quintic Bézier segments up to norm_force_at_toe_end, then the straight line through
-(1 + strain_at_one_norm_force, 1) (MODEL_SPEC §3.9). Its integral ∫ f_SE dl̃_T is the tendon's
-normalized elastic potential energy (MODEL_SPEC §3.10).
+(1 + strain_at_one_norm_force, 1) (docs/PHYSICS.md §3.7). Its integral ∫ f_SE dl̃_T is the tendon's
+normalized elastic potential energy (docs/PHYSICS.md §3.8).
 
 Reference: Millard et al. (2013), doi:10.1115/1.4023390; OpenSim 4.5.2's TendonForceLengthCurve.
 */

@@ -1,7 +1,7 @@
 #pragma once
 /** @file
 OpenSim's closed-form functions of time as excitation sources, with OpenSim's property names,
-defaults and operation order (EXCITATION_FUNCTIONS.md B3-B6). Constant and StepFunction are in
+defaults and operation order (docs/EXCITATIONS.md). Constant and StepFunction are in
 Excitation.h.
 */
 

@@ -1,7 +1,7 @@
 #pragma once
 /** @file
 OpenSim's ControlLinear, the control a ControlSetController builds from each column of a `.sto`
-controls file (EXCITATION_FUNCTIONS.md B12): nodes (t_i, v_i) with strictly increasing t,
+controls file (docs/EXCITATIONS.md, Controls files): nodes (t_i, v_i) with strictly increasing t,
 - linear (use_steps false, the default): v_i + ((v_{i+1} − v_i)/(t_{i+1} − t_i)) (t − t_i) between
   nodes, and with `extrapolate` (the default) the line through the first two / last two nodes
   beyond them, even at the last node itself (so there the value can differ from v_{n-1} by an ulp,

@@ -1,6 +1,6 @@
 #pragma once
 /** @file
-What OpenSim's tabulated functions share (EXCITATION_FUNCTIONS.md B7-B9): the validation of their
+What OpenSim's tabulated functions share (docs/EXCITATIONS.md): the validation of their
 x and y arrays and OpenSim's interval search. OpenSim evaluates these with its own operation order
 and tie rules; musclesim reproduces both, so its values agree with OpenSim's to the last bit where
 the formulas are the same.
@@ -28,7 +28,7 @@ void validateFunctionData(const char* function, const std::vector<double>& x,
 
 /// OpenSim's bisection for the interval of t among n >= 2 knots, for x_0 < t < x_{n-1}: the k with
 /// x_k <= t <= x_{k+1}, and at an interior knot whichever of its two intervals the search path
-/// reaches first (EXCITATION_FUNCTIONS.md B7: the knot's side depends on n, not on a rule).
+/// reaches first (the knot's side depends on n, not on a rule).
 std::size_t findOpenSimInterval(const std::vector<double>& x, double t);
 
 } // namespace detail

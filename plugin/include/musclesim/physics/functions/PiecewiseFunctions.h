@@ -1,7 +1,7 @@
 #pragma once
 /** @file
 OpenSim's PiecewiseConstantFunction and PiecewiseLinearFunction as excitation sources, evaluated
-as OpenSim 4.5.2 evaluates them (EXCITATION_FUNCTIONS.md B7, B8). x [s] strictly increasing, y
+as OpenSim 4.5.2 evaluates them (docs/EXCITATIONS.md). x [s] strictly increasing, y
 [normalized], at least 2 points.
 */
 

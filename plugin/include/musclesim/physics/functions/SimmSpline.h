@@ -2,7 +2,7 @@
 /** @file
 OpenSim's SimmSpline (also read as NaturalCubicSpline): the Forsythe-Malcolm-Moler interpolating
 cubic, whose end conditions match third derivatives to divided differences, with linear
-extrapolation beyond the data by the end slopes (EXCITATION_FUNCTIONS.md B9). Coefficients are
+extrapolation beyond the data by the end slopes (docs/EXCITATIONS.md). Coefficients are
 computed once, at construction, in OpenSim's operation order.
 */
 

@@ -5,7 +5,7 @@ relaxed limb: the coordinate follows q(t) exactly and whatever torque that takes
 joint (simbody/ builds it into a Simbody Motion; the torque is reported).
 
 RampAndHold is the constant-velocity stretch of clinical and robotic spasticity tests
-(SPASTICITY.md A6.6, A7 item 6): hold at q_from, move to q_to at a constant speed, hold at q_to.
+(docs/CLINICAL_TESTS.md): hold at q_from, move to q_to at a constant speed, hold at q_to.
 Its corners are smoothed so that the acceleration is continuous (a jump in acceleration would be a
 jump in the torque the motion needs, and a stiff kink for the integrator): over a corner of
 duration t_c the speed follows the smooth step S(τ) = 3τ² − 2τ³ (τ = time into the corner / t_c)

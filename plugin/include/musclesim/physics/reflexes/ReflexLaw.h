@@ -1,7 +1,7 @@
 #pragma once
 /** @file
 Stretch-reflex laws: the excitation a reflex adds to its muscle's control, from what its sensors
-read (SPASTICITY.md Part A). A law is plain arithmetic on sensed values; the Simbody side
+read (docs/REFLEXES.md). A law is plain arithmetic on sensed values; the Simbody side
 (simbody/MuscleForce) reads the sensors from the state, delays them if asked, and adds each
 law's output to the prescribed control, as OpenSim sums its controllers (no clamp).
 
@@ -67,7 +67,7 @@ public:
 };
 
 /// OpenSim 4.5.2's example ToyReflexController (opensim-core
-/// OpenSim/ExampleComponents/ToyReflexController.cpp; SPASTICITY.md A2): gain × the
+/// OpenSim/ExampleComponents/ToyReflexController.cpp): gain × the
 /// musculotendon lengthening speed, shortening ignored, normalized by l_o·v_max:
 /// u = gain · max(0, dL/dt) / (l_o v_max). No threshold, no delay.
 class ToyReflexLaw : public ReflexLaw {
@@ -85,13 +85,13 @@ private:
     double m_gain;
 };
 
-/// The tonic stretch reflex threshold (TSRT, λ model) of Feldman and Levin (SPASTICITY.md
-/// A6.1): activation grows with how far the stretch exceeds the dynamic threshold λ − μ·ẋ,
-/// u = g · max(0, x − λ + μ·ẋ), with x the joint angle measured in the direction that stretches
-/// the muscle. Here λ is the coordinate's own angle at which a slow stretch starts the reflex
-/// and s = `stretch_sign` says which way stretches (+1: increasing q, −1: decreasing q, as for an
-/// elbow flexor whose q is flexion): u = g · max(0, s·(q − λ) + μ·s·q̇). The inputs are delayed by
-/// the caller.
+/// The tonic stretch reflex threshold (TSRT, λ model) of Feldman and Levin (Levin and
+/// Feldman 1994, Brain Res 657:23): activation grows with how far the stretch exceeds the dynamic
+/// threshold λ − μ·ẋ, u = g · max(0, x − λ + μ·ẋ), with x the joint angle measured in the direction
+/// that stretches the muscle. Here λ is the coordinate's own angle at which a slow stretch starts
+/// the reflex and s = `stretch_sign` says which way stretches (+1: increasing q, −1: decreasing q,
+/// as for an elbow flexor whose q is flexion): u = g · max(0, s·(q − λ) + μ·s·q̇). The inputs are
+/// delayed by the caller.
 class StretchThresholdLaw : public ReflexLaw {
 public:
     struct Parameters {
@@ -113,7 +113,7 @@ private:
     Parameters m_p;
 };
 
-/// SCONE's MuscleReflex (tgeijten/scone-core MuscleReflex.cpp; SPASTICITY.md A5), its length,
+/// SCONE's MuscleReflex (tgeijten/scone-core MuscleReflex.cpp), its length,
 /// velocity and force terms: u = C0 + KL·P(L − L0) + KV·P(V − V0) + KF·P(F − F0), with L the fiber
 /// length / l_o, V the fiber velocity / l_o [1/s, lengthening positive; not divided by v_max], F
 /// the tendon force / F_o; P(z) = z where the term may be negative, max(0, z) where not. SCONE's
@@ -140,8 +140,8 @@ private:
     Parameters m_p;
 };
 
-/// Force and force-rate feedback, Falisse et al. 2018 (PLoS ONE 13:e0208811; SPASTICITY.md
-/// A6.3): u = g_F·F̃·H(F̃ − θ_F) + g_dF·(dF̃/dt)·H(dF̃/dt − θ_dF), F̃ the tendon force / F_o,
+/// Force and force-rate feedback, Falisse et al. 2018 (PLoS ONE
+/// 13:e0208811): u = g_F·F̃·H(F̃ − θ_F) + g_dF·(dF̃/dt)·H(dF̃/dt − θ_dF), F̃ the tendon force / F_o,
 /// H(z) = ½ tanh(b z) + ½ their smooth switch. They pass it through a first-order lag of 30 ms
 /// (ReflexSpec::lag_s), which is how their code realizes its "delay".
 class ForceFeedbackLaw : public ReflexLaw {
@@ -165,7 +165,7 @@ private:
 };
 
 /// Spindle excitation with Golgi-tendon-organ inhibition: a Hidler-Schmit-like law, OUR
-/// RECONSTRUCTION (SPASTICITY.md A6.2). Hidler & Schmit 2004 (IEEE Trans Neural Syst Rehabil Eng
+/// RECONSTRUCTION. Hidler & Schmit 2004 (IEEE Trans Neural Syst Rehabil Eng
 /// 12:166) explained the force plateau of spastic elbow flexors by an inhibitory force-feedback
 /// pathway beside the spindle's stretch reflex; their equations are not available, so this is a
 /// form with the properties they describe, not theirs:

@@ -1,7 +1,7 @@
 #pragma once
 /** @file
-The numeric constants OpenSim and Simbody use for tolerances and guards (MODEL_SPEC §0). Using the
-same values keeps musclesim's branch decisions identical to OpenSim's.
+The numeric constants OpenSim and Simbody use for tolerances and guards (docs/PHYSICS.md §11). Using
+the same values keeps musclesim's branch decisions identical to OpenSim's.
 */
 
 #include <limits>

@@ -10,7 +10,7 @@ the allowed range, e.g.
     ActiveForceLengthCurve: minimum_value = -0.1 is out of range; allowed: minimum_value >= 0
 */
 
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 
 #include <initializer_list>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "musclesim/physics/NumberText.h"
+#include "musclesim/base/NumberText.h"
 
 #include <array>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "musclesim/physics/ParameterError.h"
+#include "musclesim/base/ParameterError.h"
 
 namespace musclesim {
 
