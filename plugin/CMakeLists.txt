@@ -141,6 +141,7 @@ add_library(musclesim_io
     src/io/OsimDocumentPrinter.cpp
     src/io/OsimWriter.cpp
     src/io/OsimPropertyOrder.cpp
+    src/io/OsimPropertyTable.cpp
     src/io/ModelListing.cpp
     src/io/OsimSettings.cpp
     src/io/ExcitationText.cpp

@@ -19,8 +19,10 @@ class Model:
     def __init__(self, path: str) -> None: ...
     def set(self, name: str, value: Union[float, int, bool, str, Sequence[float]]) -> None:
         """Sets a property as `musclesim run --set NAME=VALUE` does."""
-    def get(self, name: str) -> Union[float, str]:
-        """The property's value as `musclesim model` lists it."""
+    def get(self, name: str) -> Union[float, bool, str, list[float], None]:
+        """The property's value as `musclesim model` lists it, typed: a float, a bool, a str, a
+        list of floats (a vector such as model.gravity), or None (a curve property the curve
+        derives from its others)."""
     @property
     def properties(self) -> str: ...
     @property

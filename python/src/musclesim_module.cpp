@@ -29,6 +29,8 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 namespace py = pybind11;
@@ -61,22 +63,21 @@ public:
         m_settings = std::move(settings);
     }
 
-    /// The value `musclesim model` lists for `name` (a float where it is a number).
+    /// The value `musclesim model` lists for `name`, typed: a float, a bool, a str, a list of
+    /// floats (a vector), or None (a curve property derived from the curve's others).
     py::object get(const std::string& name) const {
-        std::istringstream listing(io::listModelProperties(m_spec));
-        const std::string prefix = name + " = ";
-        for (std::string line; std::getline(listing, line);) {
-            if (line.rfind(prefix, 0) == 0) {
-                const std::string value = line.substr(prefix.size());
-                try {
-                    std::size_t used = 0;
-                    const double number = std::stod(value, &used);
-                    if (used == value.size()) {
-                        return py::float_(number);
-                    }
-                } catch (const std::exception&) {
-                }
-                return py::str(value);
+        for (const io::ListedProperty& property : io::listModelPropertyValues(m_spec)) {
+            if (property.name == name) {
+                return std::visit(
+                    [](const auto& value) -> py::object {
+                        using Value = std::decay_t<decltype(value)>;
+                        if constexpr (std::is_same_v<Value, std::monostate>) {
+                            return py::none();
+                        } else {
+                            return py::cast(value);
+                        }
+                    },
+                    property.value);
             }
         }
         throw std::invalid_argument("model '" + m_spec.name + "' has no property '" + name +
@@ -558,7 +559,9 @@ PYBIND11_MODULE(musclesim, m) {
              "'biceps.max_isometric_force', 150); raises InputError with the app's message for "
              "an unknown name or a bad value, and keeps the model as it was.")
         .def("get", &Model::get, py::arg("name"),
-             "The property's value as `musclesim model` lists it (a float where it is a number).")
+             "The property's value as `musclesim model` lists it, typed: a float, a bool, a str, a "
+             "list of floats (a vector such as model.gravity), or None (a curve property the "
+             "curve derives from its others).")
         .def_property_readonly("properties", &Model::listing,
                                "Every property musclesim reads, one 'NAME = VALUE' a line.")
         .def_property_readonly("path", &Model::path)

@@ -93,6 +93,28 @@ def test_get_reads_what_set_wrote():
     assert "biceps.max_isometric_force = 150" in model.properties
 
 
+def test_get_is_typed_as_the_listing_is():
+    # Every listed property comes back as its type, equal to what the text listing says.
+    model = musclesim.Model(STUDY_ARM)
+    assert model.get("biceps.ignore_tendon_compliance") is False
+    assert model.get("model.gravity") == [0.0, -9.80665, 0.0]
+    assert model.get("biceps.FiberForceLengthCurve.curviness") is None  # derived by the curve
+    assert isinstance(model.get("biceps.path.origin"), str)
+    for line in model.properties.splitlines():
+        name, text = line.split(" = ", 1)
+        value = model.get(name)
+        if isinstance(value, bool):
+            assert text == ("true" if value else "false"), line
+        elif isinstance(value, float):
+            assert float(text) == value, line
+        elif isinstance(value, list):
+            assert [float(x) for x in text.split()] == value, line
+        elif value is None:
+            assert text.startswith("(not given"), line
+        else:
+            assert text == value, line
+
+
 def test_write_gives_the_apps_files(tmp_path):
     result = musclesim.Model(STUDY_ARM).simulate(t_end=1)
     result.write(str(tmp_path / "py.sto"))

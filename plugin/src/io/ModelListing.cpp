@@ -1,41 +1,49 @@
 #include "musclesim/io/ModelListing.h"
 
+#include "OsimPropertyTable.h"
+
 #include "musclesim/base/NumberText.h"
 
+#include <array>
 #include <optional>
 
 namespace musclesim::io {
 
 namespace {
 
-/// Appends `component.property = value` lines.
+/// Collects `component.property` entries.
 class Lines {
 public:
-    explicit Lines(std::string& out) : m_out(out) {}
+    explicit Lines(std::vector<ListedProperty>& out) : m_out(out) {}
 
-    void add(const std::string& name, const std::string& value) {
-        m_out += name + " = " + value + "\n";
-    }
-    void add(const std::string& name, double value) { add(name, formatNumber(value)); }
-    void add(const std::string& name, bool value) {
-        add(name, std::string(value ? "true" : "false"));
-    }
+    void add(const std::string& name, double value) { push(name, value); }
+    void add(const std::string& name, bool value) { push(name, value); }
+    void add(const std::string& name, const std::string& value) { push(name, value); }
+    void add(const std::string& name, const char* value) = delete; // would become a bool
     void add(const std::string& name, const std::optional<double>& value) {
-        add(name, value ? formatNumber(*value)
-                        : std::string("(not given: from the curve's other "
-                                      "properties)"));
+        push(name, value ? ListedValue(*value) : ListedValue(std::monostate{}));
     }
     template <std::size_t N>
     void add(const std::string& name, const std::array<double, N>& values) {
-        std::string text;
-        for (double v : values) {
-            text += (text.empty() ? "" : " ") + formatNumber(v);
+        push(name, std::vector<double>(values.begin(), values.end()));
+    }
+    /// Every row of `rows` that has a field, as `prefix` + its name.
+    template <class Target>
+    void addRows(const std::string& prefix, const std::vector<detail::PropertyRow<Target>>& rows,
+                 Target target) {
+        for (const detail::PropertyRow<Target>& row : rows) {
+            if (row.field) {
+                std::visit([&](auto* field) { add(prefix + row.name, *field); }, row.field(target));
+            }
         }
-        add(name, text);
     }
 
 private:
-    std::string& m_out;
+    void push(const std::string& name, ListedValue value) {
+        m_out.push_back({name, std::move(value)});
+    }
+
+    std::vector<ListedProperty>& m_out;
 };
 
 void listFrame(Lines& lines, const std::string& joint, const char* which, const std::string& body,
@@ -54,61 +62,14 @@ void listJoint(Lines& lines, const PinJointSpec& j) {
     lines.add(c + ".locked", j.locked);
 }
 
-void listCurves(Lines& lines, const std::string& m, const MillardMuscleParameters& p) {
-    const std::string afl = m + ".ActiveForceLengthCurve.";
-    const auto& a = p.active_force_length;
-    lines.add(afl + "min_norm_active_fiber_length", a.min_norm_active_fiber_length);
-    lines.add(afl + "transition_norm_fiber_length", a.transition_norm_fiber_length);
-    lines.add(afl + "max_norm_active_fiber_length", a.max_norm_active_fiber_length);
-    lines.add(afl + "shallow_ascending_slope", a.shallow_ascending_slope);
-    lines.add(afl + "minimum_value", a.minimum_value);
-    const std::string fv = m + ".ForceVelocityCurve.";
-    const auto& v = p.force_velocity;
-    lines.add(fv + "concentric_slope_at_vmax", v.concentric_slope_at_vmax);
-    lines.add(fv + "concentric_slope_near_vmax", v.concentric_slope_near_vmax);
-    lines.add(fv + "isometric_slope", v.isometric_slope);
-    lines.add(fv + "eccentric_slope_at_vmax", v.eccentric_slope_at_vmax);
-    lines.add(fv + "eccentric_slope_near_vmax", v.eccentric_slope_near_vmax);
-    lines.add(fv + "max_eccentric_velocity_force_multiplier",
-              v.max_eccentric_velocity_force_multiplier);
-    lines.add(fv + "concentric_curviness", v.concentric_curviness);
-    lines.add(fv + "eccentric_curviness", v.eccentric_curviness);
-    const std::string ffl = m + ".FiberForceLengthCurve.";
-    const auto& f = p.fiber_force_length;
-    lines.add(ffl + "strain_at_zero_force", f.strain_at_zero_force);
-    lines.add(ffl + "strain_at_one_norm_force", f.strain_at_one_norm_force);
-    lines.add(ffl + "stiffness_at_low_force", f.stiffness_at_low_force);
-    lines.add(ffl + "stiffness_at_one_norm_force", f.stiffness_at_one_norm_force);
-    lines.add(ffl + "curviness", f.curviness);
-    const std::string tfl = m + ".TendonForceLengthCurve.";
-    const auto& t = p.tendon_force_length;
-    lines.add(tfl + "strain_at_one_norm_force", t.strain_at_one_norm_force);
-    lines.add(tfl + "stiffness_at_one_norm_force", t.stiffness_at_one_norm_force);
-    lines.add(tfl + "norm_force_at_toe_end", t.norm_force_at_toe_end);
-    lines.add(tfl + "curviness", t.curviness);
-}
-
 void listMuscle(Lines& lines, const MuscleSpec& muscle) {
     const std::string m = muscle.name;
     const MillardMuscleParameters& p = muscle.parameters;
-    lines.add(m + ".min_control", p.min_control);
-    lines.add(m + ".max_control", p.max_control);
-    lines.add(m + ".max_isometric_force", p.max_isometric_force);
-    lines.add(m + ".optimal_fiber_length", p.optimal_fiber_length);
-    lines.add(m + ".tendon_slack_length", p.tendon_slack_length);
-    lines.add(m + ".pennation_angle_at_optimal", p.pennation_angle_at_optimal);
-    lines.add(m + ".max_contraction_velocity", p.max_contraction_velocity);
-    lines.add(m + ".ignore_tendon_compliance", p.ignore_tendon_compliance);
-    lines.add(m + ".ignore_activation_dynamics", p.ignore_activation_dynamics);
-    lines.add(m + ".fiber_damping", p.fiber_damping);
-    lines.add(m + ".default_activation", p.default_activation);
-    lines.add(m + ".default_fiber_length", p.default_fiber_length);
-    lines.add(m + ".activation_time_constant", p.activation.activation_time_constant_s);
-    lines.add(m + ".deactivation_time_constant", p.activation.deactivation_time_constant_s);
-    lines.add(m + ".minimum_activation", p.activation.minimum_activation);
-    lines.add(m + ".maximum_pennation_angle", p.maximum_pennation_angle);
+    lines.addRows(m + ".", detail::millardMuscleProperties(), p);
     lines.add(m + ".activation_formulation", std::string(toString(p.activation.formulation)));
-    listCurves(lines, m, p);
+    for (const std::string& curve : detail::millardCurveTypes()) {
+        lines.addRows(m + "." + curve + ".", detail::millardCurveProperties(curve), p);
+    }
     std::string given;
     for (const std::string& property : p.explicitly_set) {
         given += (given.empty() ? "" : " ") + property;
@@ -132,20 +93,14 @@ void listMuscle(Lines& lines, const MuscleSpec& muscle) {
 
 void listLimit(Lines& lines, const CoordinateLimitSpec& limit) {
     const std::string l = limit.name;
-    const CoordinateLimitParameters& p = limit.parameters;
     lines.add(l + ".coordinate", limit.coordinate);
-    lines.add(l + ".upper_stiffness", p.upper_stiffness);
-    lines.add(l + ".upper_limit", p.upper_limit);
-    lines.add(l + ".lower_stiffness", p.lower_stiffness);
-    lines.add(l + ".lower_limit", p.lower_limit);
-    lines.add(l + ".damping", p.damping);
-    lines.add(l + ".transition", p.transition);
+    lines.addRows(l + ".", detail::coordinateLimitProperties(), limit.parameters);
 }
 
 } // namespace
 
-std::string listModelProperties(const ModelSpec& model) {
-    std::string out;
+std::vector<ListedProperty> listModelPropertyValues(const ModelSpec& model) {
+    std::vector<ListedProperty> out;
     Lines lines(out);
     lines.add("model.name", model.name);
     lines.add("model.gravity", model.gravity_mps2);
@@ -162,6 +117,33 @@ std::string listModelProperties(const ModelSpec& model) {
     }
     for (const CoordinateLimitSpec& limit : model.coordinate_limits) {
         listLimit(lines, limit);
+    }
+    return out;
+}
+
+std::string formatListedValue(const ListedValue& value) {
+    struct Format {
+        std::string operator()(double v) const { return formatNumber(v); }
+        std::string operator()(bool v) const { return v ? "true" : "false"; }
+        std::string operator()(const std::string& v) const { return v; }
+        std::string operator()(const std::vector<double>& values) const {
+            std::string text;
+            for (double v : values) {
+                text += (text.empty() ? "" : " ") + formatNumber(v);
+            }
+            return text;
+        }
+        std::string operator()(std::monostate) const {
+            return "(not given: from the curve's other properties)";
+        }
+    };
+    return std::visit(Format{}, value);
+}
+
+std::string listModelProperties(const ModelSpec& model) {
+    std::string out;
+    for (const ListedProperty& property : listModelPropertyValues(model)) {
+        out += property.name + " = " + formatListedValue(property.value) + "\n";
     }
     return out;
 }

@@ -4,12 +4,15 @@
 #include "OsimDocument.h"
 #include "OsimElement.h"
 #include "OsimFunctions.h"
+#include "OsimPropertyTable.h"
 #include "OsimSettings.h"
 
 #include "musclesim/base/ParameterError.h"
 
 #include <cstdlib>
 #include <map>
+#include <type_traits>
+#include <variant>
 
 namespace musclesim::io {
 
@@ -17,11 +20,16 @@ using tinyxml2::XMLElement;
 
 namespace {
 
+using detail::coordinateLimitProperties;
 using detail::describe;
 using detail::ElementReader;
 using detail::lastPathComponent;
 using detail::listObjects;
+using detail::millardCurveProperties;
+using detail::millardCurveTypes;
+using detail::millardMuscleProperties;
 using detail::OsimContext;
+using detail::PropertyRow;
 
 /// A frame a joint refers to: a body (or ground) and the offset of the frame on it.
 struct ResolvedFrame {
@@ -125,52 +133,48 @@ PinJointSpec readPinJoint(ElementReader r, const std::map<std::string, const XML
     return joint;
 }
 
+/// Reads into `target` every row of `rows` that has a field and that `r` holds; each read one's
+/// name, after `prefix`, goes to `explicit_set`. Returns the names of the rows `r` lacks.
+template <class Target>
+std::vector<std::string> readRows(ElementReader& r, const std::vector<PropertyRow<Target>>& rows,
+                                  Target& target, const std::string& prefix,
+                                  std::vector<std::string>& explicit_set) {
+    std::vector<std::string> absent;
+    for (const PropertyRow<Target>& row : rows) {
+        if (!row.field) {
+            continue;
+        }
+        const bool given = std::visit(
+            [&](auto* field) {
+                using Field = std::remove_pointer_t<decltype(field)>;
+                if constexpr (std::is_same_v<Field, bool>) {
+                    const auto value = r.flag(row.name);
+                    if (value) {
+                        *field = *value;
+                    }
+                    return value.has_value();
+                } else {
+                    const auto value = r.number(row.name);
+                    if (value) {
+                        *field = *value;
+                    }
+                    return value.has_value();
+                }
+            },
+            row.field(target));
+        if (given) {
+            explicit_set.push_back(prefix + row.name);
+        } else {
+            absent.push_back(row.name);
+        }
+    }
+    return absent;
+}
+
 void readCurve(ElementReader r, MillardMuscleParameters& p,
                std::vector<std::string>& explicit_set) {
     const std::string type = r.element()->Name();
-    auto take = [&](const char* property, double& field) {
-        if (const auto v = r.number(property)) {
-            field = *v;
-            explicit_set.push_back(type + "." + property);
-        }
-    };
-    auto takeOptional = [&](const char* property, std::optional<double>& field) {
-        if (const auto v = r.number(property)) {
-            field = *v;
-            explicit_set.push_back(type + "." + property);
-        }
-    };
-    if (type == "ActiveForceLengthCurve") {
-        auto& c = p.active_force_length;
-        take("min_norm_active_fiber_length", c.min_norm_active_fiber_length);
-        take("transition_norm_fiber_length", c.transition_norm_fiber_length);
-        take("max_norm_active_fiber_length", c.max_norm_active_fiber_length);
-        take("shallow_ascending_slope", c.shallow_ascending_slope);
-        take("minimum_value", c.minimum_value);
-    } else if (type == "ForceVelocityCurve") {
-        auto& c = p.force_velocity;
-        take("concentric_slope_at_vmax", c.concentric_slope_at_vmax);
-        take("concentric_slope_near_vmax", c.concentric_slope_near_vmax);
-        take("isometric_slope", c.isometric_slope);
-        take("eccentric_slope_at_vmax", c.eccentric_slope_at_vmax);
-        take("eccentric_slope_near_vmax", c.eccentric_slope_near_vmax);
-        take("max_eccentric_velocity_force_multiplier", c.max_eccentric_velocity_force_multiplier);
-        take("concentric_curviness", c.concentric_curviness);
-        take("eccentric_curviness", c.eccentric_curviness);
-    } else if (type == "FiberForceLengthCurve") {
-        auto& c = p.fiber_force_length;
-        take("strain_at_zero_force", c.strain_at_zero_force);
-        take("strain_at_one_norm_force", c.strain_at_one_norm_force);
-        takeOptional("stiffness_at_low_force", c.stiffness_at_low_force);
-        takeOptional("stiffness_at_one_norm_force", c.stiffness_at_one_norm_force);
-        takeOptional("curviness", c.curviness);
-    } else if (type == "TendonForceLengthCurve") {
-        auto& c = p.tendon_force_length;
-        take("strain_at_one_norm_force", c.strain_at_one_norm_force);
-        takeOptional("stiffness_at_one_norm_force", c.stiffness_at_one_norm_force);
-        takeOptional("norm_force_at_toe_end", c.norm_force_at_toe_end);
-        takeOptional("curviness", c.curviness);
-    }
+    readRows(r, millardCurveProperties(type), p, type + ".", explicit_set);
     r.finish();
 }
 
@@ -217,43 +221,15 @@ MuscleSpec readMuscle(ElementReader r, const std::map<std::string, const XMLElem
     m.name = r.name();
     MillardMuscleParameters& p = m.parameters;
     auto& explicit_set = p.explicitly_set;
-    auto take = [&](const char* property, double& field) {
-        if (const auto v = r.number(property)) {
-            field = *v;
-            explicit_set.push_back(property);
-        }
-    };
-    auto takeFlag = [&](const char* property, bool& field) {
-        if (const auto v = r.flag(property)) {
-            field = *v;
-            explicit_set.push_back(property);
-        }
-    };
     if (!r.flag("appliesForce", true)) {
         r.fail(r.element()->FirstChildElement("appliesForce"),
                describe(r.element()) + " has appliesForce false; a disabled muscle is not "
                                        "supported (remove it from the model instead)");
     }
-    take("max_isometric_force", p.max_isometric_force);
-    take("optimal_fiber_length", p.optimal_fiber_length);
-    take("tendon_slack_length", p.tendon_slack_length);
-    take("pennation_angle_at_optimal", p.pennation_angle_at_optimal);
-    take("max_contraction_velocity", p.max_contraction_velocity);
-    take("fiber_damping", p.fiber_damping);
-    take("default_activation", p.default_activation);
-    take("default_fiber_length", p.default_fiber_length);
-    take("activation_time_constant", p.activation.activation_time_constant_s);
-    take("deactivation_time_constant", p.activation.deactivation_time_constant_s);
-    take("minimum_activation", p.activation.minimum_activation);
-    take("maximum_pennation_angle", p.maximum_pennation_angle);
-    take("min_control", p.min_control);
-    take("max_control", p.max_control);
-    takeFlag("ignore_tendon_compliance", p.ignore_tendon_compliance);
-    takeFlag("ignore_activation_dynamics", p.ignore_activation_dynamics);
+    readRows(r, millardMuscleProperties(), p, "", explicit_set);
     r.ignore("optimal_force"); // a PathActuator property the muscle does not use
-    for (const char* curve : {"ActiveForceLengthCurve", "ForceVelocityCurve",
-                              "FiberForceLengthCurve", "TendonForceLengthCurve"}) {
-        if (const XMLElement* e = r.child(curve)) {
+    for (const std::string& curve : millardCurveTypes()) {
+        if (const XMLElement* e = r.child(curve.c_str())) {
             readCurve(ElementReader(e, r.context()), p, explicit_set);
         }
     }
@@ -329,20 +305,12 @@ CoordinateLimitSpec readCoordinateLimit(ElementReader r) {
         r.fail(r.element(), describe(r.element()) + " names no <coordinate>");
     }
     limit.coordinate = lastPathComponent(*coordinate);
-    CoordinateLimitParameters& p = limit.parameters;
-    for (auto [tag, value] : std::initializer_list<std::pair<const char*, double*>>{
-             {"upper_stiffness", &p.upper_stiffness},
-             {"upper_limit", &p.upper_limit},
-             {"lower_stiffness", &p.lower_stiffness},
-             {"lower_limit", &p.lower_limit},
-             {"damping", &p.damping},
-             {"transition", &p.transition}}) {
-        const auto number = r.number(tag);
-        if (!number) {
-            r.fail(r.element(), describe(r.element()) + " has no <" + tag +
-                                    ">; musclesim needs every CoordinateLimitForce property given");
-        }
-        *value = *number;
+    std::vector<std::string> given;
+    const std::vector<std::string> absent =
+        readRows(r, coordinateLimitProperties(), limit.parameters, "", given);
+    if (!absent.empty()) {
+        r.fail(r.element(), describe(r.element()) + " has no <" + absent.front() +
+                                ">; musclesim needs every CoordinateLimitForce property given");
     }
     if (r.flag("compute_dissipation_energy", false)) {
         r.fail(r.element()->FirstChildElement("compute_dissipation_energy"),

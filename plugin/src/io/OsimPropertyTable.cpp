@@ -1,0 +1,178 @@
+// OpenSim 4.5.2's properties of the element types musclesim reads numbers from, in the order of
+// the classes' property declarations, base class first, as Object::print writes them (the files
+// in data/osim/ and data/simulations_t2/ show it).
+
+#include "OsimPropertyTable.h"
+
+#include <map>
+
+namespace musclesim::io::detail {
+
+namespace {
+
+using Muscle = MillardMuscleParameters;
+
+/// The field `Member` of the target.
+template <auto Member, class Target> PropertyField member(Target& target) {
+    return &(target.*Member);
+}
+/// The field `Inner` of the target's member `Outer` (a curve's or the activation's parameters).
+template <auto Outer, auto Inner, class Target> PropertyField nested(Target& target) {
+    return &((target.*Outer).*Inner);
+}
+
+template <auto Inner> PropertyField activeForceLength(Muscle& p) {
+    return nested<&Muscle::active_force_length, Inner>(p);
+}
+template <auto Inner> PropertyField forceVelocity(Muscle& p) {
+    return nested<&Muscle::force_velocity, Inner>(p);
+}
+template <auto Inner> PropertyField fiberForceLength(Muscle& p) {
+    return nested<&Muscle::fiber_force_length, Inner>(p);
+}
+template <auto Inner> PropertyField tendonForceLength(Muscle& p) {
+    return nested<&Muscle::tendon_force_length, Inner>(p);
+}
+template <auto Inner> PropertyField activation(Muscle& p) {
+    return nested<&Muscle::activation, Inner>(p);
+}
+
+using AFL = ActiveForceLengthParameters;
+using FV = ForceVelocityParameters;
+using FFL = FiberForceLengthParameters;
+using TFL = TendonForceLengthParameters;
+using Activation = ActivationParameters;
+using Limit = CoordinateLimitParameters;
+
+const std::map<std::string, std::vector<MuscleRow>>& curveTables() {
+    static const std::map<std::string, std::vector<MuscleRow>> kCurves = {
+        {"ActiveForceLengthCurve",
+         {{"min_norm_active_fiber_length", &activeForceLength<&AFL::min_norm_active_fiber_length>},
+          {"transition_norm_fiber_length", &activeForceLength<&AFL::transition_norm_fiber_length>},
+          {"max_norm_active_fiber_length", &activeForceLength<&AFL::max_norm_active_fiber_length>},
+          {"shallow_ascending_slope", &activeForceLength<&AFL::shallow_ascending_slope>},
+          {"minimum_value", &activeForceLength<&AFL::minimum_value>}}},
+        {"ForceVelocityCurve",
+         {{"concentric_slope_at_vmax", &forceVelocity<&FV::concentric_slope_at_vmax>},
+          {"concentric_slope_near_vmax", &forceVelocity<&FV::concentric_slope_near_vmax>},
+          {"isometric_slope", &forceVelocity<&FV::isometric_slope>},
+          {"eccentric_slope_at_vmax", &forceVelocity<&FV::eccentric_slope_at_vmax>},
+          {"eccentric_slope_near_vmax", &forceVelocity<&FV::eccentric_slope_near_vmax>},
+          {"max_eccentric_velocity_force_multiplier",
+           &forceVelocity<&FV::max_eccentric_velocity_force_multiplier>},
+          {"concentric_curviness", &forceVelocity<&FV::concentric_curviness>},
+          {"eccentric_curviness", &forceVelocity<&FV::eccentric_curviness>}}},
+        {"FiberForceLengthCurve",
+         {{"strain_at_zero_force", &fiberForceLength<&FFL::strain_at_zero_force>},
+          {"strain_at_one_norm_force", &fiberForceLength<&FFL::strain_at_one_norm_force>},
+          {"stiffness_at_low_force", &fiberForceLength<&FFL::stiffness_at_low_force>},
+          {"stiffness_at_one_norm_force", &fiberForceLength<&FFL::stiffness_at_one_norm_force>},
+          {"curviness", &fiberForceLength<&FFL::curviness>}}},
+        {"TendonForceLengthCurve",
+         {{"strain_at_one_norm_force", &tendonForceLength<&TFL::strain_at_one_norm_force>},
+          {"stiffness_at_one_norm_force", &tendonForceLength<&TFL::stiffness_at_one_norm_force>},
+          {"norm_force_at_toe_end", &tendonForceLength<&TFL::norm_force_at_toe_end>},
+          {"curviness", &tendonForceLength<&TFL::curviness>}}},
+    };
+    return kCurves;
+}
+
+/// The names of `rows`, in their order.
+template <class Row> std::vector<std::string> namesOf(const std::vector<Row>& rows) {
+    std::vector<std::string> names;
+    for (const Row& row : rows) {
+        names.push_back(row.name);
+    }
+    return names;
+}
+
+} // namespace
+
+const std::vector<MuscleRow>& millardMuscleProperties() {
+    static const std::vector<MuscleRow> kRows = {
+        {"appliesForce", nullptr}, // must be true: a disabled muscle is refused
+        {"min_control", &member<&Muscle::min_control>},
+        {"max_control", &member<&Muscle::max_control>},
+        {"GeometryPath", nullptr},
+        {"optimal_force", nullptr}, // a PathActuator property the muscle does not use
+        {"max_isometric_force", &member<&Muscle::max_isometric_force>},
+        {"optimal_fiber_length", &member<&Muscle::optimal_fiber_length>},
+        {"tendon_slack_length", &member<&Muscle::tendon_slack_length>},
+        {"pennation_angle_at_optimal", &member<&Muscle::pennation_angle_at_optimal>},
+        {"max_contraction_velocity", &member<&Muscle::max_contraction_velocity>},
+        {"ignore_tendon_compliance", &member<&Muscle::ignore_tendon_compliance>},
+        {"ignore_activation_dynamics", &member<&Muscle::ignore_activation_dynamics>},
+        {"fiber_damping", &member<&Muscle::fiber_damping>},
+        {"default_activation", &member<&Muscle::default_activation>},
+        {"default_fiber_length", &member<&Muscle::default_fiber_length>},
+        {"activation_time_constant", &activation<&Activation::activation_time_constant_s>},
+        {"deactivation_time_constant", &activation<&Activation::deactivation_time_constant_s>},
+        {"minimum_activation", &activation<&Activation::minimum_activation>},
+        {"maximum_pennation_angle", &member<&Muscle::maximum_pennation_angle>},
+        {"ActiveForceLengthCurve", nullptr},
+        {"ForceVelocityCurve", nullptr},
+        {"FiberForceLengthCurve", nullptr},
+        {"TendonForceLengthCurve", nullptr},
+    };
+    return kRows;
+}
+
+const std::vector<std::string>& millardCurveTypes() {
+    static const std::vector<std::string> kTypes = {"ActiveForceLengthCurve", "ForceVelocityCurve",
+                                                    "FiberForceLengthCurve",
+                                                    "TendonForceLengthCurve"};
+    return kTypes;
+}
+
+const std::vector<MuscleRow>& millardCurveProperties(const std::string& curve_type) {
+    return curveTables().at(curve_type);
+}
+
+const std::vector<LimitRow>& coordinateLimitProperties() {
+    static const std::vector<LimitRow> kRows = {
+        {"upper_stiffness", &member<&Limit::upper_stiffness>},
+        {"upper_limit", &member<&Limit::upper_limit>},
+        {"lower_stiffness", &member<&Limit::lower_stiffness>},
+        {"lower_limit", &member<&Limit::lower_limit>},
+        {"damping", &member<&Limit::damping>},
+        {"transition", &member<&Limit::transition>},
+    };
+    return kRows;
+}
+
+const std::vector<std::string>* propertyOrderOf(const std::string& type) {
+    static const std::map<std::string, std::vector<std::string>> kOrder = [] {
+        std::map<std::string, std::vector<std::string>> order = {
+            {"Model",
+             {"assembly_accuracy", "gravity", "Ground", "BodySet", "JointSet", "ControllerSet",
+              "ConstraintSet", "ForceSet", "MarkerSet", "ContactGeometrySet", "ProbeSet",
+              "ComponentSet"}},
+            {"Body", {"FrameGeometry", "attached_geometry", "mass", "mass_center", "inertia"}},
+            {"PhysicalOffsetFrame",
+             {"FrameGeometry", "socket_parent", "translation", "orientation"}},
+            {"PinJoint", {"socket_parent_frame", "socket_child_frame", "coordinates", "frames"}},
+            {"Coordinate",
+             {"default_value", "default_speed_value", "range", "clamped", "locked",
+              "prescribed_function", "prescribed", "is_free_to_satisfy_constraints"}},
+            {"PathPoint", {"socket_parent_frame", "location"}},
+            {"PrescribedController",
+             {"appliesForce", "socket_actuators", "FunctionSet", "controls_file",
+              "interpolation_method"}},
+        };
+        order["Millard2012EquilibriumMuscle"] = namesOf(millardMuscleProperties());
+        for (const std::string& curve : millardCurveTypes()) {
+            order[curve] = namesOf(millardCurveProperties(curve));
+        }
+        std::vector<std::string> limit = {"appliesForce", "coordinate"};
+        for (const std::string& name : namesOf(coordinateLimitProperties())) {
+            limit.push_back(name);
+        }
+        limit.push_back("compute_dissipation_energy");
+        order["CoordinateLimitForce"] = limit;
+        return order;
+    }();
+    const auto it = kOrder.find(type);
+    return it == kOrder.end() ? nullptr : &it->second;
+}
+
+} // namespace musclesim::io::detail
