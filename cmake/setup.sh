@@ -36,6 +36,7 @@ required_packages=(
     libsimbody-dev   # Simbody 3.7: the multibody dynamics the muscle force element plugs into
     libeigen3-dev    # Eigen: dense linear algebra for the plain-code equations
     libgtest-dev     # GoogleTest: the test suites
+    libgmock-dev     # GoogleMock: the tests' matchers (HasSubstr, ElementsAre)
     libbenchmark-dev # Google Benchmark: the benchmarks
     libcli11-dev     # CLI11: command-line parsing of the musclesim app (header-only)
     libtinyxml2-dev  # tinyxml2: reading OpenSim .osim model files (keeps line numbers)

@@ -145,6 +145,8 @@ add_library(musclesim_io
     src/io/ModelListing.cpp
     src/io/OsimSettings.cpp
     src/io/ExcitationText.cpp
+    src/io/KeyValues.cpp
+    src/io/ReflexLawForms.cpp
     src/io/ReflexText.cpp
     src/io/ResultTable.cpp
 )

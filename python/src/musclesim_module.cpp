@@ -481,6 +481,27 @@ py::dict runPythonPendulumTest(const Model& model, double release_deg, double du
 
 } // namespace musclesim::python
 
+/// Model.simulate's docstring; the auto integrator's switch point comes from the library.
+const std::string& simulateDoc() {
+    static const std::string kDoc = std::string(
+        "Simulates as `musclesim run` does, muscles equilibrated at t = 0.\n\n"
+        "t_end: simulated time [s]. excitation: every muscle's control, a form of run's "
+        "--excitation ('step:T0,T1,U0,U1', 'constant:U', 'linear:T,U;...', 'spline:...', "
+        "'sine:...', 'file:CONTROLS.sto', each with an optional 'MUSCLE=' prefix) or "
+        "(times, values) for a piecewise-linear control; None keeps the model's. reflexes: "
+        "run's --reflex forms. integrator: auto (default: bs23-rosw at accuracy " +
+        musclesim::formatNumber(musclesim::kAutomaticTightestLowOrderAccuracy) +
+        " and looser, rk-merson tighter), bs23-rosw, bs23, rk-merson (OpenSim's), "
+        "rk-feldberg, rk3, cpodes. accuracy: relative, in (0, 1), what rk-merson reaches at "
+        "that setting whichever integrator runs (see integrator_tolerance). output_interval: "
+        "[s]. "
+        "clamp_excitation: none, unit or controls. calibrate_accuracy=False gives the "
+        "integrator the accuracy as its own tolerance (for calibrating).\n\n"
+        "The GIL is released while it runs. Raises InputError for bad input and "
+        "SimulationError (its `result` the rows so far) for a run that stops early.");
+    return kDoc;
+}
+
 PYBIND11_MODULE(musclesim, m) {
     using namespace musclesim;
     using namespace musclesim::python;
@@ -570,20 +591,7 @@ PYBIND11_MODULE(musclesim, m) {
              py::arg("integrator") = toString(kDefaultIntegrator),
              py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.01,
              py::arg("clamp_excitation") = "none", py::arg("calibrate_accuracy") = true,
-             "Simulates as `musclesim run` does, muscles equilibrated at t = 0.\n\n"
-             "t_end: simulated time [s]. excitation: every muscle's control, a form of run's "
-             "--excitation ('step:T0,T1,U0,U1', 'constant:U', 'linear:T,U;...', 'spline:...', "
-             "'sine:...', 'file:CONTROLS.sto', each with an optional 'MUSCLE=' prefix) or "
-             "(times, values) for a piecewise-linear control; None keeps the model's. reflexes: "
-             "run's --reflex forms. integrator: auto (default: bs23-rosw at accuracy 1e-6 and "
-             "looser, rk-merson tighter), bs23-rosw, bs23, rk-merson (OpenSim's), "
-             "rk-feldberg, rk3, cpodes. accuracy: relative, in (0, 1), what rk-merson reaches at "
-             "that setting whichever integrator runs (see integrator_tolerance). output_interval: "
-             "[s]. "
-             "clamp_excitation: none, unit or controls. calibrate_accuracy=False gives the "
-             "integrator the accuracy as its own tolerance (for calibrating).\n\n"
-             "The GIL is released while it runs. Raises InputError for bad input and "
-             "SimulationError (its `result` the rows so far) for a run that stops early.");
+             simulateDoc().c_str());
 
     m.def(
         "integrator_tolerance",

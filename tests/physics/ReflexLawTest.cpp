@@ -21,7 +21,7 @@ ReflexInputs withMtuSpeed(double speed_mps) {
 }
 
 TEST(ToyReflexLaw, IsGainTimesLengtheningSpeedOverOptimalLengthTimesVmax) {
-    const ToyReflexLaw law(2.0);
+    const ToyReflexLaw law({2.0});
     // 0.17 m/s lengthening = 0.05 l_o v_max: 2 × 0.05 = 0.1.
     EXPECT_DOUBLE_EQ(law.calcExcitation(withMtuSpeed(0.17), kBiceps), 0.1);
     // Shortening adds nothing (OpenSim's ½(|v| + v)); nor does rest.
@@ -142,8 +142,8 @@ TEST(ForceFeedbackLaw, SwitchesForceAndForceRateFeedbackOnAboveTheirThresholds) 
 
 TEST(ReflexLaws, RefuseBadParametersNamingThem) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_THROW(ToyReflexLaw{-1.0}, InvalidParameterError);
-    EXPECT_THROW(ToyReflexLaw{nan}, InvalidParameterError);
+    EXPECT_THROW(ToyReflexLaw({-1.0}), InvalidParameterError);
+    EXPECT_THROW(ToyReflexLaw({nan}), InvalidParameterError);
     auto p = tsrt(1.0);
     p.stretch_sign = 0.5;
     EXPECT_THROW(StretchThresholdLaw{p}, InvalidParameterError);

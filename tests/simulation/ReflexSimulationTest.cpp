@@ -177,7 +177,8 @@ TEST(ReflexSimulation, DelayedSensorsDeliverEachSignalToItsLaw) {
     spec.muscles[0].reflexes.push_back({"scone", std::make_shared<MuscleReflexLaw>(scone), 0.02});
     spec.muscles[0].reflexes.push_back(
         {"falisse", std::make_shared<ForceFeedbackLaw>(falisse), 0.03});
-    spec.muscles[0].reflexes.push_back({"toy", std::make_shared<ToyReflexLaw>(3.0), 0.025});
+    spec.muscles[0].reflexes.push_back(
+        {"toy", std::make_shared<ToyReflexLaw>(ToyReflexLaw::Parameters{3.0}), 0.025});
     const SimulationResult run = runWith(spec, IntegratorKind::BogackiShampineRosenbrock, 0.01);
     const Trajectory& t = run.trajectory;
     const std::size_t last = t.getNumRows() - 1;

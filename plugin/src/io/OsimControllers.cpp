@@ -178,10 +178,11 @@ void readToyReflexController(ElementReader r, ReflexesByMuscle& reflexes) {
     }
     const std::vector<std::string> actuators = actuatorsNamedBy(r);
     const XMLElement* gain_element = r.element()->FirstChildElement("gain");
-    const double gain = r.number("gain", 1.0);
+    ToyReflexLaw::Parameters parameters;
+    parameters.gain = r.number("gain", parameters.gain);
     std::shared_ptr<const ReflexLaw> law;
     try {
-        law = std::make_shared<ToyReflexLaw>(gain);
+        law = std::make_shared<ToyReflexLaw>(parameters);
     } catch (const InvalidParameterError& e) {
         r.fail(gain_element ? gain_element : r.element(), describe(r.element()) + ": " + e.what());
     }

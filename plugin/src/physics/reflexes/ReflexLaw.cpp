@@ -54,8 +54,10 @@ void setReflexInput(ReflexInputs& inputs, ReflexInput input, double value) {
     }
 }
 
-ToyReflexLaw::ToyReflexLaw(double gain) : m_gain(gain) {
-    requireParameter(std::isfinite(gain) && gain >= 0.0, "ToyReflexController", "gain", gain,
+ToyReflexLaw::ToyReflexLaw() : ToyReflexLaw(Parameters{}) {}
+
+ToyReflexLaw::ToyReflexLaw(const Parameters& parameters) : m_gain(parameters.gain) {
+    requireParameter(std::isfinite(m_gain) && m_gain >= 0.0, "ToyReflexController", "gain", m_gain,
                      "a finite gain >= 0");
 }
 

@@ -72,9 +72,13 @@ public:
 /// u = gain · max(0, dL/dt) / (l_o v_max). No threshold, no delay.
 class ToyReflexLaw : public ReflexLaw {
 public:
-    /// `gain` [normalized excitation per l_o·v_max of lengthening speed], finite, >= 0
-    /// (OpenSim's default 1).
-    explicit ToyReflexLaw(double gain = 1.0);
+    struct Parameters {
+        /// [normalized excitation per l_o·v_max of lengthening speed], finite, >= 0 (OpenSim's
+        /// default 1).
+        double gain = 1.0;
+    };
+    ToyReflexLaw(); ///< with the default gain
+    explicit ToyReflexLaw(const Parameters& parameters);
     double calcExcitation(const ReflexInputs& inputs, const MuscleScales& scales) const override;
     std::unique_ptr<ReflexLaw> clone() const override;
     std::string describe() const override;
