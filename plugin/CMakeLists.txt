@@ -83,8 +83,8 @@ add_library(musclesim_plugin
     src/simulation/AccuracyCalibration.cpp
     src/simulation/Simulation.cpp
     src/simulation/Stepper.cpp
-    src/simulation/StretchTest.cpp
-    src/simulation/PendulumTest.cpp
+    src/simulation/ClinicalStretch.cpp
+    src/simulation/PendulumDrop.cpp
     src/simulation/Trajectory.cpp
     src/simulation/TrajectoryColumns.cpp
     src/simulation/TrajectoryStatistics.cpp

@@ -75,6 +75,8 @@ def sweep(
     accuracy: float = 1e-5,
     output_interval: float = 0.01,
     out_dir: Optional[str] = None,
+    save: Optional[str] = None,
+    columns: Sequence[str] = (),
 ) -> dict[str, Union[npt.NDArray[np.float64], list[str]]]:
     """Runs the model over listed runs ({--set name: value, 'excitation': form, 't_end': s}, a
     runs file's rows) crossed with a grid of --set values (the first name slowest, every run
@@ -85,9 +87,9 @@ def sweep(
 
 def stretch_test(
     model: Model,
-    speeds_degps: Sequence[float] = (15, 30, 60, 90, 120, 180, 240),
-    from_deg: float = 120.0,
-    to_deg: float = 20.0,
+    speeds: Sequence[float] = (15, 30, 60, 90, 120, 180, 240),
+    from_: float = 120.0,
+    to: float = 20.0,
     reflexes: Sequence[str] = (),
     hold_before: float = 0.5,
     hold_after: float = 1.0,
@@ -99,20 +101,23 @@ def stretch_test(
     output_interval: float = 0.005,
     clamp_excitation: str = "none",
 ) -> dict:
-    """The virtual clinical stretch test, as `musclesim stretch` runs it: per-speed arrays
+    """The virtual clinical stretch test, as `musclesim stretch` runs it, with its options'
+    names (speeds [deg/s] for --speeds, from_ [deg] for --from, to [deg], hold_before [s], ...):
+    per-speed arrays
     (onset_angle_deg, peak_reflex_torque, plateau_reflex_torque, ...), the regression (tsrt_deg,
     slope_s, r_squared) and each speed's runs under 'trials'."""
 
 def pendulum_test(
     model: Model,
-    release_deg: float,
+    release: float,
     duration: float = 5.0,
     reflexes: Sequence[str] = (),
-    swing_threshold_deg: float = 2.0,
+    swing_threshold: float = 2.0,
     integrator: str = "auto",
     accuracy: float = 1e-5,
     output_interval: float = 0.005,
     clamp_excitation: str = "none",
 ) -> dict:
-    """The pendulum (drop) test, as `musclesim pendulum` runs it: 'passive' and 'reflex', each
+    """The pendulum (drop) test, as `musclesim pendulum` runs it, with its options' names
+    (release [deg], duration [s], swing_threshold [deg]): 'passive' and 'reflex', each
     with first_swing_deg, first_reversal_deg, swings, resting_angle_deg and its Result."""

@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-std::string formatSummary(const PendulumTestResult& result, const std::string& title,
+std::string formatSummary(const PendulumDropResult& result, const std::string& title,
                           double release_deg) {
     std::ostringstream out;
     out << "# " << title << "\n\nReleased at rest from " << release_deg << "° ("
@@ -41,7 +41,7 @@ std::string formatSummary(const PendulumTestResult& result, const std::string& t
     return out.str();
 }
 
-io::Figure pendulumFigure(const PendulumTestResult& result, const std::string& title) {
+io::Figure pendulumFigure(const PendulumDropResult& result, const std::string& title) {
     io::Figure figure;
     figure.title = title;
     figure.x_label = "time [s]";
@@ -69,7 +69,7 @@ io::Figure pendulumFigure(const PendulumTestResult& result, const std::string& t
 
 int runPendulumCommand(const PendulumCommandOptions& options) {
     const ModelSpec spec = loadModel(options);
-    PendulumTestOptions test;
+    PendulumDropOptions test;
     test.coordinate = options.coordinate;
     test.release_rad = options.release_deg / kRadToDeg;
     test.duration_s = options.duration_s;
@@ -77,9 +77,9 @@ int runPendulumCommand(const PendulumCommandOptions& options) {
     test.swing_threshold_rad = options.swing_threshold_deg / kRadToDeg;
     test.simulation = options.simulation;
 
-    checkPendulumTest(spec, test); // bad input refused before anything is written
+    checkPendulumDrop(spec, test); // bad input refused before anything is written
     const std::filesystem::path directory = prepareOutputFolder(options);
-    const PendulumTestResult result = runPendulumTest(spec, test);
+    const PendulumDropResult result = runPendulumDrop(spec, test);
 
     const std::string title = "Pendulum test of " + spec.name + " (" + options.model_path + ")";
     std::vector<std::string> written;

@@ -1,9 +1,9 @@
 #pragma once
-// `musclesim pendulum MODEL.osim`: the pendulum (drop) test (simulation/PendulumTest.h) on a model
+// `musclesim pendulum MODEL.osim`: the pendulum (drop) test (simulation/PendulumDrop.h) on a model
 // file, reflexes off and on, with tables, a summary and a figure in a folder.
 
 #include "ModelOptions.h"
-#include "musclesim/simulation/PendulumTest.h"
+#include "musclesim/simulation/PendulumDrop.h"
 
 #include <string>
 
@@ -12,8 +12,8 @@ namespace musclesim::app {
 struct PendulumCommandOptions : ClinicalTestOptions {
     PendulumCommandOptions() { output_directory = "pendulum_results"; }
     double release_deg = 0.0;
-    double duration_s = 5.0;
-    double swing_threshold_deg = 2.0;
+    double duration_s = PendulumDropDefaults::duration_s;
+    double swing_threshold_deg = PendulumDropDefaults::swing_threshold_deg;
 };
 
 /// Exit codes: 0 success; 1 bad input; 3 a run stopped early (what was computed is written).

@@ -39,7 +39,7 @@ std::vector<double> parseSpeedList(const std::string& text, const std::string& o
 int runStretchCommand(const StretchCommandOptions& options) {
     const ModelSpec spec = loadModel(options);
 
-    StretchTestOptions test;
+    ClinicalStretchOptions test;
     test.coordinate = options.coordinate;
     test.from_rad = options.from_deg * kDegToRad;
     test.to_rad = options.to_deg * kDegToRad;
@@ -57,7 +57,7 @@ int runStretchCommand(const StretchCommandOptions& options) {
                     "measures the passive resistance only\n");
     }
 
-    checkStretchTest(spec, test); // bad input refused before anything is written
+    checkClinicalStretch(spec, test); // bad input refused before anything is written
     const std::filesystem::path directory = prepareOutputFolder(options);
     const bool terminal = isatty(fileno(stderr)) != 0;
     test.progress = [terminal](std::size_t k, std::size_t n, const char* which) {
@@ -67,7 +67,7 @@ int runStretchCommand(const StretchCommandOptions& options) {
                      k + 1, n, which);
         std::fflush(stderr);
     };
-    const StretchTestResult result = runStretchTest(spec, test);
+    const ClinicalStretchResult result = runClinicalStretch(spec, test);
     if (terminal) {
         std::fprintf(stderr, "\r%*s\r", 40, "");
     }

@@ -77,7 +77,7 @@ std::size_t rowsOfTheMove(const StretchTrial& trial) {
     return rows;
 }
 
-io::Figure torqueAngleFigure(const StretchTestResult& result, const std::string& title) {
+io::Figure torqueAngleFigure(const ClinicalStretchResult& result, const std::string& title) {
     io::Figure figure;
     figure.title = title + ": torque against angle";
     figure.x_label = result.joint + " angle [deg] (the motor moves it from the first held angle "
@@ -103,7 +103,7 @@ io::Figure torqueAngleFigure(const StretchTestResult& result, const std::string&
     return figure;
 }
 
-io::Figure onsetSpeedFigure(const StretchTestResult& result, const std::string& title) {
+io::Figure onsetSpeedFigure(const ClinicalStretchResult& result, const std::string& title) {
     io::Figure figure;
     figure.title = title + ": reflex onset angle against stretch speed";
     figure.x_label = "stretch speed [deg/s]";
@@ -130,7 +130,7 @@ io::Figure onsetSpeedFigure(const StretchTestResult& result, const std::string& 
     return figure;
 }
 
-io::Figure peakSpeedFigure(const StretchTestResult& result, const std::string& title) {
+io::Figure peakSpeedFigure(const ClinicalStretchResult& result, const std::string& title) {
     io::Figure figure;
     figure.title = title + ": reflex torque against stretch speed";
     figure.x_label = "stretch speed [deg/s]";
@@ -146,7 +146,7 @@ io::Figure peakSpeedFigure(const StretchTestResult& result, const std::string& t
     return figure;
 }
 
-std::string formatSummaryCsv(const StretchTestResult& result) {
+std::string formatSummaryCsv(const ClinicalStretchResult& result) {
     std::ostringstream out;
     out << "speed_degps,onset_time_s,onset_angle_deg,onset_in_constant_speed,"
            "peak_reflex_torque_Nm,peak_reflex_torque_angle_deg,plateau_reflex_torque_Nm,"
@@ -167,7 +167,7 @@ std::string formatSummaryCsv(const StretchTestResult& result) {
 
 } // namespace
 
-std::string formatStretchSummary(const StretchTestResult& result, const std::string& title) {
+std::string formatStretchSummary(const ClinicalStretchResult& result, const std::string& title) {
     std::ostringstream out;
     out << "# " << title << "\n\n"
         << "Reflex torque = resistance with the reflexes − without (the same motion), in N·m; "
@@ -210,7 +210,7 @@ std::string formatStretchSummary(const StretchTestResult& result, const std::str
     return out.str();
 }
 
-StretchReportFiles writeStretchReport(const StretchTestResult& result,
+StretchReportFiles writeStretchReport(const ClinicalStretchResult& result,
                                       const std::filesystem::path& directory,
                                       const std::string& prefix, const std::string& format,
                                       const std::string& title) {

@@ -3,7 +3,7 @@
 // per speed, the summary as Markdown and CSV, and the three figures (torque against angle for
 // every speed, onset angle against speed, peak and plateau reflex torque against speed).
 
-#include "musclesim/simulation/StretchTest.h"
+#include "musclesim/simulation/ClinicalStretch.h"
 
 #include <filesystem>
 #include <string>
@@ -16,14 +16,14 @@ struct StretchReportFiles {
 };
 
 /// The Markdown summary: one row per speed, then the regression. `title` heads it.
-std::string formatStretchSummary(const StretchTestResult& result, const std::string& title);
+std::string formatStretchSummary(const ClinicalStretchResult& result, const std::string& title);
 
 /// Writes into `directory` (which must exist), each name starting with `prefix` ("stretch"):
 /// <prefix>_<speed>dps.<format> per speed (the reflex run's columns and the resistance and
 /// reflex torques), <prefix>_summary.md and .csv, and, when gnuplot is there,
 /// <prefix>_torque_angle.png, <prefix>_onset_speed.png, <prefix>_peak_speed.png.
 /// `format` is "csv" or "sto".
-StretchReportFiles writeStretchReport(const StretchTestResult& result,
+StretchReportFiles writeStretchReport(const ClinicalStretchResult& result,
                                       const std::filesystem::path& directory,
                                       const std::string& prefix, const std::string& format,
                                       const std::string& title);

@@ -138,18 +138,18 @@ io::Figure combinedFigure(const std::vector<Trajectory>& runs) {
 } // namespace
 
 std::string defaultStudyModelPath() {
+    // Relative to the program's parent folder (CMake's CMAKE_INSTALL_DATADIR, "share").
+    const std::string kBesideTheProgram = MUSCLESIM_MODELS_BESIDE_PROGRAM "/study_arm.osim";
     char exe[4096] = {};
     const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n > 0) {
-        const auto installed = std::filesystem::path(std::string(exe, static_cast<std::size_t>(n)))
-                                   .parent_path()
-                                   .parent_path() /
-                               "share/musclesim/models/study_arm.osim";
-        if (std::filesystem::exists(installed)) {
-            return installed.string();
-        }
+    if (n <= 0) {
+        return kBesideTheProgram; // no /proc: relative to the working folder, named in any error
     }
-    return std::string(MUSCLESIM_SOURCE_MODELS_DIR) + "/study_arm.osim";
+    return (std::filesystem::path(std::string(exe, static_cast<std::size_t>(n)))
+                .parent_path()
+                .parent_path() /
+            kBesideTheProgram)
+        .string();
 }
 
 /// Frames at 0, 1, 2, 3 and 6 s of simulation 1 (start, the rise, the peak, the settling).

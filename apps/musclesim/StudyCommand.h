@@ -11,8 +11,8 @@
 
 namespace musclesim::app {
 
-/// The study arm shipped with musclesim: installed (<prefix>/share/musclesim/models) or in the
-/// source tree.
+/// The study arm shipped with musclesim, found relative to the program as it is laid out both
+/// installed and in the build tree: <bin>/../share/musclesim/models/study_arm.osim.
 std::string defaultStudyModelPath();
 
 struct StudyOptions {

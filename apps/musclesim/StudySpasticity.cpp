@@ -5,7 +5,7 @@
 #include "musclesim/io/Plot.h"
 #include "musclesim/io/ResultTable.h"
 #include "musclesim/model/ArmModels.h"
-#include "musclesim/simulation/StretchTest.h"
+#include "musclesim/simulation/ClinicalStretch.h"
 #include "musclesim/simulation/TrajectoryStatistics.h"
 
 #include <cmath>
@@ -121,14 +121,14 @@ SpasticityReport runStudySpasticity(const ModelSpec& arm, const StudyOptions& op
     report.written.push_back("study_spasticity.png");
 
     // The clinic's view of the spastic biceps: the stretch test on the study's arm.
-    StretchTestOptions stretch;
+    ClinicalStretchOptions stretch;
     stretch.simulation = simulation;
     stretch.simulation.output_interval_s = 0.005;
     ModelSpec spastic = withStretchReflex(arm, kSpasticThreshold_deg);
     if (options.activation_formulation) {
         spastic.setEveryActivationFormulation(*options.activation_formulation);
     }
-    const StretchTestResult test = runStretchTest(spastic, stretch);
+    const ClinicalStretchResult test = runClinicalStretch(spastic, stretch);
     const std::string title = "Stretch test of the study's arm, spastic biceps (TSRT 85 deg)";
     for (const std::string& path :
          writeStretchReport(test, directory, "study_stretch", "csv", title).written) {

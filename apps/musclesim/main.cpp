@@ -256,7 +256,7 @@ void addClinicalTestOptions(CLI::App& cmd, musclesim::app::ClinicalTestOptions& 
         ->capture_default_str();
     cmd.add_option("--format", options.format, "The runs' tables: csv or sto")
         ->capture_default_str();
-    options.simulation.output_interval_s = 0.005;
+    options.simulation.output_interval_s = musclesim::kClinicalTestOutputInterval_s;
     cmd.add_option("--output-interval", options.simulation.output_interval_s,
                    "Sampling interval of outputs [s]")
         ->check(kPositiveSeconds)

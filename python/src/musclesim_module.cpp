@@ -10,9 +10,9 @@
 #include "musclesim/io/ReflexText.h"
 #include "musclesim/io/ResultTable.h"
 #include "musclesim/simulation/AccuracyCalibration.h"
-#include "musclesim/simulation/PendulumTest.h"
+#include "musclesim/simulation/ClinicalStretch.h"
+#include "musclesim/simulation/PendulumDrop.h"
 #include "musclesim/simulation/Simulation.h"
-#include "musclesim/simulation/StretchTest.h"
 #include "musclesim/sweep/SweepPlan.h"
 #include "musclesim/sweep/SweepRunner.h"
 
@@ -259,7 +259,9 @@ py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
                         const std::optional<py::list>& listed, double t_end,
                         const std::optional<std::string>& excitation, int threads,
                         const std::string& integrator, double accuracy, double output_interval,
-                        const std::optional<std::string>& out_dir) {
+                        const std::optional<std::string>& out_dir,
+                        const std::optional<std::string>& save,
+                        const std::vector<std::string>& columns) {
     std::vector<sweep::SweepGrid> axes;
     if (grid) {
         for (const auto& item : *grid) {
@@ -290,9 +292,21 @@ py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
     options.simulation.output_interval_s = output_interval;
     options.excitation = excitation;
     options.threads = threads;
-    // Without out_dir no run's table is written at all (the summary comes back as arrays).
+    // Without out_dir no run's table is written at all (the summary comes back as arrays); with
+    // it, every run's table unless save='summary', as the app's --save.
     const bool temporary = !out_dir;
     options.save = temporary ? sweep::SaveMode::Summary : sweep::SaveMode::Full;
+    if (save) {
+        options.save = sweep::parseSaveMode(*save);
+        if (temporary && options.save == sweep::SaveMode::Full) {
+            throw std::invalid_argument("save='full' needs out_dir: the runs' tables go there");
+        }
+    }
+    options.columns = columns;
+    if (!columns.empty() && options.save == sweep::SaveMode::Summary) {
+        throw std::invalid_argument("columns with save='summary' (or without out_dir): no run "
+                                    "table is written to keep columns of");
+    }
     options.output_directory =
         out_dir
             ? *out_dir
@@ -385,14 +399,15 @@ py::array_t<double> arrayOf(const std::vector<double>& values) {
 
 constexpr double kDeg = M_PI / 180.0;
 
-py::dict runPythonStretchTest(const Model& model, const std::vector<double>& speeds_degps,
-                              double from_deg, double to_deg,
-                              const std::vector<std::string>& reflexes, double hold_before,
-                              double hold_after, double corner, bool gravity,
-                              double onset_threshold, const std::string& integrator,
-                              double accuracy, double output_interval, const std::string& clamp) {
+py::dict runPythonClinicalStretch(const Model& model, const std::vector<double>& speeds_degps,
+                                  double from_deg, double to_deg,
+                                  const std::vector<std::string>& reflexes, double hold_before,
+                                  double hold_after, double corner, bool gravity,
+                                  double onset_threshold, const std::string& integrator,
+                                  double accuracy, double output_interval,
+                                  const std::string& clamp) {
     const ModelSpec spec = withReflexes(model, reflexes, clamp);
-    StretchTestOptions options;
+    ClinicalStretchOptions options;
     options.speeds_radps.clear();
     for (double speed : speeds_degps) {
         options.speeds_radps.push_back(speed * kDeg);
@@ -405,10 +420,10 @@ py::dict runPythonStretchTest(const Model& model, const std::vector<double>& spe
     options.keep_gravity = gravity;
     options.onset_threshold = onset_threshold;
     options.simulation = clinicalOptions(integrator, accuracy, output_interval);
-    StretchTestResult test;
+    ClinicalStretchResult test;
     {
         py::gil_scoped_release release;
-        test = runStretchTest(spec, options);
+        test = runClinicalStretch(spec, options);
     }
     std::vector<double> speed, onset_time, onset_angle, in_constant, peak, peak_angle, plateau,
         resistance, passive;
@@ -449,20 +464,20 @@ py::dict runPythonStretchTest(const Model& model, const std::vector<double>& spe
     return summary;
 }
 
-py::dict runPythonPendulumTest(const Model& model, double release_deg, double duration,
+py::dict runPythonPendulumDrop(const Model& model, double release_deg, double duration,
                                const std::vector<std::string>& reflexes, double swing_threshold_deg,
                                const std::string& integrator, double accuracy,
                                double output_interval, const std::string& clamp) {
     const ModelSpec spec = withReflexes(model, reflexes, clamp);
-    PendulumTestOptions options;
+    PendulumDropOptions options;
     options.release_rad = release_deg * kDeg;
     options.duration_s = duration;
     options.swing_threshold_rad = swing_threshold_deg * kDeg;
     options.simulation = clinicalOptions(integrator, accuracy, output_interval);
-    PendulumTestResult test;
+    PendulumDropResult test;
     {
         py::gil_scoped_release release;
-        test = runPendulumTest(spec, options);
+        test = runPendulumDrop(spec, options);
     }
     py::dict result;
     for (auto* run : {&test.passive, &test.reflex}) {
@@ -607,7 +622,8 @@ PYBIND11_MODULE(musclesim, m) {
           py::arg("runs") = py::none(), py::arg("t_end") = 10.0, py::arg("excitation") = py::none(),
           py::arg("threads") = 1, py::arg("integrator") = toString(kDefaultIntegrator),
           py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.01,
-          py::arg("out_dir") = py::none(),
+          py::arg("out_dir") = py::none(), py::arg("save") = py::none(),
+          py::arg("columns") = std::vector<std::string>{},
           "Runs the model over listed runs crossed with a grid of --set values on `threads` "
           "threads, as `musclesim sweep --runs --grid` does, the GIL released; returns the "
           "summary as NumPy arrays by name: run (from 0, as the app numbers them), completed "
@@ -618,16 +634,23 @@ PYBIND11_MODULE(musclesim, m) {
           "runs: [{name: value, 'excitation': form, 't_end': s}, ...], a runs file's rows, "
           "crossed with the grid (each run slower than every grid name); "
           "excitation: every run's, a form of run's --excitation; out_dir: keep each run's "
-          "table there, as runs/<n/1000>/run_<n>.csv (None: not written). The model's own settings "
-          "apply to every run.");
+          "table there, as runs/<n/1000>/run_<n>.csv (None: not written); save: 'full' or "
+          "'summary' as --save (default: full with out_dir); columns: the outputs each table "
+          "keeps, as --columns (default all). The model's own settings apply to every run.");
 
-    m.def("stretch_test", &runPythonStretchTest, py::arg("model"),
-          py::arg("speeds_degps") = std::vector<double>{15, 30, 60, 90, 120, 180, 240},
-          py::arg("from_deg") = 120.0, py::arg("to_deg") = 20.0,
-          py::arg("reflexes") = std::vector<std::string>{}, py::arg("hold_before") = 0.5,
-          py::arg("hold_after") = 1.0, py::arg("corner") = 0.05, py::arg("gravity") = false,
-          py::arg("onset_threshold") = 0.01, py::arg("integrator") = toString(kDefaultIntegrator),
-          py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.005,
+    m.def("stretch_test", &runPythonClinicalStretch, py::arg("model"),
+          py::arg("speeds") = std::vector<double>(ClinicalStretchDefaults::speeds_degps.begin(),
+                                                  ClinicalStretchDefaults::speeds_degps.end()),
+          py::arg("from_") = ClinicalStretchDefaults::from_deg,
+          py::arg("to") = ClinicalStretchDefaults::to_deg,
+          py::arg("reflexes") = std::vector<std::string>{},
+          py::arg("hold_before") = ClinicalStretchDefaults::hold_before_s,
+          py::arg("hold_after") = ClinicalStretchDefaults::hold_after_s,
+          py::arg("corner") = ClinicalStretchDefaults::corner_s, py::arg("gravity") = false,
+          py::arg("onset_threshold") = ClinicalStretchDefaults::onset_threshold,
+          py::arg("integrator") = toString(kDefaultIntegrator),
+          py::arg("accuracy") = kDefaultAccuracy,
+          py::arg("output_interval") = kClinicalTestOutputInterval_s,
           py::arg("clamp_excitation") = "none",
           "The virtual clinical stretch test, as `musclesim stretch` runs it (its --help says "
           "what each setting does); the GIL released. Returns per speed (arrays): speed_degps, "
@@ -636,11 +659,13 @@ PYBIND11_MODULE(musclesim, m) {
           "peak_passive_resistance [N m]; the regression: tsrt_deg, slope_s, r_squared, "
           "regression_trials; and trials: per speed the passive and reflex Results and the "
           "reflex_torque, resistance and passive_resistance per row.");
-    m.def("pendulum_test", &runPythonPendulumTest, py::arg("model"), py::arg("release_deg"),
-          py::arg("duration") = 5.0, py::arg("reflexes") = std::vector<std::string>{},
-          py::arg("swing_threshold_deg") = 2.0,
+    m.def("pendulum_test", &runPythonPendulumDrop, py::arg("model"), py::arg("release"),
+          py::arg("duration") = PendulumDropDefaults::duration_s,
+          py::arg("reflexes") = std::vector<std::string>{},
+          py::arg("swing_threshold") = PendulumDropDefaults::swing_threshold_deg,
           py::arg("integrator") = toString(kDefaultIntegrator),
-          py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.005,
+          py::arg("accuracy") = kDefaultAccuracy,
+          py::arg("output_interval") = kClinicalTestOutputInterval_s,
           py::arg("clamp_excitation") = "none",
           "The pendulum (drop) test, as `musclesim pendulum` runs it; the GIL released. Returns "
           "{'passive': ..., 'reflex': ...}, each with first_swing_deg, first_reversal_deg, "

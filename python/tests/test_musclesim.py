@@ -263,6 +263,55 @@ def test_listed_runs_refuse_what_a_runs_file_refuses():
         musclesim.sweep(model, runs=[])
 
 
+def test_a_sweep_saves_as_the_apps_save_and_columns(tmp_path):
+    model = musclesim.Model(STUDY_ARM)
+    grid = {"biceps.max_isometric_force": (100, 120, 2)}
+    musclesim.sweep(model, grid=grid, t_end=0.2, out_dir=str(tmp_path / "full"),
+                    columns=["elbow_angle", "fiber_force"])
+    with open(tmp_path / "full" / "runs" / "00000" / "run_1.csv") as f:
+        assert f.readline().strip() == "time,elbow_angle,fiber_force"
+    musclesim.sweep(model, grid=grid, t_end=0.2, out_dir=str(tmp_path / "summary"),
+                    save="summary")
+    assert not (tmp_path / "summary" / "runs").exists()
+    with pytest.raises(musclesim.InputError, match="needs out_dir"):
+        musclesim.sweep(model, grid=grid, t_end=0.2, save="full")
+    with pytest.raises(musclesim.InputError, match="no run table is written"):
+        musclesim.sweep(model, grid=grid, t_end=0.2, out_dir=str(tmp_path / "x"),
+                        save="summary", columns=["elbow_angle"])
+
+
+def keyword_names(function):
+    """The keyword arguments of a pybind11 function, from the signature its docstring starts with."""
+    signature = function.__doc__.splitlines()[0]
+    inside = signature[signature.index("(") + 1:signature.rindex(") ->")]
+    return [part.split(":")[0].strip() for part in inside.split(", ") if ":" in part
+            and part.split(":")[0].strip().isidentifier()]
+
+
+def option_names(command):
+    """The long options `musclesim COMMAND --help` lists."""
+    text = subprocess.run([APP, command, "--help"], check=True, capture_output=True,
+                          text=True).stdout
+    return {word.split("=")[0] for word in text.split() if word.startswith("--")}
+
+
+@pytest.mark.parametrize("function, command, python_only", [
+    (musclesim.stretch_test, "stretch", {"model"}),
+    (musclesim.pendulum_test, "pendulum", {"model"}),
+    (musclesim.sweep, "sweep", {"model"}),
+])
+def test_keywords_are_the_commands_options(function, command, python_only):
+    # A keyword is its option's name: --hold-before is hold_before, --from is from_ (from is a
+    # Python keyword), --reflex (repeatable) is reflexes, --grid and --runs are grid and runs.
+    plural = {"reflexes": "reflex"}
+    options = option_names(command)
+    for name in keyword_names(function):
+        if name in python_only:
+            continue
+        option = "--" + plural.get(name, name).rstrip("_").replace("_", "-")
+        assert option in options, f"{function.__name__}({name}=...) has no {command} {option}"
+
+
 def test_a_sweep_refuses_a_bad_grid():
     model = musclesim.Model(STUDY_ARM)
     with pytest.raises(musclesim.InputError, match="COUNT"):
@@ -274,14 +323,14 @@ TSRT = "tsrt:threshold_deg=40,stretch=decreasing,mu_s=0.25,delay_ms=30"
 
 def test_the_stretch_test_is_the_apps(tmp_path):
     model = musclesim.Model(STUDY_ARM)
-    test = musclesim.stretch_test(model, speeds_degps=[60, 240], hold_after=0.2, reflexes=[TSRT])
+    test = musclesim.stretch_test(model, speeds=[60, 240], hold_after=0.2, reflexes=[TSRT])
     subprocess.run([APP, "stretch", STUDY_ARM, "--speeds", "60,240", "--hold-after", "0.2",
                     "--reflex", TSRT, "--out-dir", str(tmp_path)], check=True,
                    capture_output=True)
     app = np.genfromtxt(tmp_path / "stretch_summary.csv", delimiter=",", names=True)
     np.testing.assert_array_equal(test["onset_angle_deg"], app["onset_angle_deg"])
     np.testing.assert_array_equal(test["peak_reflex_torque"], app["peak_reflex_torque_Nm"])
-    # λ − thr/g and μ − d, as the law implies (StretchTest.h).
+    # λ − thr/g and μ − d, as the law implies (ClinicalStretch.h).
     assert test["tsrt_deg"] == pytest.approx(40 - np.degrees(0.01), abs=1e-12)
     assert test["slope_s"] == pytest.approx(0.22, abs=1e-14)
     trial = test["trials"][1]
@@ -294,12 +343,12 @@ def test_the_pendulum_test_brakes_with_a_spastic_reflex():
     model = musclesim.Model(STUDY_ARM)
     model.set("/jointset/shoulder/shoulder_coord_0.default_value", -np.pi / 2)
     test = musclesim.pendulum_test(
-        model, release_deg=120, duration=2,
+        model, release=120, duration=2,
         reflexes=["tsrt:threshold_deg=100,stretch=decreasing,mu_s=0.25,delay_ms=30"])
     assert test["passive"]["first_swing_deg"] == pytest.approx(52.62, abs=0.01)  # the app's
     assert test["reflex"]["first_swing_deg"] < 0.5 * test["passive"]["first_swing_deg"]
     with pytest.raises(musclesim.InputError, match=r"duration \[s\] = 0 is out of range"):
-        musclesim.pendulum_test(model, release_deg=120, duration=0)
+        musclesim.pendulum_test(model, release=120, duration=0)
 
 
 def test_to_pandas_holds_every_column():

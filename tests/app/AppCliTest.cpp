@@ -849,7 +849,7 @@ TEST_F(AppCli, StretchTestsTheArmAndWritesTablesSummaryAndFigures) {
             "--reflex tsrt:threshold_deg=40,stretch=decreasing,mu_s=0.25,delay_ms=30 " +
             "--out-dir " + out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    // The summary: onset angles λ − thr/g + (μ − d)·V = 40° − 0.57° + 0.22 s·V (StretchTest.h).
+    // The summary: onset angles λ − thr/g + (μ − d)·V = 40° − 0.57° + 0.22 s·V (ClinicalStretch.h).
     EXPECT_TRUE(contains(r.output, "| 60 | ")) << r.output;
     EXPECT_TRUE(contains(r.output, "TSRT 39.43°, slope μ 0.2200 s")) << r.output;
     for (const char* file :
@@ -858,7 +858,7 @@ TEST_F(AppCli, StretchTestsTheArmAndWritesTablesSummaryAndFigures) {
     }
     const auto summary = test::CsvTable::read(out + "/stretch_summary.csv");
     const auto onset = summary.getColumn("onset_angle_deg");
-    // Rounding only (StretchTestTest says why): measured 1.4e-14 deg; bound ~10x.
+    // Rounding only (ClinicalStretchTest says why): measured 1.4e-14 deg; bound ~10x.
     EXPECT_NEAR(onset[0], 40.0 - 0.01 * 180.0 / M_PI + 0.22 * 60.0, 2e-13);
     EXPECT_NEAR(onset[1], 40.0 - 0.01 * 180.0 / M_PI + 0.22 * 240.0, 2e-13);
     // A per-speed table: the outputs and, beside them, the torques of both runs.

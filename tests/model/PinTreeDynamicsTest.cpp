@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <random>
@@ -181,6 +182,54 @@ TEST(PinTreeDynamics, ALaggedReflexOnTheElbowAsInSimbody) {
         {"scone", std::make_shared<MuscleReflexLaw>(scone), 0.0, 0.0});
     spec.muscles[0].excitation_clamp = ExcitationClamp::ZeroToOne;
     expectSameAsSimbody("lagged reflex", BuiltModel(spec));
+}
+
+/// Every .osim file below `folder`.
+std::vector<std::string> modelFilesBelow(const std::string& folder) {
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(folder)) {
+        if (entry.path().extension() == ".osim") {
+            files.push_back(entry.path().string());
+        }
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+/// True if some reflex of `spec` senses through a transmission delay (its history lives in the
+/// State, which PinTreeDynamics does not keep).
+bool hasDelayedReflex(const ModelSpec& spec) {
+    for (const MuscleSpec& muscle : spec.muscles) {
+        for (const ReflexSpec& reflex : muscle.reflexes) {
+            if (reflex.delay_s > 0.0) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+TEST(PinTreeDynamics, EveryModelFileRunsAlikeThroughBothEngines) {
+    // Every model musclesim ships or compares with OpenSim (every force element and controller
+    // kind the reader builds: muscles, joint limits, each function, controls files, reflexes),
+    // through the plain-code derivative and Simbody's realization. A model it cannot compute
+    // must be one PinTreeDynamics documents refusing (a delayed reflex), never a silent gap.
+    std::vector<std::string> files = modelFilesBelow(kModels);
+    const std::vector<std::string> data = modelFilesBelow(MUSCLESIM_DATA_DIR);
+    files.insert(files.end(), data.begin(), data.end());
+    ASSERT_GE(files.size(), 15u); // models/ (4) and data/ (osim, simulations_t2, reflex)
+    int compared = 0;
+    for (const std::string& file : files) {
+        const ModelSpec spec = io::readOsimFile(file);
+        const BuiltModel model(spec);
+        if (!PinTreeDynamics::make(model)) {
+            EXPECT_TRUE(hasDelayedReflex(spec)) << file << ": refused without a documented reason";
+            continue;
+        }
+        expectSameAsSimbody(file, model);
+        ++compared;
+    }
+    EXPECT_GE(compared, static_cast<int>(files.size()) - 1) << "only spastic_arm.osim is delayed";
 }
 
 TEST(PinTreeDynamics, WhatItDoesNotComputeIsLeftToSimbody) {

@@ -1,5 +1,5 @@
 #pragma once
-// The two runs a virtual clinical test compares (StretchTest, PendulumTest): the model as given
+// The two runs a virtual clinical test compares (ClinicalStretch, PendulumDrop): the model as given
 // and the same model without its reflexes, stepping alike (the passive run takes the step cap a
 // delayed reflex imposes on the other), so their difference is what the reflexes do and a reflex
 // that never fires leaves the two runs bit for bit equal.

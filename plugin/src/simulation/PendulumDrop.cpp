@@ -1,4 +1,4 @@
-#include "musclesim/simulation/PendulumTest.h"
+#include "musclesim/simulation/PendulumDrop.h"
 
 #include "ReflexesOffAndOn.h"
 #include "musclesim/base/ParameterError.h"
@@ -12,7 +12,7 @@ namespace {
 constexpr const char* kComponent = "pendulum test";
 
 /// The checks of the options, and the joint they release in `spec`.
-PinJointSpec& releasedJoint(ModelSpec& spec, const PendulumTestOptions& options) {
+PinJointSpec& releasedJoint(ModelSpec& spec, const PendulumDropOptions& options) {
     requireParameter(std::isfinite(options.release_rad), kComponent, "release [deg]",
                      options.release_rad * 180.0 / M_PI, "finite");
     requireParameter(std::isfinite(options.duration_s) && options.duration_s > 0.0, kComponent,
@@ -71,12 +71,12 @@ PendulumRun measurePendulumRun(SimulationResult result, const std::string& joint
     return run;
 }
 
-void checkPendulumTest(const ModelSpec& model, const PendulumTestOptions& options) {
+void checkPendulumDrop(const ModelSpec& model, const PendulumDropOptions& options) {
     ModelSpec copy = model;
     releasedJoint(copy, options);
 }
 
-PendulumTestResult runPendulumTest(const ModelSpec& model, const PendulumTestOptions& options) {
+PendulumDropResult runPendulumDrop(const ModelSpec& model, const PendulumDropOptions& options) {
     ModelSpec base = model;
     PinJointSpec& released = releasedJoint(base, options);
     if (!options.keep_excitations) {
@@ -88,7 +88,7 @@ PendulumTestResult runPendulumTest(const ModelSpec& model, const PendulumTestOpt
     SimulationOptions simulation = models.stepAlike(options.simulation);
     simulation.t_end_s = options.duration_s;
 
-    PendulumTestResult result;
+    PendulumDropResult result;
     result.coordinate = released.coordinate_name;
     result.joint = released.name;
     result.passive =

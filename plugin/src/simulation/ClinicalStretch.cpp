@@ -1,4 +1,4 @@
-#include "musclesim/simulation/StretchTest.h"
+#include "musclesim/simulation/ClinicalStretch.h"
 
 #include "ReflexesOffAndOn.h"
 #include "musclesim/base/ParameterError.h"
@@ -19,7 +19,7 @@ double inDegrees(double radians) {
     return std::stod(formatNumber(radians * kDegreesPerRadian, 12));
 }
 
-void validateOptions(const StretchTestOptions& options) {
+void validateOptions(const ClinicalStretchOptions& options) {
     if (options.speeds_radps.empty()) {
         throw InvalidParameterError(std::string(kComponent) + ": no stretch speed given");
     }
@@ -209,19 +209,20 @@ OnsetRegression regressOnsets(const std::vector<StretchTrial>& trials, double di
 
 } // namespace
 
-bool StretchTestResult::completed() const {
+bool ClinicalStretchResult::completed() const {
     return std::all_of(trials.begin(), trials.end(), [](const StretchTrial& trial) {
         return trial.passive.completed && trial.reflex.completed;
     });
 }
 
-void checkStretchTest(const ModelSpec& model, const StretchTestOptions& options) {
+void checkClinicalStretch(const ModelSpec& model, const ClinicalStretchOptions& options) {
     validateOptions(options);
     ModelSpec copy = model;
     copy.findUnlockedJoint(options.coordinate, kComponent);
 }
 
-StretchTestResult runStretchTest(const ModelSpec& model, const StretchTestOptions& options) {
+ClinicalStretchResult runClinicalStretch(const ModelSpec& model,
+                                         const ClinicalStretchOptions& options) {
     validateOptions(options);
     ModelSpec base = model;
     PinJointSpec& stretched = base.findUnlockedJoint(options.coordinate, kComponent);
@@ -236,7 +237,7 @@ StretchTestResult runStretchTest(const ModelSpec& model, const StretchTestOption
     stretched.default_value_rad = options.from_rad;
     stretched.default_speed_radps = 0.0;
 
-    StretchTestResult result;
+    ClinicalStretchResult result;
     result.coordinate = stretched.coordinate_name;
     result.joint = stretched.name;
     const std::string torque_column = stretched.name + "_motion_torque";

@@ -36,6 +36,7 @@ Choices, where the clinical protocols leave it open (written here so the numbers
 */
 
 #include "musclesim/model/ModelSpec.h"
+#include "musclesim/simulation/ClinicalTestDefaults.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <functional>
@@ -44,24 +45,30 @@ Choices, where the clinical protocols leave it open (written here so the numbers
 
 namespace musclesim {
 
-struct StretchTestOptions {
+struct ClinicalStretchOptions {
     /// The coordinate the motor moves; "" for the model's only unlocked one.
     std::string coordinate;
-    double from_rad = 120.0 * M_PI / 180.0; ///< the angle held first (flexed, for the elbow)
-    double to_rad = 20.0 * M_PI / 180.0;    ///< the angle held last (extended)
-    /// The stretch speeds [rad/s], each > 0 (default 15, 30, 60, 90, 120, 180, 240 deg/s).
-    std::vector<double> speeds_radps = {
-        15.0 * M_PI / 180.0,  30.0 * M_PI / 180.0,  60.0 * M_PI / 180.0, 90.0 * M_PI / 180.0,
-        120.0 * M_PI / 180.0, 180.0 * M_PI / 180.0, 240.0 * M_PI / 180.0};
-    double hold_before_s = 0.5; ///< at `from_rad` before the move [s], >= 0
-    double hold_after_s = 1.0;  ///< at `to_rad` after the move [s], >= 0
-    double corner_s = 0.05;     ///< each smooth corner of the ramp [s], > 0
-    bool keep_gravity = false;  ///< false: the arm moves in a horizontal plane
+    /// The angle held first [rad] (flexed, for the elbow).
+    double from_rad = ClinicalStretchDefaults::from_deg * M_PI / 180.0;
+    /// The angle held last [rad] (extended).
+    double to_rad = ClinicalStretchDefaults::to_deg * M_PI / 180.0;
+    /// The stretch speeds [rad/s], each > 0.
+    std::vector<double> speeds_radps = [] {
+        std::vector<double> speeds;
+        for (double speed_degps : ClinicalStretchDefaults::speeds_degps) {
+            speeds.push_back(speed_degps * M_PI / 180.0);
+        }
+        return speeds;
+    }();
+    double hold_before_s = ClinicalStretchDefaults::hold_before_s; ///< at `from_rad` first, >= 0
+    double hold_after_s = ClinicalStretchDefaults::hold_after_s;   ///< at `to_rad` after, >= 0
+    double corner_s = ClinicalStretchDefaults::corner_s; ///< each smooth corner of the ramp, > 0
+    bool keep_gravity = false; ///< false: the arm moves in a horizontal plane
     /// false: every muscle relaxed (prescribed excitation 0, reflexes on top); true: each keeps
     /// the model's own excitation (a background contraction).
     bool keep_excitations = false;
     /// Summed reflex excitation that marks the onset [normalized excitation], > 0.
-    double onset_threshold = 0.01;
+    double onset_threshold = ClinicalStretchDefaults::onset_threshold;
     /// Integrator, accuracy and sampling (t_end is set per speed; equilibrate as given).
     SimulationOptions simulation;
     /// Called before each run with (trial index, number of trials, "passive" or "reflex").
@@ -101,7 +108,7 @@ struct OnsetRegression {
     double r_squared = NAN;
 };
 
-struct StretchTestResult {
+struct ClinicalStretchResult {
     std::string coordinate;
     std::string joint; ///< its joint, for column names ("elbow")
     std::vector<StretchTrial> trials;
@@ -109,14 +116,15 @@ struct StretchTestResult {
     bool completed() const;     ///< every run reached its end
 };
 
-/// Throws what runStretchTest throws for bad options or coordinate, without running anything
+/// Throws what runClinicalStretch throws for bad options or coordinate, without running anything
 /// (so a command can refuse its input before it writes anything).
-void checkStretchTest(const ModelSpec& model, const StretchTestOptions& options);
+void checkClinicalStretch(const ModelSpec& model, const ClinicalStretchOptions& options);
 
 /// Runs the test on `model` (its reflexes as given; they may read any coordinate). Throws
 /// InvalidParameterError / InvalidModelError naming the option for bad input (an unknown or
 /// locked coordinate, a speed of zero, a move too short for its corners, a threshold <= 0, a
 /// reflex delay longer than a run); a run that stops early is reported in its result.
-StretchTestResult runStretchTest(const ModelSpec& model, const StretchTestOptions& options);
+ClinicalStretchResult runClinicalStretch(const ModelSpec& model,
+                                         const ClinicalStretchOptions& options);
 
 } // namespace musclesim

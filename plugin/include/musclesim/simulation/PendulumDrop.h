@@ -15,18 +15,20 @@ What is measured, per run (choices written here so the numbers can be read):
 */
 
 #include "musclesim/model/ModelSpec.h"
+#include "musclesim/simulation/ClinicalTestDefaults.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <string>
 
 namespace musclesim {
 
-struct PendulumTestOptions {
-    std::string coordinate;        ///< "" for the model's only unlocked one
-    double release_rad = 0.0;      ///< the angle let go from (at rest)
-    double duration_s = 5.0;       ///< > 0
-    bool keep_excitations = false; ///< false: every muscle relaxed (StretchTest.h)
-    double swing_threshold_rad = 2.0 * M_PI / 180.0; ///< > 0: smaller motions are not swings
+struct PendulumDropOptions {
+    std::string coordinate;                               ///< "" for the model's only unlocked one
+    double release_rad = 0.0;                             ///< the angle let go from (at rest)
+    double duration_s = PendulumDropDefaults::duration_s; ///< > 0
+    bool keep_excitations = false; ///< false: every muscle relaxed (ClinicalStretch.h)
+    /// > 0: smaller motions are not swings.
+    double swing_threshold_rad = PendulumDropDefaults::swing_threshold_deg * M_PI / 180.0;
     SimulationOptions simulation; ///< integrator, accuracy, sampling (t_end = duration)
 };
 
@@ -38,7 +40,7 @@ struct PendulumRun {
     double resting_angle_rad = NAN;
 };
 
-struct PendulumTestResult {
+struct PendulumDropResult {
     std::string coordinate, joint;
     PendulumRun passive; ///< the model's reflexes removed
     PendulumRun reflex;  ///< with them
@@ -48,12 +50,12 @@ struct PendulumTestResult {
 PendulumRun measurePendulumRun(SimulationResult result, const std::string& joint,
                                double release_rad, double swing_threshold_rad);
 
-/// Throws what runPendulumTest throws for bad options or coordinate, without running anything.
-void checkPendulumTest(const ModelSpec& model, const PendulumTestOptions& options);
+/// Throws what runPendulumDrop throws for bad options or coordinate, without running anything.
+void checkPendulumDrop(const ModelSpec& model, const PendulumDropOptions& options);
 
 /// Runs the test on `model` under its own gravity. Throws InvalidModelError /
 /// InvalidParameterError naming the option for bad input (an unknown or locked coordinate, a
 /// duration or threshold <= 0, a non-finite angle, a model without gravity).
-PendulumTestResult runPendulumTest(const ModelSpec& model, const PendulumTestOptions& options);
+PendulumDropResult runPendulumDrop(const ModelSpec& model, const PendulumDropOptions& options);
 
 } // namespace musclesim

@@ -1,7 +1,7 @@
 // The pendulum (drop) test: its measures on a known swing, an arm without muscles swinging as the
 // rigid pendulum's exact solution says, and a spastic reflex braking and damping the swings.
 
-#include "musclesim/simulation/PendulumTest.h"
+#include "musclesim/simulation/PendulumDrop.h"
 #include "musclesim/base/ParameterError.h"
 #include "musclesim/io/OsimReader.h"
 
@@ -25,7 +25,7 @@ ModelSpec posedArm() {
     return spec;
 }
 
-TEST(PendulumTest, MeasuresAKnownSwing) {
+TEST(PendulumDrop, MeasuresAKnownSwing) {
     // A damped cosine about 90°: release at 120°, half-period 0.5 s, amplitude halving per swing.
     Trajectory t({"time", "elbow_angle"});
     for (int k = 0; k <= 4000; ++k) {
@@ -44,15 +44,15 @@ TEST(PendulumTest, MeasuresAKnownSwing) {
     EXPECT_NEAR(run.resting_angle_rad / kDeg, 90.0, 0.2); // the last 0.4 s, amplitude < 0.5°
 }
 
-TEST(PendulumTest, AnArmWithoutMusclesSwingsAsTheRigidPendulum) {
+TEST(PendulumDrop, AnArmWithoutMusclesSwingsAsTheRigidPendulum) {
     ModelSpec spec = posedArm();
     spec.muscles.clear();
-    PendulumTestOptions options;
+    PendulumDropOptions options;
     options.release_rad = 120.0 * kDeg;
     options.duration_s = 2.0;
     options.simulation.output_interval_s = 0.001;
     options.simulation.accuracy = 1e-9;
-    const PendulumTestResult result = runPendulumTest(spec, options);
+    const PendulumDropResult result = runPendulumDrop(spec, options);
     const PendulumRun& run = result.passive;
     ASSERT_TRUE(run.result.completed);
     // Energy is conserved: it swings to the mirror of its release about the hanging 90°. Sampling
@@ -80,7 +80,7 @@ TEST(PendulumTest, AnArmWithoutMusclesSwingsAsTheRigidPendulum) {
     EXPECT_EQ(result.reflex.first_reversal_angle_rad, run.first_reversal_angle_rad);
 }
 
-TEST(PendulumTest, ASpasticReflexBrakesAndDampsTheSwings) {
+TEST(PendulumDrop, ASpasticReflexBrakesAndDampsTheSwings) {
     ModelSpec spec = posedArm();
     StretchThresholdLaw::Parameters p;
     p.coordinate = "elbow_coord_0";
@@ -89,9 +89,9 @@ TEST(PendulumTest, ASpasticReflexBrakesAndDampsTheSwings) {
     p.velocity_sensitivity_s = 0.25;
     p.gain = 1.0;
     spec.muscles[0].reflexes.push_back({"tsrt", std::make_shared<StretchThresholdLaw>(p), 0.03});
-    PendulumTestOptions options;
+    PendulumDropOptions options;
     options.release_rad = 120.0 * kDeg;
-    const PendulumTestResult result = runPendulumTest(spec, options);
+    const PendulumDropResult result = runPendulumDrop(spec, options);
     ASSERT_TRUE(result.passive.result.completed && result.reflex.result.completed);
     // Measured: first swing 52.6° passive, 20.5° with the reflex; 10 and 3 half-swings; the
     // reflex's tone holds the arm at 96.9° instead of swinging about ~92°.
@@ -100,16 +100,16 @@ TEST(PendulumTest, ASpasticReflexBrakesAndDampsTheSwings) {
     EXPECT_GT(result.reflex.resting_angle_rad, result.passive.resting_angle_rad + 2.0 * kDeg);
 }
 
-TEST(PendulumTest, RefusesBadInputByName) {
-    PendulumTestOptions options;
+TEST(PendulumDrop, RefusesBadInputByName) {
+    PendulumDropOptions options;
     options.release_rad = 120.0 * kDeg;
     options.duration_s = 0.0;
-    EXPECT_THROW(runPendulumTest(posedArm(), options), InvalidParameterError);
+    EXPECT_THROW(runPendulumDrop(posedArm(), options), InvalidParameterError);
     options.duration_s = 1.0;
     ModelSpec weightless = posedArm();
     weightless.gravity_mps2 = {0.0, 0.0, 0.0};
     try {
-        runPendulumTest(weightless, options);
+        runPendulumDrop(weightless, options);
         FAIL() << "accepted";
     } catch (const InvalidModelError& e) {
         EXPECT_NE(std::string(e.what()).find("has no gravity; a released limb would not swing"),
@@ -117,7 +117,7 @@ TEST(PendulumTest, RefusesBadInputByName) {
             << e.what();
     }
     options.coordinate = "shoulder_coord_0";
-    EXPECT_THROW(runPendulumTest(posedArm(), options), InvalidModelError);
+    EXPECT_THROW(runPendulumDrop(posedArm(), options), InvalidModelError);
 }
 
 } // namespace

@@ -3,7 +3,7 @@
 // a reflex that never fires leaves the run bit for bit the passive one; with the motor's torque
 // balanced against the muscle's in the holds. Bad input is refused by name.
 
-#include "musclesim/simulation/StretchTest.h"
+#include "musclesim/simulation/ClinicalStretch.h"
 #include "musclesim/base/ParameterError.h"
 #include "musclesim/io/OsimReader.h"
 
@@ -36,8 +36,8 @@ ModelSpec armWithTsrt(double threshold_rad = kThreshold_rad) {
     return spec;
 }
 
-StretchTestOptions fastOptions(std::vector<double> speeds_degps) {
-    StretchTestOptions options;
+ClinicalStretchOptions fastOptions(std::vector<double> speeds_degps) {
+    ClinicalStretchOptions options;
     options.speeds_radps.clear();
     for (double speed : speeds_degps) {
         options.speeds_radps.push_back(speed * kDeg);
@@ -49,13 +49,13 @@ StretchTestOptions fastOptions(std::vector<double> speeds_degps) {
     return options;
 }
 
-TEST(StretchTest, OnsetAnglesRegressedOnSpeedGiveBackTheThresholdAndTheVelocitySensitivity) {
-    const StretchTestOptions options = fastOptions({15, 30, 60, 90, 120, 180, 240});
-    const StretchTestResult result = runStretchTest(armWithTsrt(), options);
+TEST(ClinicalStretch, OnsetAnglesRegressedOnSpeedGiveBackTheThresholdAndTheVelocitySensitivity) {
+    const ClinicalStretchOptions options = fastOptions({15, 30, 60, 90, 120, 180, 240});
+    const ClinicalStretchResult result = runClinicalStretch(armWithTsrt(), options);
     ASSERT_TRUE(result.completed());
     for (const StretchTrial& trial : result.trials) {
         ASSERT_TRUE(trial.onset_in_constant_speed) << trial.speed_radps / kDeg << " deg/s";
-        // q_on = λ + s·thr/g − s·(μ − d)·V with s = −1 (StretchTest.h).
+        // q_on = λ + s·thr/g − s·(μ − d)·V with s = −1 (ClinicalStretch.h).
         const double expected_rad = kThreshold_rad - options.onset_threshold / kGain_per_rad +
                                     (kSensitivity_s - kDelay_s) * trial.speed_radps;
         // The sensed angle is linear in time over the constant-speed stretch, so neither the
@@ -75,13 +75,13 @@ TEST(StretchTest, OnsetAnglesRegressedOnSpeedGiveBackTheThresholdAndTheVelocityS
     EXPECT_NEAR(regression.r_squared, 1.0, 4e-15);
 }
 
-TEST(StretchTest, TheOnsetIsExactAtCoarseSampling) {
+TEST(ClinicalStretch, TheOnsetIsExactAtCoarseSampling) {
     // At 240°/s and 10 ms samples the reflex rises by g·V·Δt = 0.042 per sample, past the 0.01
     // threshold within one interval of its kink: the onset is read off the line through the
     // next two samples, exact for a signal rising linearly from its kink.
-    StretchTestOptions options = fastOptions({240, 237});
+    ClinicalStretchOptions options = fastOptions({240, 237});
     options.simulation.output_interval_s = 0.01;
-    const StretchTestResult result = runStretchTest(armWithTsrt(), options);
+    const ClinicalStretchResult result = runClinicalStretch(armWithTsrt(), options);
     for (const StretchTrial& trial : result.trials) {
         const double expected_rad = kThreshold_rad - options.onset_threshold / kGain_per_rad +
                                     (kSensitivity_s - kDelay_s) * trial.speed_radps;
@@ -89,8 +89,9 @@ TEST(StretchTest, TheOnsetIsExactAtCoarseSampling) {
     }
 }
 
-TEST(StretchTest, ReflexTorqueRisesWithSpeed) {
-    const StretchTestResult result = runStretchTest(armWithTsrt(), fastOptions({30, 90, 240}));
+TEST(ClinicalStretch, ReflexTorqueRisesWithSpeed) {
+    const ClinicalStretchResult result =
+        runClinicalStretch(armWithTsrt(), fastOptions({30, 90, 240}));
     ASSERT_TRUE(result.completed());
     double previous_Nm = 0.0;
     for (const StretchTrial& trial : result.trials) {
@@ -107,10 +108,10 @@ TEST(StretchTest, ReflexTorqueRisesWithSpeed) {
     EXPECT_GT(previous_Nm, 0.5); // at 240°/s a torque a clinician feels
 }
 
-TEST(StretchTest, AReflexThatNeverFiresGivesThePassiveRunBitForBit) {
+TEST(ClinicalStretch, AReflexThatNeverFiresGivesThePassiveRunBitForBit) {
     // λ = −100°: s(q − λ) + μ·s·q̇ stays below 0 over 120°→20° at 240°/s (−120° + 60°).
-    const StretchTestResult result =
-        runStretchTest(armWithTsrt(-100.0 * kDeg), fastOptions({60, 240}));
+    const ClinicalStretchResult result =
+        runClinicalStretch(armWithTsrt(-100.0 * kDeg), fastOptions({60, 240}));
     ASSERT_TRUE(result.completed());
     for (const StretchTrial& trial : result.trials) {
         EXPECT_FALSE(trial.has_onset);
@@ -130,8 +131,8 @@ TEST(StretchTest, AReflexThatNeverFiresGivesThePassiveRunBitForBit) {
     }
 }
 
-TEST(StretchTest, InTheHoldsTheMotorBalancesTheMusclesTorque) {
-    const StretchTestResult result = runStretchTest(armWithTsrt(), fastOptions({90}));
+TEST(ClinicalStretch, InTheHoldsTheMotorBalancesTheMusclesTorque) {
+    const ClinicalStretchResult result = runClinicalStretch(armWithTsrt(), fastOptions({90}));
     const StretchTrial& trial = result.trials[0];
     for (const SimulationResult* run : {&trial.passive, &trial.reflex}) {
         const Trajectory& t = run->trajectory;
@@ -166,7 +167,7 @@ ModelSpec armWithSpindle(double inhibition_gain) {
     return spec;
 }
 
-std::vector<double> plateausOf(const StretchTestResult& result) {
+std::vector<double> plateausOf(const ClinicalStretchResult& result) {
     std::vector<double> plateaus_Nm;
     for (const StretchTrial& trial : result.trials) {
         plateaus_Nm.push_back(trial.plateau_reflex_torque_Nm);
@@ -174,14 +175,14 @@ std::vector<double> plateausOf(const StretchTestResult& result) {
     return plateaus_Nm;
 }
 
-TEST(StretchTest, TendonOrganInhibitionFlattensTheTorqueAgainstSpeed) {
+TEST(ClinicalStretch, TendonOrganInhibitionFlattensTheTorqueAgainstSpeed) {
     // 120° -> 60°, where the biceps' moment arm changes little, at speeds where the inhibited
     // loop settles (at 240°/s its 30 ms delayed force feedback oscillates, a clonus).
-    StretchTestOptions options = fastOptions({15, 30, 60, 120});
+    ClinicalStretchOptions options = fastOptions({15, 30, 60, 120});
     options.from_rad = 120.0 * kDeg;
     options.to_rad = 60.0 * kDeg;
-    const auto spindle_only = plateausOf(runStretchTest(armWithSpindle(0.0), options));
-    const auto inhibited = plateausOf(runStretchTest(armWithSpindle(4.0), options));
+    const auto spindle_only = plateausOf(runClinicalStretch(armWithSpindle(0.0), options));
+    const auto inhibited = plateausOf(runClinicalStretch(armWithSpindle(4.0), options));
     for (std::size_t k = 1; k < spindle_only.size(); ++k) {
         // Both rise with speed (the plateau's magnitude grows with speed, as Hidler and Schmit
         // observed) ...
@@ -198,19 +199,19 @@ TEST(StretchTest, TendonOrganInhibitionFlattensTheTorqueAgainstSpeed) {
     }
 }
 
-void expectRefused(const ModelSpec& spec, const StretchTestOptions& options,
+void expectRefused(const ModelSpec& spec, const ClinicalStretchOptions& options,
                    const std::string& expected) {
     try {
-        runStretchTest(spec, options);
+        runClinicalStretch(spec, options);
         ADD_FAILURE() << "accepted; expected: " << expected;
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
     }
 }
 
-TEST(StretchTest, RefusesBadInputByName) {
+TEST(ClinicalStretch, RefusesBadInputByName) {
     const ModelSpec spec = armWithTsrt();
-    StretchTestOptions options = fastOptions({0});
+    ClinicalStretchOptions options = fastOptions({0});
     expectRefused(spec, options,
                   "stretch test: speed [deg/s] = 0 is out of range; allowed: > 0 (a speed of "
                   "zero never stretches)");
