@@ -88,7 +88,7 @@ done
 compare study_arm_delayed_reflex run "${repo_dir}/models/study_arm.osim" \
     --reflex "tsrt:threshold_deg=60,stretch=decreasing,gain_per_rad=2,delay_ms=30" --out OUT/run.sto
 compare spastic_arm_stretch stretch "${repo_dir}/models/spastic_arm.osim" --out-dir OUT
-compare study study --out-dir OUT
+compare study study --model "${repo_dir}/models/study_arm.osim" --out-dir OUT
 compare study_arm_sweep sweep "${repo_dir}/models/study_arm.osim" --threads 2 \
     --grid biceps.max_isometric_force=80:160:3 --grid biceps.fiber_damping=0:0.2:2 --out-dir OUT
 compare spastic_arm_pendulum pendulum "${repo_dir}/models/spastic_arm.osim" --release 90 \
