@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
         }
         faults[r] = (double)(usage.ru_minflt + usage.ru_majflt);
     }
-    printf("| page faults of `musclesim run paper_sim1.osim` (the default run) | %.0f |\n",
+    printf("| page faults of `musclesim run study_arm.osim` (the default run) | %.0f |\n",
            median5(faults));
     return 0;
 }
@@ -103,4 +103,4 @@ echo "(\`bash benchmarks/page_faults.sh\`: medians of 5; the fault count from wa
 echo
 echo "| what | median |"
 echo "|---|---|"
-"${work}/faults" "${app}" run "${repo_dir}/data/osim/paper_sim1.osim"
+"${work}/faults" "${app}" run "${repo_dir}/models/study_arm.osim"

@@ -53,7 +53,7 @@ process_ms() { # args...
     printf '%s\n' "${times[@]}" | sort -n | awk '{ t[NR] = $1 } END { printf "%.1f", t[11] / 1000 }'
 }
 app="${build_dir}/bin/musclesim"
-model="${repo_dir}/data/osim/paper_sim1.osim"
+model="${repo_dir}/models/study_arm.osim"
 echo "timing whole processes of ${app}" >&2
 process_true="$(process_ms /bin/true)"
 process_help="$(process_ms "${app}" --help)"
@@ -195,16 +195,16 @@ whole_rows='function within_opensim() {
                    if ("equations floor" in best) printf "| (equations floor, RK-Merson) | %s | %.1f ms | %d |\n", name["equations floor"], best["equations floor"], ev["equations floor"] }' \
         "${work}/whole.csv"
     echo
-    echo "## Whole process (\`musclesim run data/osim/paper_sim1.osim ...\`, median of 21)"
+    echo "## Whole process (\`musclesim run models/study_arm.osim ...\`, median of 21)"
     echo
     echo "| command | wall time |"
     echo "|---|---|"
     echo "| \`/bin/true\` (this machine's floor for any process) | ${process_true} ms |"
     echo "| \`musclesim --help\` (loading the program) | ${process_help} ms |"
-    echo "| \`musclesim run paper_sim1.osim --t-end 0.01\` (reading, building and equilibrating the model) | ${process_short} ms |"
-    echo "| \`musclesim run paper_sim1.osim\` (the default: auto at 1e-5, so bs23-rosw) | ${process_default} ms |"
-    echo "| \`musclesim run paper_sim1.osim --integrator bs23\` | ${process_bs23} ms |"
-    echo "| \`musclesim run paper_sim1.osim --integrator rk-merson\` (OpenSim's settings) | ${process_opensim} ms |"
+    echo "| \`musclesim run study_arm.osim --t-end 0.01\` (reading, building and equilibrating the model) | ${process_short} ms |"
+    echo "| \`musclesim run study_arm.osim\` (the default: auto at 1e-5, so bs23-rosw) | ${process_default} ms |"
+    echo "| \`musclesim run study_arm.osim --integrator bs23\` | ${process_bs23} ms |"
+    echo "| \`musclesim run study_arm.osim --integrator rk-merson\` (OpenSim's settings) | ${process_opensim} ms |"
     echo
     echo "## Cost per muscle (BM_StudySim1_SplitBiceps/N: the study's biceps split into N equal muscles, the same motion)"
     echo

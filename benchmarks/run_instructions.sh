@@ -8,14 +8,14 @@
 set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "${repo_dir}/benchmarks/machine_stamp.sh"
-model="${repo_dir}/data/osim/paper_sim1.osim"
+model="${repo_dir}/models/study_arm.osim"
 if [[ $# -eq 0 ]]; then
     echo "usage: bash benchmarks/run_instructions.sh \"LABEL=APP\" ..." >&2
     exit 1
 fi
 work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
-echo "Instructions of \`musclesim run data/osim/paper_sim1.osim\` (the default), $(machine_stamp "${repo_dir}")"
+echo "Instructions of \`musclesim run models/study_arm.osim\` (the default), $(machine_stamp "${repo_dir}")"
 echo "(\`bash benchmarks/run_instructions.sh\`, callgrind). Evaluations: the derivative evaluations the run"
 echo "reports; musclesim's integrators make them by plain code (model/PinTreeDynamics.h), so the part"
 echo "inside Simbody's System::realize is what is left: the run's start and the changes of method."

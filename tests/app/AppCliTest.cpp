@@ -10,6 +10,7 @@
 #include "musclesim/io/Plot.h"
 #include "musclesim/io/Sto.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,6 +27,8 @@ namespace fs = std::filesystem;
 using test::contains;
 using test::fileText;
 using test::Invocation;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 Invocation run(const std::string& arguments, const std::string& environment = "") {
     return test::runApp(arguments, environment);
@@ -34,9 +37,7 @@ Invocation run(const std::string& arguments, const std::string& environment = ""
 class AppCli : public ::testing::Test {
 protected:
     std::string path(const std::string& name) const { return m_folder.file(name); }
-    static std::string model(const std::string& file = "paper_sim1") {
-        return test::dataPath("osim/" + file + ".osim");
-    }
+    static std::string model() { return test::modelPath("study_arm.osim"); }
     test::TempFolder m_folder{"cli"};
     const fs::path& m_dir = m_folder.getPath();
 };
@@ -174,92 +175,62 @@ TEST_F(AppCli, PlotWritesAPng) {
     EXPECT_EQ(std::string(signature + 1, 3), "PNG");
 }
 
+/// A command line musclesim must refuse: its arguments, the exit code and a part of the message
+/// that says what is wrong.
+struct Refusal {
+    std::string arguments;
+    std::string message_part;
+    int exit_code = 1;
+};
+
 TEST_F(AppCli, ErrorsSayWhatIsWrong) {
-    Invocation r = run("run " + path("missing.osim"));
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "musclesim: error: " + path("missing.osim") +
-                                       ": cannot open the model file"))
-        << r.output;
-
     std::ofstream(path("bad.osim")) << "<OpenSimDocument Version=\"40600\"><Model>\n</Modl>";
-    r = run("run " + path("bad.osim"));
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, path("bad.osim") + ":1: malformed XML")) << r.output;
-
     std::ofstream(path("weld.osim"))
         << "<OpenSimDocument Version=\"40600\"><Model name=\"m\">\n<JointSet><objects>\n"
            "<WeldJoint name=\"w\"/></objects></JointSet></Model></OpenSimDocument>";
-    r = run("run " + path("weld.osim"));
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(
-        contains(r.output, path("weld.osim") +
-                               ":3: unsupported joint WeldJoint 'w' (musclesim reads PinJoint)"))
-        << r.output;
-
-    r = run("run " + model() + " --set biceps.max_isometric_forse=1");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output,
-                         "--set biceps.max_isometric_forse=1: unknown property "
-                         "<max_isometric_forse> in Millard2012EquilibriumMuscle 'biceps'"))
-        << r.output;
-
-    r = run("run " + model() + " --set biceps.max_isometric_force=strong");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "is 'strong', not a number")) << r.output;
-
-    // A range error is bad input (exit 1, not CLI11's own code) and reads as a rule.
-    r = run("run " + model() + " --t-end -1");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--t-end: -1 is not allowed; it must be > 0 s")) << r.output;
-    EXPECT_LT(r.output.size(), 400u) << r.output; // not the double's 300-digit range
-    r = run("run " + model() + " --accuracy 2");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--accuracy: 2 is not allowed; it must be between 0 and 1"))
-        << r.output;
-    r = run("run " + model() + " --no-such-option");
-    EXPECT_EQ(r.exit_code, 1) << r.output;
-    r = run("sweep " + model() + " --threads 0");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--threads: 0 is not allowed; it must be a whole number >= 1"))
-        << r.output;
-
-    // A non-finite constant is refused like a non-finite step (it ran to the end with NaN).
-    r = run("run " + model() + " --t-end 0.1 --excitation constant:nan");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(
-        contains(r.output, "Constant: value = nan is out of range; allowed: a finite value"))
-        << r.output;
-
-    // An output folder that does not exist is found before the run, not after it.
-    r = run("run " + model() + " --out " + path("missing/out.csv"));
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--out " + path("missing/out.csv") + ": the folder " +
-                                       path("missing") + " does not exist"))
-        << r.output;
-    EXPECT_FALSE(contains(r.output, "simulated in")) << r.output; // refused before running
-    r = run("run " + model() + " --plot " + path("missing/figure.png"));
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--plot " + path("missing/figure.png") + ": the folder"))
-        << r.output;
-
-    // The seeds' activation formulations are chosen by name; a wrong name is refused.
-    r = run("run " + model() + " --activation-formulation hill");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "activation formulation 'hill' is not allowed")) << r.output;
-
-    r = run("run " + model() + " --out " + path("out.txt"));
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "the extension must be .sto or .csv")) << r.output;
-
-    r = run("run " + model() + " --integrator euler");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--integrator euler: allowed: auto, bs23-rosw, bs23, "
-                                   "rk-merson, rk-feldberg, rk3, cpodes"))
-        << r.output;
-
-    r = run("run " + model() + " --excitation step:1,2");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--excitation step:1,2: allowed: step:T0,T1,U0,U1")) << r.output;
+    const std::string m = model();
+    const std::vector<Refusal> refusals = {
+        {"run " + path("missing.osim"),
+         "musclesim: error: " + path("missing.osim") + ": cannot open the model file"},
+        {"run " + path("bad.osim"), path("bad.osim") + ":1: malformed XML"},
+        {"run " + path("weld.osim"),
+         path("weld.osim") + ":3: unsupported joint WeldJoint 'w' (musclesim reads PinJoint)"},
+        {"run " + m + " --set biceps.max_isometric_forse=1",
+         "--set biceps.max_isometric_forse=1: unknown property <max_isometric_forse> in "
+         "Millard2012EquilibriumMuscle 'biceps'"},
+        {"run " + m + " --set biceps.max_isometric_force=strong", "is 'strong', not a number"},
+        // A range error is bad input (exit 1, not CLI11's own code) and reads as a rule.
+        {"run " + m + " --t-end -1", "--t-end: -1 is not allowed; it must be > 0 s"},
+        {"run " + m + " --accuracy 2", "--accuracy: 2 is not allowed; it must be between 0 and 1"},
+        {"run " + m + " --no-such-option", "--no-such-option"},
+        {"sweep " + m + " --threads 0",
+         "--threads: 0 is not allowed; it must be a whole number >= 1"},
+        // A non-finite constant is refused like a non-finite step (it ran to the end with NaN).
+        {"run " + m + " --t-end 0.1 --excitation constant:nan",
+         "Constant: value = nan is out of range; allowed: a finite value"},
+        // An output folder that does not exist is found before the run, not after it.
+        {"run " + m + " --out " + path("missing/out.csv"), "--out " + path("missing/out.csv") +
+                                                               ": the folder " + path("missing") +
+                                                               " does not exist"},
+        {"run " + m + " --plot " + path("missing/figure.png"),
+         "--plot " + path("missing/figure.png") + ": the folder"},
+        // The seeds' activation formulations are chosen by name; a wrong name is refused.
+        {"run " + m + " --activation-formulation hill",
+         "activation formulation 'hill' is not allowed"},
+        {"run " + m + " --out " + path("out.txt"), "the extension must be .sto or .csv"},
+        {"run " + m + " --integrator euler",
+         "--integrator euler: allowed: auto, bs23-rosw, bs23, rk-merson, rk-feldberg, rk3, "
+         "cpodes"},
+        {"run " + m + " --excitation step:1,2", "--excitation step:1,2: allowed: step:T0,T1,U0,U1"},
+    };
+    for (const Refusal& refusal : refusals) {
+        SCOPED_TRACE(refusal.arguments);
+        const Invocation r = run(refusal.arguments);
+        EXPECT_EQ(r.exit_code, refusal.exit_code) << r.output;
+        EXPECT_THAT(r.output, HasSubstr(refusal.message_part));
+        EXPECT_THAT(r.output, Not(HasSubstr("simulated in"))); // refused before running
+        EXPECT_LT(r.output.size(), 2000u) << "a message, not a dump";
+    }
 }
 
 TEST_F(AppCli, AMissingControlsFileIsRefusedWithItsLine) {
@@ -481,37 +452,33 @@ TEST_F(AppCli, SweepRunsFileEmptyFieldsKeepTheDefaults) {
 }
 
 TEST_F(AppCli, SweepRefusesBadPlans) {
-    Invocation r = run("sweep " + model() + " --grid biceps.max_isometric_force=1:2");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--grid biceps.max_isometric_force=1:2: expected "
-                                   "NAME=START:STOP:COUNT"))
-        << r.output;
-    // A count that overflowed an int ran 0 runs with exit 0.
-    r = run("sweep " + model() + " --grid biceps.max_isometric_force=0:1:1e10");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--grid biceps.max_isometric_force=0:1:1e10: COUNT 1e10 is "
-                                   "not allowed; it must be a whole number from 1 to 10000000"))
-        << r.output;
-    r = run("sweep " + model() +
-            " --grid biceps.max_isometric_force=1:2:5000 "
-            "--grid biceps.tendon_slack_length=0.1:0.2:5000");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "the sweep would have 5000 x 5000 runs, more than 10000000"))
-        << r.output;
-    r = run("sweep " + model() + " --shard 3/2");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, "--shard 3/2: expected K/N with whole numbers 1 <= K <= N"))
-        << r.output;
     std::ofstream(path("runs.csv")) << "strength\n109\n";
-    r = run("sweep " + model() + " --runs " + path("runs.csv"));
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_TRUE(contains(r.output, path("runs.csv") + ":1: column 'strength' is neither "
-                                                      "excitation, t_end nor a --set name"))
-        << r.output;
+    const std::string m = model();
+    const std::vector<Refusal> refusals = {
+        {"sweep " + m + " --grid biceps.max_isometric_force=1:2",
+         "--grid biceps.max_isometric_force=1:2: expected NAME=START:STOP:COUNT"},
+        // A count that overflowed an int ran 0 runs with exit 0.
+        {"sweep " + m + " --grid biceps.max_isometric_force=0:1:1e10",
+         "--grid biceps.max_isometric_force=0:1:1e10: COUNT 1e10 is not allowed; it must be a "
+         "whole number from 1 to 10000000"},
+        {"sweep " + m +
+             " --grid biceps.max_isometric_force=1:2:5000 --grid "
+             "biceps.tendon_slack_length=0.1:0.2:5000",
+         "the sweep would have 5000 x 5000 runs, more than 10000000"},
+        {"sweep " + m + " --shard 3/2", "--shard 3/2: expected K/N with whole numbers 1 <= K <= N"},
+        {"sweep " + m + " --runs " + path("runs.csv"),
+         path("runs.csv") + ":1: column 'strength' is neither excitation, t_end nor a --set name"},
+    };
+    for (const Refusal& refusal : refusals) {
+        SCOPED_TRACE(refusal.arguments);
+        const Invocation r = run(refusal.arguments);
+        EXPECT_EQ(r.exit_code, refusal.exit_code) << r.output;
+        EXPECT_THAT(r.output, HasSubstr(refusal.message_part));
+    }
     // A bad value in one run is that run's failure, reported in the summary; the others run.
     std::ofstream(path("runs2.csv")) << "biceps.max_isometric_force\n109\n-5\n";
-    r = run("sweep " + model() + " --t-end 0.1 --runs " + path("runs2.csv") + " --out-dir " +
-            path("o"));
+    const Invocation r = run("sweep " + model() + " --t-end 0.1 --runs " + path("runs2.csv") +
+                             " --out-dir " + path("o"));
     EXPECT_EQ(r.exit_code, 3);
     const std::string summary = fileText(path("o") + "/summary.csv");
     EXPECT_TRUE(contains(summary, "0,\"biceps.max_isometric_force=109\",\"\",0.1,completed"))

@@ -29,7 +29,7 @@ protected:
     std::string path(const std::string& name) const { return m_folder.file(name); }
     /// A 12-run sweep of short runs: the strength over 4 values, the activation time constant 3.
     static std::string sweep(const std::string& extra = "") {
-        return "sweep " + test::dataPath("osim/paper_sim1.osim") +
+        return "sweep " + test::modelPath("study_arm.osim") +
                " --t-end 0.2 --grid biceps.max_isometric_force=80:200:4 "
                "--grid biceps.activation_time_constant=0.01:0.03:3 " +
                extra;
@@ -160,7 +160,7 @@ TEST_F(SweepShards, ResumeRunsOnlyTheRunsMissingFromTheRecord) {
 
 TEST_F(SweepShards, AFailedRunIsRecordedAndNotRunAgain) {
     overwrite("runs.csv", "biceps.max_isometric_force\n109\n-5\n");
-    const std::string command = "sweep " + test::dataPath("osim/paper_sim1.osim") +
+    const std::string command = "sweep " + test::modelPath("study_arm.osim") +
                                 " --t-end 0.1 --runs " + path("runs.csv") + " --out-dir " +
                                 path("s");
     Invocation r = runApp(command);

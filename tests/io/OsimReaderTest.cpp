@@ -21,7 +21,7 @@ namespace musclesim {
 namespace {
 
 std::string studyOsimText() {
-    std::ifstream file(test::dataPath("osim/paper_sim1.osim"));
+    std::ifstream file(test::modelPath("study_arm.osim"));
     std::ostringstream text;
     text << file.rdbuf();
     return text.str();
@@ -52,7 +52,7 @@ int lineOf(const std::string& text, const std::string& needle) {
 }
 
 TEST(OsimReader, ReadsTheStudyFileAsTheInlineModel) {
-    const ModelSpec read = io::readOsimFile(test::dataPath("osim/paper_sim1.osim"));
+    const ModelSpec read = io::readOsimFile(test::modelPath("study_arm.osim"));
     const ModelSpec built = makeArmModel(studyArmParameters());
     ASSERT_EQ(read.bodies.size(), 2u);
     for (std::size_t b = 0; b < 2; ++b) {
@@ -109,7 +109,7 @@ TEST(OsimReader, ReadsOlderActuatorListsAndConstantControls) {
 }
 
 TEST(OsimReader, RecordsWhichMusclePropertiesTheFileSets) {
-    const ModelSpec model = io::readOsimFile(test::dataPath("osim/paper_sim1.osim"));
+    const ModelSpec model = io::readOsimFile(test::modelPath("study_arm.osim"));
     const auto& explicit_set = model.muscles[0].parameters.explicitly_set;
     EXPECT_NE(
         std::find(explicit_set.begin(), explicit_set.end(), "ActiveForceLengthCurve.minimum_value"),

@@ -88,7 +88,7 @@ TEST(OsimWriter, AFileOpenSimWroteComesBackByteForByte) {
     std::vector<std::string> files = modelFilesIn(std::string(MUSCLESIM_DATA_DIR) + "/osim");
     const auto models = modelFilesIn(MUSCLESIM_MODELS_DIR);
     files.insert(files.end(), models.begin(), models.end());
-    ASSERT_GE(files.size(), 7u); // data/osim's four OpenSim outputs and models/' three
+    ASSERT_GE(files.size(), 6u); // data/osim's two OpenSim outputs and models/' four
     const test::TempFolder folder("writer_bytes");
     for (const std::string& path : files) {
         const std::string out = folder.file("written.osim");

@@ -217,7 +217,7 @@ TEST(PinTreeDynamics, EveryModelFileRunsAlikeThroughBothEngines) {
     std::vector<std::string> files = modelFilesBelow(kModels);
     const std::vector<std::string> data = modelFilesBelow(MUSCLESIM_DATA_DIR);
     files.insert(files.end(), data.begin(), data.end());
-    ASSERT_GE(files.size(), 15u); // models/ (4) and data/ (osim, simulations_t2, reflex)
+    ASSERT_GE(files.size(), 14u); // models/ (4) and data/ (osim, simulations_t2, reflex)
     int compared = 0;
     for (const std::string& file : files) {
         const ModelSpec spec = io::readOsimFile(file);
@@ -309,8 +309,7 @@ struct RunDifference {
     int plain_evaluations, realized_evaluations;
 };
 RunDifference compareStudyRuns(IntegratorKind kind) {
-    const ModelSpec spec =
-        io::readOsimFile(std::string(MUSCLESIM_DATA_DIR) + "/osim/paper_sim1.osim");
+    const ModelSpec spec = io::readOsimFile(kModels + "/study_arm.osim");
     const BuiltModel model(spec);
     SimulationOptions options;
     options.integrator = kind;

@@ -136,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(Family, AccuracyMeaning, ::testing::ValuesIn(kFamily),
 /// the same setting (at 1e-9 the reference's own error, ~5e-7 N, is what every run shows).
 TEST(AccuracyMeaningOutOfTheFamily, EveryIntegratorIsNoLessAccurateThanMersonOnTheReadmeArm) {
     const auto reference = test::CsvTable::read(test::dataPath("simulations/readme_arm.csv"));
-    const ModelSpec spec = io::readOsimFile(test::dataPath("osim/readme_arm.osim"));
+    const ModelSpec spec = io::readOsimFile(test::modelPath("readme_arm.osim"));
     const BuiltModel model(spec);
     const double f_o_N = spec.muscles.at(0).parameters.max_isometric_force;
     auto errors = [&](IntegratorKind kind, double accuracy) {

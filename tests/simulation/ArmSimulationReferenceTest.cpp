@@ -27,6 +27,8 @@ struct SimulationCase {
     /// The excitation's bound when it is not a function of time alone (a reflex reads the
     /// state, so the excitation carries the state's error); 0: the table's.
     double excitation_bound = 0.0;
+    /// The model file when it is not <osim folder>/<file>.osim: one of models/.
+    std::string model_path = "";
 };
 
 std::ostream& operator<<(std::ostream& out, const SimulationCase& c) {
@@ -37,10 +39,12 @@ std::vector<SimulationCase> cases(bool from_osim) {
     ArmParameters sim2 = studyArmParameters(), sim3 = studyArmParameters();
     sim2.excitation = studyExcitation(2);
     sim3.excitation = studyExcitation(3);
-    return {{"readme_arm", readmeArmParameters(), from_osim},
-            {"paper_sim1", studyArmParameters(), from_osim},
-            {"paper_sim2", sim2, from_osim},
-            {"paper_sim3", sim3, from_osim}};
+    // OpenSim wrote the first two as models/readme_arm.osim and models/study_arm.osim.
+    SimulationCase readme{"readme_arm", readmeArmParameters(), from_osim};
+    readme.model_path = test::modelPath("readme_arm.osim");
+    SimulationCase sim1{"paper_sim1", studyArmParameters(), from_osim};
+    sim1.model_path = test::modelPath("study_arm.osim");
+    return {readme, sim1, {"paper_sim2", sim2, from_osim}, {"paper_sim3", sim3, from_osim}};
 }
 
 /// The study's arm as OpenSim wrote it with each function in its PrescribedController, and with
@@ -101,7 +105,9 @@ TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
     const auto reference =
         test::CsvTable::read(test::dataPath(c.reference_folder + "/" + c.file + ".csv"));
     const BuiltModel model(
-        c.from_osim ? io::readOsimFile(test::dataPath(c.osim_folder + "/" + c.file + ".osim"))
+        c.from_osim ? io::readOsimFile(c.model_path.empty()
+                                           ? test::dataPath(c.osim_folder + "/" + c.file + ".osim")
+                                           : c.model_path)
                     : makeArmModel(c.arm));
     SimulationOptions options;
     options.t_end_s = 10.0;

@@ -77,4 +77,8 @@ std::string dataPath(const std::string& relative) {
     return std::string(MUSCLESIM_DATA_DIR) + "/" + relative;
 }
 
+std::string modelPath(const std::string& relative) {
+    return std::string(MUSCLESIM_MODELS_DIR) + "/" + relative;
+}
+
 } // namespace musclesim::test

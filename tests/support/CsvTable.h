@@ -25,5 +25,7 @@ private:
 
 /// Path of a file under the project's data/ folder.
 std::string dataPath(const std::string& relative);
+/// Path of a file under the project's models/ folder.
+std::string modelPath(const std::string& relative);
 
 } // namespace musclesim::test
