@@ -18,6 +18,7 @@ benchmarks/accuracy_calibration.py fits the calibration from.
 
 import csv
 import os
+import subprocess
 import sys
 import time
 
@@ -87,6 +88,13 @@ def study(accuracies, calibrate):
     return rows
 
 
+def machine_stamp():
+    """Date, commit, CPU model and cores, as every benchmark output states them."""
+    script = os.path.join(here, "machine_stamp.sh")
+    return subprocess.run(["bash", "-c", f'source "{script}"; machine_stamp "{here}/.."'],
+                          check=True, capture_output=True, text=True).stdout.strip()
+
+
 def print_table(rows, accuracies, command):
     integrators = [i for i in INTEGRATORS if any(row[1] == i for row in rows)]
     error = {}
@@ -96,6 +104,8 @@ def print_table(rows, accuracies, command):
         error[(arm, integrator, accuracy)] = (float(force) if force else infinite,
                                               float(angle) if angle else infinite)
         cpu[(arm, integrator, accuracy)] = float(cpu_s)
+    print(f"Measured {machine_stamp()}.")
+    print()
     print(f"Worst over the {len(ARMS)} arms of each integrator's error divided by "
           f"Runge-Kutta-Merson's at the same setting, fiber force / elbow angle, and the family's "
           f"total CPU time [s]: `{command}` (every run in the CSV beside this file)")
