@@ -125,7 +125,7 @@ target_precompile_headers(musclesim_plugin PRIVATE <Simbody.h>)
 add_library(musclesim_io
     src/io/AtomicFile.cpp
     src/io/CsvWriter.cpp
-    src/io/NumberLine.cpp
+    src/io/TableRowBuffer.cpp
     src/io/Sto.cpp
     src/io/Plot.cpp
     src/io/Gnuplot.cpp

@@ -29,13 +29,13 @@ constexpr double kReportTimes_s[] = {0.0, 0.5, 1.0, 3.0, 5.0, 10.0};
 
 /// What the study's text reports for each simulation (its Section III; angles in its own,
 /// unstated convention).
-struct ReportedBySeed {
+struct WhatTheStudyReports {
     const char* minimum_angle;
     const char* other_angle;
     const char* final_angle;
     const char* maximum_force;
 };
-constexpr std::array<ReportedBySeed, 3> kReported = {{
+constexpr std::array<WhatTheStudyReports, 3> kReported = {{
     {"65° at 3 s", "74° at 0.5 s (called its maximum)", "66°", "9.4 N at 0.1 s"},
     {"67° at 0.3 s", "74° at 0.5 s", "66°", "9.4 N at 0.1 s"},
     {"59° at ~0.2 s", "73°", "66°", "16.7 N at 0.4 s"},

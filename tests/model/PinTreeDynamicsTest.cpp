@@ -314,7 +314,7 @@ RunDifference compareStudyRuns(IntegratorKind kind) {
     SimulationOptions options;
     options.integrator = kind;
     const SimulationResult plain = simulate(model, options);
-    options.plain_code_dynamics = false;
+    options.evaluate_by_pin_tree_dynamics = false;
     const SimulationResult realized = simulate(model, options);
     EXPECT_TRUE(plain.completed);
     EXPECT_TRUE(realized.completed);

@@ -1,6 +1,6 @@
 #include "musclesim/io/CsvWriter.h"
 
-#include "NumberLine.h"
+#include "TableRowBuffer.h"
 #include "musclesim/io/AtomicFile.h"
 
 #include <cerrno>
@@ -18,7 +18,7 @@ void writeCsv(const Trajectory& trajectory, const std::string& path) {
             std::fprintf(file, c ? ",%s" : "%s", names[c].c_str());
         }
         std::fputc('\n', file);
-        detail::NumberLine line(',');
+        detail::TableRowBuffer line(',');
         for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
             for (std::size_t c = 0; c < names.size(); ++c) {
                 line.add(trajectory.get(r, c));

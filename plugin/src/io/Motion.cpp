@@ -1,6 +1,6 @@
 #include "musclesim/io/Motion.h"
 
-#include "NumberLine.h"
+#include "TableRowBuffer.h"
 #include "musclesim/io/AtomicFile.h"
 
 #include <cmath>
@@ -48,7 +48,7 @@ void writeMotion(const Trajectory& trajectory, const std::string& path, const st
             std::fprintf(f, "\t%s", coordinate.c_str());
         }
         std::fputc('\n', f);
-        detail::NumberLine line('\t');
+        detail::TableRowBuffer line('\t');
         for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
             line.add(trajectory.get(r, 0));
             for (std::size_t c : columns) {

@@ -1,6 +1,6 @@
 #include "musclesim/io/Sto.h"
 
-#include "NumberLine.h"
+#include "TableRowBuffer.h"
 #include "musclesim/base/NumberText.h"
 #include "musclesim/io/AtomicFile.h"
 
@@ -143,7 +143,7 @@ void writeSto(const Trajectory& trajectory, const std::string& path, const std::
             std::fprintf(f, c ? "\t%s" : "%s", labels[c].c_str());
         }
         std::fputc('\n', f);
-        detail::NumberLine line('\t'); // the shortest digits that read back exactly
+        detail::TableRowBuffer line('\t'); // the shortest digits that read back exactly
         for (std::size_t r = 0; r < trajectory.getNumRows(); ++r) {
             for (std::size_t c = 0; c < labels.size(); ++c) {
                 line.add(trajectory.get(r, c));

@@ -191,19 +191,20 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     // states, so their samples are read from them.
     const bool own_integrator = options.integrator == IntegratorKind::BogackiShampine ||
                                 options.integrator == IntegratorKind::BogackiShampineRosenbrock;
-    const std::unique_ptr<PinTreeDynamics> plain_code_dynamics =
-        options.plain_code_dynamics && own_integrator ? PinTreeDynamics::make(model) : nullptr;
+    const std::unique_ptr<PinTreeDynamics> pin_tree_dynamics =
+        options.evaluate_by_pin_tree_dynamics && own_integrator ? PinTreeDynamics::make(model)
+                                                                : nullptr;
     // Samples are read at the stage sampleRow needs: a sample interpolated inside a step is
     // realized no further (Velocity unless a prescribed coordinate's torque is recorded); by
     // plain code, not at all (Time: the State only carries t and y to the sample).
-    const Stage sample_stage = plain_code_dynamics ? Stage::Time : getSampleStage(model);
+    const Stage sample_stage = pin_tree_dynamics ? Stage::Time : getSampleStage(model);
     std::unique_ptr<detail::Stepper> stepper =
         detail::makeStepper(system, stepping,
                             {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion(),
-                             sample_stage, plain_code_dynamics.get()});
-    RowSampler sampler(model, plain_code_dynamics.get());
+                             sample_stage, pin_tree_dynamics.get()});
+    RowSampler sampler(model, pin_tree_dynamics.get());
     auto sample = [&](const State& state) -> const std::vector<double>& {
-        if (!plain_code_dynamics) {
+        if (!pin_tree_dynamics) {
             system.realize(state, sample_stage);
         }
         return sampler.sample(state);

@@ -75,7 +75,7 @@ struct SimulationOptions {
     /// State only for what is reported; false, or a model it does not cover (a time-varying
     /// prescribed angle, a delayed reflex): every evaluation realizes the State. The two agree to
     /// rounding; Simbody's integrators always realize.
-    bool plain_code_dynamics = true;
+    bool evaluate_by_pin_tree_dynamics = true;
     /// Called after each sampled row with (t, t_end) [s]; may be empty.
     std::function<void(double, double)> progress;
 };

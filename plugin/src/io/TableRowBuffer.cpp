@@ -1,4 +1,4 @@
-#include "NumberLine.h"
+#include "TableRowBuffer.h"
 
 #include <charconv>
 
@@ -11,7 +11,7 @@ constexpr std::size_t kNumberChars = 32;
 
 } // namespace
 
-void NumberLine::add(double value) {
+void TableRowBuffer::add(double value) {
     if (m_text.size() < m_length + kNumberChars + 1) { // + 1: the newline writeTo adds
         m_text.resize(2 * (m_length + kNumberChars + 1));
     }
@@ -26,7 +26,7 @@ void NumberLine::add(double value) {
     m_length = static_cast<std::size_t>(result.ptr - m_text.data());
 }
 
-void NumberLine::writeTo(std::FILE* file) {
+void TableRowBuffer::writeTo(std::FILE* file) {
     m_text[m_length++] = '\n'; // add() left room for it
     std::fwrite(m_text.data(), 1, m_length, file);
     m_length = 0;

@@ -1,10 +1,9 @@
 #pragma once
-// A line of numbers for the table writers (internal to the io library): each number in the
-// fewest digits that read back as the same double (formatNumber(value)'s bytes: "0.3", not
-// "0.29999999999999999"), appended to one reused buffer and written with a single fwrite per
-// line. A run's table is ~26,000 numbers; through fprintf("%s") of a 17-digit std::string each,
-// writing the default run's .sto took 45.3 M instructions, more than simulating it; now 13.6 M
-// (benchmarks/run_instructions.md).
+// One row of a table, built in a reused buffer and written with a single fwrite (internal to the
+// io library): each number in the fewest digits that read back as the same double
+// (formatNumber(value)'s bytes: "0.3", not "0.29999999999999999"). A run's table is ~26,000
+// numbers, so formatting them one string and one printf call each would cost more than the
+// simulation (benchmarks/run_instructions.md measures the writing).
 
 #include <cstddef>
 #include <cstdio>
@@ -12,10 +11,10 @@
 
 namespace musclesim::io::detail {
 
-class NumberLine {
+class TableRowBuffer {
 public:
     /// `separator` goes between numbers (',' for CSV, '\t' for OpenSim's tables).
-    explicit NumberLine(char separator) : m_separator(separator), m_text(1024) {}
+    explicit TableRowBuffer(char separator) : m_separator(separator), m_text(1024) {}
 
     /// Appends `value` (after the separator unless it is the line's first).
     void add(double value);
