@@ -275,6 +275,9 @@ def test_a_sweep_saves_as_the_apps_save_and_columns(tmp_path):
     assert not (tmp_path / "summary" / "runs").exists()
     with pytest.raises(musclesim.InputError, match="needs out_dir"):
         musclesim.sweep(model, grid=grid, t_end=0.2, save="full")
+    with pytest.raises(musclesim.InputError, match="summary"):  # names the allowed values
+        musclesim.sweep(model, grid=grid, t_end=0.2, out_dir=str(tmp_path / "y"), save="all")
+    assert not (tmp_path / "y").exists()  # refused before anything is written
     with pytest.raises(musclesim.InputError, match="no run table is written"):
         musclesim.sweep(model, grid=grid, t_end=0.2, out_dir=str(tmp_path / "x"),
                         save="summary", columns=["elbow_angle"])

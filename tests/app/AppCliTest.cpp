@@ -352,6 +352,9 @@ TEST_F(AppCli, StudyFillsTheResultsFolder) {
     }
     EXPECT_TRUE(contains(text, "## Spasticity: simulation 1 with a healthy and a spastic biceps"));
     EXPECT_TRUE(contains(text, "TSRT 84.43°, slope μ 0.2200 s")) << text; // 85° less thr/g
+    // The spastic reflex catches the first drop at 84.4° (docs/STUDY.md), the healthy arm at 79.4°.
+    EXPECT_THAT(text, HasSubstr("| spastic (TSRT 85°) | 84.40° at 0.80 s |"));
+    EXPECT_THAT(text, HasSubstr("| healthy (TSRT -20°) | 79.44° at 0.47 s |"));
     const auto plain =
         test::CsvTable::read(path("results/study_sim1.csv")).getColumn("elbow_angle");
     const auto healthy =

@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 #include <stdexcept>
 #include <string>
@@ -22,20 +23,18 @@ struct HelpKey {
 };
 
 /// The keys the help lists for `law` ("gain=1", "stretch=increasing|decreasing (required)", ...).
+/// Each law reads "LAW (summary; keys: KEY=DEFAULT meaning, ...)", followed by "; " and the next
+/// law or by ". " and the keys every law takes.
 std::vector<HelpKey> helpKeysOf(const std::string& law) {
     const std::string& help = reflexTextHelp();
-    const auto start = help.find("; " + law + " (") != std::string::npos
-                           ? help.find("; " + law + " (") + 2
-                           : help.find(": " + law + " (") + 2;
-    EXPECT_NE(start, std::string::npos + 2) << law << " is not in the help: " << help;
-    // The law's paragraph ends where the next law's begins ("); ") or the common keys (")."). Its
-    // keys follow the summary's last ": ".
-    const auto end = help.find(");", start) != std::string::npos ? help.find(");", start)
-                                                                 : help.find(").", start);
-    const std::string paragraph = help.substr(start, end - start);
-    const std::string keys =
-        paragraph.substr(paragraph.rfind("): ") == std::string::npos ? paragraph.rfind(": ") + 2
-                                                                     : paragraph.rfind("): ") + 3);
+    const std::size_t at = help.find(" " + law + " (");
+    const std::size_t start = at == std::string::npos ? at : help.find("; keys: ", at);
+    if (start == std::string::npos) {
+        ADD_FAILURE() << law << " is not in the help: " << help;
+        return {};
+    }
+    const std::size_t end = std::min(help.find("); ", start), help.find("). ", start));
+    const std::string keys = help.substr(start + 8, end - start - 8);
     std::vector<HelpKey> found;
     const std::regex item(R"((?:^|, )(\w+)=([^ ,]*))");
     for (auto it = std::sregex_iterator(keys.begin(), keys.end(), item);

@@ -27,7 +27,8 @@ public:
     void add(const std::string& name, const std::array<double, N>& values) {
         push(name, std::vector<double>(values.begin(), values.end()));
     }
-    /// Every row of `rows` that has a field, as `prefix` + its name.
+    /// Every row of `rows` that has a field, as `prefix` + its name. `target` is a copy: a row's
+    /// field points into a mutable Target.
     template <class Target>
     void addRows(const std::string& prefix, const std::vector<detail::PropertyRow<Target>>& rows,
                  Target target) {

@@ -216,7 +216,7 @@ template <class Law> std::string describeForm() {
     for (const auto& k : Form<Law>::keys()) {
         keys += (keys.empty() ? "" : ", ") + describeKey(k);
     }
-    return std::string(Form<Law>::name) + " (" + Form<Law>::summary + ": " + keys + ")";
+    return std::string(Form<Law>::name) + " (" + Form<Law>::summary + "; keys: " + keys + ")";
 }
 
 template <class... Laws> struct LawList {
