@@ -4,6 +4,7 @@ include(GNUInstallDirs)
 
 add_executable(musclesim
     musclesim/main.cpp
+    musclesim/CommandLineOptions.cpp
     musclesim/DemoCommand.cpp
     musclesim/ModelCommand.cpp
     musclesim/ModelOptions.cpp
@@ -24,8 +25,10 @@ find_package(Threads REQUIRED)
 target_link_libraries(musclesim PRIVATE musclesim::sweep CLI11::CLI11 Threads::Threads)
 musclesim_set_warnings(musclesim)
 # An executable's code is position-independent in another way than the library's (-fPIE, not
-# -fPIC), so it cannot load the library's precompiled Simbody.h; 10 of these 14 files include it.
-target_precompile_headers(musclesim PRIVATE <Simbody.h>)
+# -fPIC), so it cannot load the library's precompiled Simbody.h; most of these files include it.
+# CLI11 is precompiled too: each command's file adds its own options, and parsing CLI11's
+# headers once instead of in each of them keeps the app's build time what one file's was.
+target_precompile_headers(musclesim PRIVATE <Simbody.h> <CLI/CLI.hpp>)
 target_compile_options(musclesim PRIVATE ${MUSCLESIM_TEST_AND_APP_COMPILE_OPTIONS})
 if(MUSCLESIM_APP_IS_STATIC) # cmake/StaticApp.cmake says why and when
     target_link_options(musclesim PRIVATE ${MUSCLESIM_STATIC_APP_LINK_OPTIONS})

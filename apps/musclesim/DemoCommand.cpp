@@ -1,5 +1,8 @@
 #include "DemoCommand.h"
 
+#include "CommandLineOptions.h"
+#include <memory>
+
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/physics/ActivationDynamics.h"
 #include "musclesim/physics/curves/ActiveForceLengthCurve.h"
@@ -154,5 +157,21 @@ int runDemo(const DemoOptions& options) {
                 (directory / "demo_curves.csv").c_str());
     return 0;
 }
+
+namespace {
+
+CommandAction addDemoOptions(CLI::App& command) {
+    auto options = std::make_shared<DemoOptions>();
+    command
+        .add_option("--out-dir", options->output_directory,
+                    "Folder for demo_activation.csv and demo_curves.csv")
+        ->capture_default_str();
+    return [options] { return runDemo(*options); };
+}
+
+} // namespace
+
+const Command kDemoCommand{
+    "demo", "Print and tabulate activation step responses and the Millard curves", addDemoOptions};
 
 } // namespace musclesim::app

@@ -1,5 +1,8 @@
 #include "ModelCommand.h"
 
+#include "CommandLineOptions.h"
+#include <memory>
+
 #include "musclesim/io/ModelListing.h"
 #include "musclesim/io/OsimWriter.h"
 
@@ -27,5 +30,24 @@ int runModelCommand(const ModelCommandOptions& options) {
                  written.model.muscles.size(), settings.size());
     return 0;
 }
+
+namespace {
+
+CommandAction addModelOptions(CLI::App& command) {
+    auto options = std::make_shared<ModelCommandOptions>();
+    command.add_option("MODEL", options->model_path, "The .osim model file")->required();
+    addSetOption(command, options->settings);
+    command.add_option("--out", options->output_path,
+                       "Write the model here (.osim, in OpenSim's layout; not the input file)");
+    return [options] { return runModelCommand(*options); };
+}
+
+} // namespace
+
+const Command kModelCommand{
+    "model",
+    "List every property musclesim reads from a model file (defaults included), or with --out "
+    "write the model, --set settings applied, as an OpenSim 4.5.2 document that OpenSim opens",
+    addModelOptions};
 
 } // namespace musclesim::app

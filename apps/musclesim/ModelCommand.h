@@ -3,6 +3,7 @@
 // file, every property listed; with --out, the model written as an OpenSim 4.5.2 document with
 // the settings applied.
 
+#include "Command.h"
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,5 +18,8 @@ struct ModelCommandOptions {
 
 /// Exit codes: 0 success; 1 bad input (message on stderr, nothing written).
 int runModelCommand(const ModelCommandOptions& options);
+
+/// The command as main's dispatcher lists it (Command.h).
+extern const Command kModelCommand;
 
 } // namespace musclesim::app

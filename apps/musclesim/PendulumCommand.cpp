@@ -1,5 +1,8 @@
 #include "PendulumCommand.h"
 
+#include "CommandLineOptions.h"
+#include <memory>
+
 #include "Provenance.h"
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/Plot.h"
@@ -115,5 +118,44 @@ int runPendulumCommand(const PendulumCommandOptions& options) {
     }
     return 0;
 }
+
+namespace {
+
+CommandAction addPendulumOptions(CLI::App& command) {
+    struct Parsed {
+        PendulumCommandOptions options;
+        IntegrationChoiceText choice;
+    };
+    auto parsed = std::make_shared<Parsed>();
+    PendulumCommandOptions& options = parsed->options;
+    addClinicalTestOptions(command, options, parsed->choice);
+    command.add_option("--release", options.release_deg, "The angle let go from [deg]")
+        ->check(finiteDegrees())
+        ->required();
+    command.add_option("--duration", options.duration_s, "Simulated time after the release [s]")
+        ->check(positiveSeconds())
+        ->capture_default_str();
+    command
+        .add_option("--swing-threshold", options.swing_threshold_deg,
+                    "Smallest half-swing counted [deg]")
+        ->check(positiveNumber())
+        ->capture_default_str();
+    return [parsed] {
+        parsed->options.simulation.integrator = parsed->choice.integratorKind();
+        parsed->options.activation_formulation = parsed->choice.activationFormulation();
+        return runPendulumCommand(parsed->options);
+    };
+}
+
+} // namespace
+
+const Command kPendulumCommand{
+    "pendulum",
+    "The pendulum (drop) test: the joint let go at rest from --release under the model's gravity "
+    "with the muscles relaxed, once with the model's reflexes removed and once with them; writes "
+    "both runs, a summary (first swing, number of swings, resting angle) and a figure into "
+    "--out-dir. Pose the other joints with --set (e.g. the study arm's upper arm horizontal: "
+    "--set /jointset/shoulder/shoulder_coord_0.default_value=-1.5708)",
+    addPendulumOptions};
 
 } // namespace musclesim::app

@@ -2,6 +2,7 @@
 // `musclesim pendulum MODEL.osim`: the pendulum (drop) test (simulation/PendulumDrop.h) on a model
 // file, reflexes off and on, with tables, a summary and a figure in a folder.
 
+#include "Command.h"
 #include "ModelOptions.h"
 #include "musclesim/simulation/PendulumDrop.h"
 
@@ -18,5 +19,8 @@ struct PendulumCommandOptions : ClinicalTestOptions {
 
 /// Exit codes: 0 success; 1 bad input; 3 a run stopped early (what was computed is written).
 int runPendulumCommand(const PendulumCommandOptions& options);
+
+/// The command as main's dispatcher lists it (Command.h).
+extern const Command kPendulumCommand;
 
 } // namespace musclesim::app

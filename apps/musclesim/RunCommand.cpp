@@ -1,5 +1,6 @@
 #include "RunCommand.h"
 
+#include "CommandLineOptions.h"
 #include "Outputs.h"
 #include "Provenance.h"
 #include "musclesim/io/Animation.h"
@@ -106,5 +107,69 @@ int runModel(const RunOptions& options) {
     }
     return 0;
 }
+
+namespace {
+
+CommandAction addRunOptions(CLI::App& command) {
+    struct Parsed {
+        RunOptions run;
+        IntegrationChoiceText choice;
+        bool no_equilibrate = false;
+    };
+    auto parsed = std::make_shared<Parsed>();
+    RunOptions& run = parsed->run;
+    command.add_option("MODEL", run.model_path, "The .osim model file")->required();
+    addSimulationOptions(command, run.simulation, parsed->choice, "Simulated time [s]");
+    addRepeatableOption(command, "--excitation", run.excitations,
+                        "Replace a control, repeatable, in order: [MUSCLE=]FORM (without MUSCLE, "
+                        "every muscle's), FORM one of step:T0,T1,U0,U1 (StepFunction), constant:U, "
+                        "linear:T,U;T,U;... (PiecewiseLinearFunction), piecewise-constant:T,U;... "
+                        "(PiecewiseConstantFunction), spline:T,U;... (SimmSpline), "
+                        "sine:AMPLITUDE,OMEGA,PHASE,OFFSET (Sine, OMEGA in rad/s), "
+                        "file:CONTROLS.sto[:METHOD] (a column per muscle, read as OpenSim's "
+                        "PrescribedController reads it: METHOD 0 piecewise constant, 1 linear "
+                        "(default), 3 cubic, 5 quintic); quote forms with ';'");
+    addSetOption(command, run.settings);
+    addReflexOption(command, run.reflexes);
+    command
+        .add_option("--clamp-excitation", run.excitation_clamp,
+                    "Bound each muscle's summed excitation (control plus reflexes): none "
+                    "(OpenSim's: unbounded), unit ([0, 1]) or controls ([min_control, "
+                    "max_control])")
+        ->capture_default_str();
+    command.add_option("--out", run.output_path,
+                       "Write the outputs: .sto (OpenSim labels) or .csv (short names)");
+    command.add_option("--plot", run.plot_path,
+                       "Write a figure (excitation, joint angle, fiber force) as PNG");
+    command.add_option("--motion", run.motion_path,
+                       "Write the joint angles as an OpenSim motion file (.mot, degrees) that "
+                       "OpenSim's GUI plays on the same model (File > Load Motion)");
+    command.add_option("--animate", run.animation_path,
+                       "Write an animated GIF of the arm moving (bodies, joints, each muscle's "
+                       "path coloured by its activation; time and joint angles), one frame per "
+                       "40 ms");
+    command.add_option("--stills", run.stills_path,
+                       "Write five frames of that animation side by side as a PNG (a still for a "
+                       "report)");
+    command.add_flag("--no-equilibrate", parsed->no_equilibrate,
+                     "Start from the file's default_fiber_length instead of the static "
+                     "equilibrium");
+    return [parsed] {
+        parsed->run.simulation.integrator = parsed->choice.integratorKind();
+        parsed->run.simulation.equilibrate = !parsed->no_equilibrate;
+        parsed->run.activation_formulation = parsed->choice.activationFormulation();
+        return runModel(parsed->run);
+    };
+}
+
+} // namespace
+
+const Command kRunCommand{
+    "run",
+    "Simulate an OpenSim model file (.osim), muscles equilibrated at t = 0 as OpenSim's Manager "
+    "does. By default --integrator auto (there bs23-rosw) at OpenSim's accuracy 1e-5: errors no "
+    "larger than OpenSim's own run's, in a fraction of its time; --integrator rk-merson uses "
+    "OpenSim's method too",
+    addRunOptions};
 
 } // namespace musclesim::app

@@ -1,6 +1,7 @@
 #pragma once
 // `musclesim run MODEL.osim`: OpenSim's scripted forward-simulation workflow on one model file.
 
+#include "Command.h"
 #include "ModelOptions.h"
 #include "musclesim/simulation/Simulation.h"
 
@@ -28,5 +29,8 @@ void requireAnimationPath(const std::string& path, const std::string& extension,
 /// Exit codes: 0 success; 1 bad input (message on stderr); 3 the run stopped early (the rows
 /// computed so far are written).
 int runModel(const RunOptions& options);
+
+/// The command as main's dispatcher lists it (Command.h).
+extern const Command kRunCommand;
 
 } // namespace musclesim::app

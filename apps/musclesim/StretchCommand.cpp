@@ -1,5 +1,8 @@
 #include "StretchCommand.h"
 
+#include "CommandLineOptions.h"
+#include <memory>
+
 #include "StretchReport.h"
 #include "musclesim/base/NumberText.h"
 #include "musclesim/io/AtomicFile.h"
@@ -94,5 +97,63 @@ int runStretchCommand(const StretchCommandOptions& options) {
     }
     return 0;
 }
+
+namespace {
+
+CommandAction addStretchOptions(CLI::App& command) {
+    struct Parsed {
+        StretchCommandOptions options;
+        IntegrationChoiceText choice;
+    };
+    auto parsed = std::make_shared<Parsed>();
+    StretchCommandOptions& options = parsed->options;
+    addClinicalTestOptions(command, options, parsed->choice);
+    command
+        .add_option("--speeds", options.speeds_degps,
+                    "Stretch speeds [deg/s], comma-separated, each > 0")
+        ->capture_default_str();
+    command.add_option("--from", options.from_deg, "The angle held first [deg]")
+        ->check(finiteDegrees())
+        ->capture_default_str();
+    command.add_option("--to", options.to_deg, "The angle held last [deg] (the stretched end)")
+        ->check(finiteDegrees())
+        ->capture_default_str();
+    command.add_option("--hold-before", options.hold_before_s, "Time held at --from first [s]")
+        ->check(nonNegativeSeconds())
+        ->capture_default_str();
+    command
+        .add_option("--hold-after", options.hold_after_s, "Time held at --to after the move [s]")
+        ->check(nonNegativeSeconds())
+        ->capture_default_str();
+    command
+        .add_option("--corner", options.corner_s,
+                    "Duration of each smooth corner of the ramp [s] (speed follows 3x^2 - 2x^3)")
+        ->check(positiveSeconds())
+        ->capture_default_str();
+    command.add_flag("--gravity", options.gravity,
+                     "Keep the model's gravity (default: off, a horizontal-plane test)");
+    command
+        .add_option("--onset-threshold", options.onset_threshold,
+                    "Summed reflex excitation that marks the reflex onset, as an EMG threshold")
+        ->check(positiveNumber())
+        ->capture_default_str();
+    return [parsed] {
+        parsed->options.simulation.integrator = parsed->choice.integratorKind();
+        parsed->options.activation_formulation = parsed->choice.activationFormulation();
+        return runStretchCommand(parsed->options);
+    };
+}
+
+} // namespace
+
+const Command kStretchCommand{
+    "stretch",
+    "The virtual clinical stretch test: a motor moves the relaxed joint from --from to --to at "
+    "each of --speeds (ramp-and-hold with smooth corners), once with the model's reflexes removed "
+    "(passive) and once with them; writes per speed the table of outputs and torques, a summary "
+    "(onset angle, peak and plateau reflex torque per speed, and the onset angle regressed on "
+    "speed: TSRT and mu) and figures into --out-dir. The arm moves in a horizontal plane (gravity "
+    "off) unless --gravity",
+    addStretchOptions};
 
 } // namespace musclesim::app

@@ -2,6 +2,7 @@
 // `musclesim stretch MODEL.osim`: the virtual clinical stretch test (simulation/ClinicalStretch.h)
 // on a model file, its reflexes from the file and --reflex, with tables and figures in a folder.
 
+#include "Command.h"
 #include "ModelOptions.h"
 #include "musclesim/simulation/ClinicalStretch.h"
 
@@ -42,5 +43,8 @@ int runStretchCommand(const StretchCommandOptions& options);
 
 /// "15,30,60" → speeds in rad/s; throws std::invalid_argument naming `option` and the item.
 std::vector<double> parseSpeedList(const std::string& text, const std::string& option);
+
+/// The command as main's dispatcher lists it (Command.h).
+extern const Command kStretchCommand;
 
 } // namespace musclesim::app

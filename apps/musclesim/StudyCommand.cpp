@@ -1,5 +1,8 @@
 #include "StudyCommand.h"
 
+#include "CommandLineOptions.h"
+#include <memory>
+
 #include "Outputs.h"
 #include "Provenance.h"
 #include "StudySpasticity.h"
@@ -257,5 +260,32 @@ int runStudy(const StudyOptions& options) {
     }
     return exit_code;
 }
+
+namespace {
+
+CommandAction addStudyOptions(CLI::App& command) {
+    struct Parsed {
+        StudyOptions options;
+        IntegrationChoiceText choice;
+    };
+    auto parsed = std::make_shared<Parsed>();
+    StudyOptions& options = parsed->options;
+    command.add_option("--out-dir", options.output_directory, "Folder for the results")
+        ->capture_default_str();
+    command.add_option("--model", options.model_path, "The study's arm (.osim)")
+        ->capture_default_str();
+    addIntegrationOptions(command, options.accuracy, parsed->choice);
+    return [parsed] {
+        parsed->options.integrator = parsed->choice.integratorKind();
+        parsed->options.activation_formulation = parsed->choice.activationFormulation();
+        return runStudy(parsed->options);
+    };
+}
+
+} // namespace
+
+const Command kStudyCommand{
+    "study", "Run the study's three simulations: tables, figures and a summary in results/",
+    addStudyOptions};
 
 } // namespace musclesim::app

@@ -4,6 +4,7 @@
 // study's Fig. 4-6, a combined figure like its Fig. 2, and a Markdown summary beside the values
 // the study reports.
 
+#include "Command.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <optional>
@@ -26,5 +27,8 @@ struct StudyOptions {
 
 /// Runs the study; returns the process exit code (non-zero if a simulation failed).
 int runStudy(const StudyOptions& options);
+
+/// The command as main's dispatcher lists it (Command.h).
+extern const Command kStudyCommand;
 
 } // namespace musclesim::app

@@ -1,5 +1,8 @@
 #include "SweepCommand.h"
 
+#include "CommandLineOptions.h"
+#include <memory>
+
 #include "musclesim/sweep/SweepShard.h"
 
 #include <cstdio>
@@ -55,5 +58,69 @@ int runSweepCommand(const SweepCommandOptions& options) {
                 report.summary_path.c_str());
     return report.failed == 0 ? 0 : 3;
 }
+
+namespace {
+
+CommandAction addSweepOptions(CLI::App& command) {
+    struct Parsed {
+        SweepCommandOptions options;
+        IntegrationChoiceText choice;
+    };
+    auto parsed = std::make_shared<Parsed>();
+    SweepCommandOptions& options = parsed->options;
+    sweep::SweepOptions& sweep = options.sweep;
+    command.add_option("MODEL", sweep.model_path, "The .osim model file")->required();
+    command.add_option(
+        "--runs", options.runs_file,
+        "CSV of runs: a header of --set names (e.g. biceps.max_isometric_force), "
+        "excitation, t_end; one run per row (quote excitations: \"step:0.5,3,0.3,1\"); an "
+        "empty field keeps the model's value, or --excitation's and --t-end's");
+    command.add_option("--grid", options.grids,
+                       "NAME=START:STOP:COUNT, repeatable: COUNT values of a --set name; the runs "
+                       "are the cross product (with --runs, of its rows too)");
+    command.add_option("--threads", sweep.threads, "Worker threads, one Simbody system each")
+        ->check(wholeNumberFromOne())
+        ->capture_default_str();
+    command
+        .add_option("--shard", options.shard,
+                    "K/N: run only the K-th of N contiguous slices (for job arrays)")
+        ->capture_default_str();
+    command
+        .add_option("--out-dir", sweep.output_directory,
+                    "Folder for the summary (summary.csv, summary_shard_K_of_N.csv for a shard), "
+                    "the completion record, the manifest and runs/<n/1000>/run_<n>.csv; the "
+                    "shards of a sweep may share it")
+        ->capture_default_str();
+    command.add_flag("--resume", options.resume,
+                     "Run only the runs of the shard missing from its completion record in "
+                     "--out-dir (after a kill, preemption or time-out; runs that failed are not "
+                     "run again)");
+    command
+        .add_option("--save", options.save,
+                    "summary (only each run's summary line) or full (also each run's table)")
+        ->check(CLI::IsMember({"summary", "full"}))
+        ->capture_default_str();
+    command.add_option("--columns", options.columns,
+                       "NAME,...: the outputs each run's table keeps, time always first (names as "
+                       "run's .csv header, e.g. elbow_angle,fiber_force); default all");
+    addSimulationOptions(command, sweep.simulation, parsed->choice,
+                         "Simulated time [s] (a t_end column overrides)");
+    command.add_option(
+        "--excitation", sweep.excitation,
+        "Every run's excitation unless its row gives one: [MUSCLE=]FORM as run's --excitation");
+    return [parsed] {
+        parsed->options.sweep.simulation.integrator = parsed->choice.integratorKind();
+        parsed->options.sweep.activation_formulation = parsed->choice.activationFormulation();
+        return runSweepCommand(parsed->options);
+    };
+}
+
+} // namespace
+
+const Command kSweepCommand{
+    "sweep",
+    "Run a model many times over a list (--runs) and/or grid (--grid) of parameter sets, on "
+    "several threads, optionally one shard of a larger sweep",
+    addSweepOptions};
 
 } // namespace musclesim::app

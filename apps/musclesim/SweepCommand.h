@@ -5,6 +5,7 @@
 // (plugin/include/musclesim/ sweep/), which plans the runs, runs a shard of them with its
 // completion record and writes the summary (SweepShard.h says which files).
 
+#include "Command.h"
 #include "musclesim/sweep/SweepRunner.h"
 
 #include <optional>
@@ -26,5 +27,8 @@ struct SweepCommandOptions {
 /// Exit code 0 when every run completed, 3 when some failed (reported in the summary), 1 for bad
 /// input.
 int runSweepCommand(const SweepCommandOptions& options);
+
+/// The command as main's dispatcher lists it (Command.h).
+extern const Command kSweepCommand;
 
 } // namespace musclesim::app

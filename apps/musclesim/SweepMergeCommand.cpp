@@ -1,5 +1,8 @@
 #include "SweepMergeCommand.h"
 
+#include "CommandLineOptions.h"
+#include <memory>
+
 #include "musclesim/sweep/SweepMerge.h"
 
 #include <cstdio>
@@ -15,5 +18,27 @@ int runSweepMergeCommand(const SweepMergeOptions& options) {
                 report.summary_path.c_str());
     return 0;
 }
+
+namespace {
+
+CommandAction addSweepMergeOptions(CLI::App& command) {
+    auto options = std::make_shared<SweepMergeOptions>();
+    command.add_option("DIR", options->folders, "Folders holding the shards' outputs")->required();
+    command
+        .add_option("--out-dir", options->output_directory,
+                    "Folder for the merged summary.csv and its manifest sweep.txt (may be one "
+                    "of DIR)")
+        ->required();
+    return [options] { return runSweepMergeCommand(*options); };
+}
+
+} // namespace
+
+const Command kSweepMergeCommand{
+    "sweep-merge",
+    "Combine the shards of one sweep (the --out-dir folders of its --shard K/N runs) into the "
+    "summary.csv one process would write, checking that every run is there exactly once and all "
+    "shards are of one sweep",
+    addSweepMergeOptions};
 
 } // namespace musclesim::app
