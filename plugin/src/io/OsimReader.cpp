@@ -372,19 +372,15 @@ void validateModel(const ModelSpec& model, const XMLElement* model_element,
     try {
         model.validate();
     } catch (const InvalidModelError& e) {
+        const ElementsByName* named = e.getElementKind() == ModelElementKind::Muscle ? &muscles
+                                      : e.getElementKind() == ModelElementKind::Body ? &bodies
+                                                                                     : nullptr;
         const XMLElement* at = model_element;
-        const std::string what = e.what();
-        for (const auto& [name, element] : muscles) {
-            if (what.rfind("muscle '" + name + "'", 0) == 0) {
-                at = element;
-            }
+        if (named) {
+            const auto found = named->find(e.getElementName());
+            at = found != named->end() ? found->second : at;
         }
-        for (const auto& [name, element] : bodies) {
-            if (what.rfind("body '" + name + "'", 0) == 0) {
-                at = element;
-            }
-        }
-        context.fail(at, what);
+        context.fail(at, e.what());
     }
 }
 

@@ -30,9 +30,29 @@ namespace musclesim {
 /// A three-vector of plain doubles (kept free of Simbody types so descriptions stay simple).
 using Vec3d = std::array<double, 3>;
 
+/// The kinds of element a model description holds, as an InvalidModelError names them.
+enum class ModelElementKind { Model, Body, Joint, Muscle, CoordinateLimit };
+
+/// "model", "body", "joint", "muscle", "coordinate limit".
+const char* toString(ModelElementKind kind);
+
+/// A model description that cannot be built. When the fault is in one element, the error names
+/// it as fields (kind and name), so a reader can point at that element's place in its file, and
+/// in its message: "muscle 'biceps': ...".
 class InvalidModelError : public std::invalid_argument {
 public:
-    using std::invalid_argument::invalid_argument;
+    /// A fault of the model as a whole, or of no one element.
+    explicit InvalidModelError(const std::string& message) : std::invalid_argument(message) {}
+    InvalidModelError(ModelElementKind kind, const std::string& element_name,
+                      const std::string& message);
+
+    ModelElementKind getElementKind() const { return m_kind; }
+    /// Empty for a fault of the model as a whole.
+    const std::string& getElementName() const { return m_element_name; }
+
+private:
+    ModelElementKind m_kind = ModelElementKind::Model;
+    std::string m_element_name;
 };
 
 struct BodySpec {
