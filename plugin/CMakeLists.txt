@@ -77,7 +77,7 @@ add_library(musclesim_plugin
     src/model/PinTreeDynamics.cpp
     src/integrators/BogackiShampineIntegrator.cpp
     src/integrators/StepControl.cpp
-    src/integrators/StiffnessSwitchingIntegrator.cpp
+    src/integrators/BogackiShampineRosenbrockIntegrator.cpp
     src/integrators/StiffnessSwitchingPolicy.cpp
     src/integrators/SystemEvaluator.cpp
     src/simulation/AccuracyCalibration.cpp

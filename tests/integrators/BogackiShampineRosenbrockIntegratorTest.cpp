@@ -13,7 +13,7 @@
 #include "support/UnactuatedArm.h"
 
 #include "musclesim/base/ParameterError.h"
-#include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
+#include "musclesim/integrators/BogackiShampineRosenbrockIntegrator.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/simulation/Simulation.h"
 
@@ -26,7 +26,7 @@
 namespace musclesim {
 namespace {
 
-using Mode = StiffnessSwitchingIntegrator::Mode;
+using Mode = BogackiShampineRosenbrockIntegrator::Mode;
 
 using test::worstDifference;
 
@@ -57,7 +57,7 @@ SimulationResult simulateStudy(IntegratorKind kind, double tolerance) {
     return result;
 }
 
-TEST(StiffnessSwitchingIntegrator, MatchesOpenSimWithinItsOwnErrorAtFewerEvaluations) {
+TEST(BogackiShampineRosenbrockIntegrator, MatchesOpenSimWithinItsOwnErrorAtFewerEvaluations) {
     const SimulationResult fast = simulateStudy(IntegratorKind::BogackiShampineRosenbrock, 1e-7);
     const SimulationResult bs23 = simulateStudy(IntegratorKind::BogackiShampine, 1e-7);
     const Errors e = errorsAgainstOpenSim(fast);
@@ -76,7 +76,7 @@ TEST(StiffnessSwitchingIntegrator, MatchesOpenSimWithinItsOwnErrorAtFewerEvaluat
     EXPECT_LT(evaluations, 0.8 * bs23.statistics.derivative_evaluations);
 }
 
-TEST(StiffnessSwitchingIntegrator, ReproducesOpenSimAtATightAccuracy) {
+TEST(BogackiShampineRosenbrockIntegrator, ReproducesOpenSimAtATightAccuracy) {
     const Errors e =
         errorsAgainstOpenSim(simulateStudy(IntegratorKind::BogackiShampineRosenbrock, 1e-10));
     std::cout << "[ measured ] bs23-rosw at 1e-10 vs OpenSim at 1e-9: angle " << e.angle_rad
@@ -96,7 +96,7 @@ struct SampledRun {
 };
 
 SampledRun sampleElbow(const BuiltModel& model, Mode mode, double accuracy, double t_end_s) {
-    StiffnessSwitchingIntegrator integrator(model.getSystem());
+    BogackiShampineRosenbrockIntegrator integrator(model.getSystem());
     integrator.setAccuracy(accuracy);
     integrator.setPrescribedMotionIsSteady(true);
     integrator.setMode(mode);
@@ -131,7 +131,7 @@ int countSamples(const SampledRun& run, std::size_t from, std::size_t to, bool i
     return count;
 }
 
-TEST(StiffnessSwitchingIntegrator, SpendsTheSettledArmInTheWMethod) {
+TEST(BogackiShampineRosenbrockIntegrator, SpendsTheSettledArmInTheWMethod) {
     const BuiltModel model(makeArmModel(studyArmParameters()));
     const SampledRun run = sampleElbow(model, Mode::Switching, 1e-7, 10.0);
     std::cout << "[ measured ] first W sample at " << run.first_stiff_s << " s; " << run.switches
@@ -150,7 +150,7 @@ TEST(StiffnessSwitchingIntegrator, SpendsTheSettledArmInTheWMethod) {
     EXPECT_GT(countSamples(run, 0, 300, false), 200);
 }
 
-TEST(StiffnessSwitchingIntegrator, ExplicitOnlyIsBs23BitForBit) {
+TEST(BogackiShampineRosenbrockIntegrator, ExplicitOnlyIsBs23BitForBit) {
     const BuiltModel model(makeArmModel(studyArmParameters()));
     const SampledRun run = sampleElbow(model, Mode::ExplicitOnly, 1e-7, 1.0);
     BogackiShampineIntegrator bs23(model.getSystem());
@@ -167,7 +167,7 @@ TEST(StiffnessSwitchingIntegrator, ExplicitOnlyIsBs23BitForBit) {
     EXPECT_EQ(run.switches, 0);
 }
 
-TEST(StiffnessSwitchingIntegrator, SwitchesBackForAFastTransientAndStaysAccurate) {
+TEST(BogackiShampineRosenbrockIntegrator, SwitchesBackForAFastTransientAndStaysAccurate) {
     // The study arm at rest under excitation 0.3 until a sharp step to 1 at 4 s: stiff rest, a
     // fast flexion, stiff rest again (the arm settles slowly under full excitation: W from ~7 s).
     ModelSpec spec = makeArmModel(studyArmParameters());
@@ -197,7 +197,7 @@ TEST(StiffnessSwitchingIntegrator, SwitchesBackForAFastTransientAndStaysAccurate
 /// Elbow angle after 1 s of the unactuated arm with the W-method at fixed steps (the final time
 /// moved one step at a time, a loose accuracy that never rejects).
 double rosenbrockAngleAfterOneSecond(const BuiltModel& model, double step_s) {
-    StiffnessSwitchingIntegrator integrator(model.getSystem());
+    BogackiShampineRosenbrockIntegrator integrator(model.getSystem());
     integrator.setMode(Mode::RosenbrockOnly);
     integrator.setJacobianRefreshInterval(1); // a Rosenbrock method proper: third order
     integrator.setAccuracy(0.5);
@@ -212,7 +212,7 @@ double rosenbrockAngleAfterOneSecond(const BuiltModel& model, double step_s) {
     return model.getCoordinates().at(1).body.getOneQ(integrator.getState(), 0);
 }
 
-TEST(StiffnessSwitchingIntegrator, ItsWMethodConvergesAtThirdOrder) {
+TEST(BogackiShampineRosenbrockIntegrator, ItsWMethodConvergesAtThirdOrder) {
     const BuiltModel model(test::unactuatedArm(2.0, 0.0));
     const double order = test::observedOrder(
         [&](double step_s) { return rosenbrockAngleAfterOneSecond(model, step_s); });
@@ -221,10 +221,10 @@ TEST(StiffnessSwitchingIntegrator, ItsWMethodConvergesAtThirdOrder) {
     EXPECT_NEAR(order, 3.0, 0.15);
 }
 
-TEST(StiffnessSwitchingIntegrator, ItsWMethodConservesTheEnergyOfTheUnactuatedArm) {
+TEST(BogackiShampineRosenbrockIntegrator, ItsWMethodConservesTheEnergyOfTheUnactuatedArm) {
     const BuiltModel model(test::unactuatedArm(2.0, 1.5));
     const auto& system = model.getSystem();
-    StiffnessSwitchingIntegrator integrator(system);
+    BogackiShampineRosenbrockIntegrator integrator(system);
     integrator.setMode(Mode::RosenbrockOnly);
     integrator.setAccuracy(1e-9);
     integrator.initialize(model.makeInitialState(false));
@@ -240,11 +240,11 @@ TEST(StiffnessSwitchingIntegrator, ItsWMethodConservesTheEnergyOfTheUnactuatedAr
     EXPECT_LT(worst_drift, 1e-7 * std::abs(energy0));
 }
 
-TEST(StiffnessSwitchingIntegrator, AThrowingStageStopsItWithTimeAndState) {
+TEST(BogackiShampineRosenbrockIntegrator, AThrowingStageStopsItWithTimeAndState) {
     ModelSpec spec = makeArmModel(studyArmParameters());
     spec.muscles[0].excitation = std::make_shared<test::FailingExcitation>(0.5);
     const BuiltModel model(spec);
-    StiffnessSwitchingIntegrator integrator(model.getSystem());
+    BogackiShampineRosenbrockIntegrator integrator(model.getSystem());
     integrator.setMode(Mode::RosenbrockOnly);
     integrator.setAccuracy(1e-6);
     integrator.initialize(model.makeInitialState(true));
@@ -267,12 +267,12 @@ TEST(StiffnessSwitchingIntegrator, AThrowingStageStopsItWithTimeAndState) {
     EXPECT_GT(integrator.getNumStepsAttempted(), integrator.getNumStepsTaken() + 10);
 }
 
-TEST(StiffnessSwitchingIntegrator, AnInterpolatedReportIsRealizedOnlyThroughTheReportStage) {
+TEST(BogackiShampineRosenbrockIntegrator, AnInterpolatedReportIsRealizedOnlyThroughTheReportStage) {
     // The same W steps reported twice: through Acceleration (the default) and through Dynamics.
     // A sample inside a step (1 s in, the W steps run freely) reaches only the report stage,
     // and every value realized by then is the same to the bit.
     const BuiltModel model(makeArmModel(studyArmParameters()));
-    auto runTo = [&](StiffnessSwitchingIntegrator& integrator, SimTK::Stage stage) {
+    auto runTo = [&](BogackiShampineRosenbrockIntegrator& integrator, SimTK::Stage stage) {
         integrator.setAccuracy(1e-6);
         integrator.setPrescribedMotionIsSteady(true);
         integrator.setMode(Mode::RosenbrockOnly);
@@ -283,7 +283,7 @@ TEST(StiffnessSwitchingIntegrator, AnInterpolatedReportIsRealizedOnlyThroughTheR
         }
         return &integrator.advanceTo(1.0);
     };
-    StiffnessSwitchingIntegrator full(model.getSystem()), dynamics(model.getSystem());
+    BogackiShampineRosenbrockIntegrator full(model.getSystem()), dynamics(model.getSystem());
     const SimTK::State& at_acceleration = *runTo(full, SimTK::Stage::Acceleration);
     const SimTK::State& at_dynamics = *runTo(dynamics, SimTK::Stage::Dynamics);
     EXPECT_EQ(at_acceleration.getSystemStage(), SimTK::Stage::Acceleration);
@@ -299,10 +299,10 @@ TEST(StiffnessSwitchingIntegrator, AnInterpolatedReportIsRealizedOnlyThroughTheR
     EXPECT_EQ(dynamics.getNumRealizations(), full.getNumRealizations());
 }
 
-TEST(StiffnessSwitchingIntegrator, RefusesWhatItCannotDo) {
+TEST(BogackiShampineRosenbrockIntegrator, RefusesWhatItCannotDo) {
     const test::ConstrainedPendulum pendulum;
     const SimTK::MultibodySystem& system = pendulum.system;
-    StiffnessSwitchingIntegrator integrator(system);
+    BogackiShampineRosenbrockIntegrator integrator(system);
     EXPECT_THROW(integrator.initialize(system.getDefaultState()), std::invalid_argument);
     EXPECT_THROW(integrator.setAccuracy(1.0), InvalidParameterError);
     EXPECT_THROW(integrator.setFinalTime(std::nan("")), InvalidParameterError);

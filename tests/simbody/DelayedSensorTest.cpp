@@ -4,7 +4,7 @@
 // integrator the app offers; before the delay has passed it reads the initial value.
 
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
-#include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
+#include "musclesim/integrators/BogackiShampineRosenbrockIntegrator.h"
 #include "musclesim/simbody/ReflexSensor.h"
 
 #include <gtest/gtest.h>
@@ -105,11 +105,11 @@ TEST(DelayedSensor, ADelayedOscillationIsTheShiftedAnalyticOneWithEveryIntegrato
     EXPECT_GT(bs23, 0.0); // it is an interpolation, not an exact copy of the signal
     const double w =
         worstDelayErrorOf("Rosenbrock-W", [](const System& system, const State& initial) {
-            auto integrator = std::make_shared<StiffnessSwitchingIntegrator>(system);
+            auto integrator = std::make_shared<BogackiShampineRosenbrockIntegrator>(system);
             integrator->setAccuracy(1e-9);
             integrator->setMaximumStepSize(kMaxStep_s);
             integrator->setStateHasHistory(true);
-            integrator->setMode(StiffnessSwitchingIntegrator::Mode::RosenbrockOnly);
+            integrator->setMode(BogackiShampineRosenbrockIntegrator::Mode::RosenbrockOnly);
             integrator->initialize(initial);
             return [integrator](double t) -> const State& { return integrator->advanceTo(t); };
         });

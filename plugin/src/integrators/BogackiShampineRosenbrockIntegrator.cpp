@@ -1,4 +1,4 @@
-#include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
+#include "musclesim/integrators/BogackiShampineRosenbrockIntegrator.h"
 
 #include "musclesim/integrators/StepControl.h"
 
@@ -43,48 +43,48 @@ constexpr int kPowerIterations = 30;
 
 } // namespace
 
-StiffnessSwitchingIntegrator::StiffnessSwitchingIntegrator(const System& system)
+BogackiShampineRosenbrockIntegrator::BogackiShampineRosenbrockIntegrator(const System& system)
     : m_explicit(system), m_evaluator(system), m_report_evaluator(system) {}
 
-void StiffnessSwitchingIntegrator::setAccuracy(double accuracy) {
+void BogackiShampineRosenbrockIntegrator::setAccuracy(double accuracy) {
     m_explicit.setAccuracy(accuracy); // validates; both methods read it from there
 }
 
-void StiffnessSwitchingIntegrator::setInitialStepSize(double step_s) {
+void BogackiShampineRosenbrockIntegrator::setInitialStepSize(double step_s) {
     m_explicit.setInitialStepSize(step_s); // validates
     m_initial_step_s = step_s;
 }
 
-void StiffnessSwitchingIntegrator::setMaximumStepSize(double step_s) {
+void BogackiShampineRosenbrockIntegrator::setMaximumStepSize(double step_s) {
     m_explicit.setMaximumStepSize(step_s); // validates
     m_max_step_s = step_s;
 }
 
-void StiffnessSwitchingIntegrator::setPrescribedMotionIsSteady(bool steady) {
+void BogackiShampineRosenbrockIntegrator::setPrescribedMotionIsSteady(bool steady) {
     m_explicit.setPrescribedMotionIsSteady(steady);
     m_evaluator.setPrescribedMotionIsSteady(steady);
     m_report_evaluator.setPrescribedMotionIsSteady(steady);
 }
 
-void StiffnessSwitchingIntegrator::setExplicitDerivative(ExplicitDerivative* derivative) {
+void BogackiShampineRosenbrockIntegrator::setExplicitDerivative(ExplicitDerivative* derivative) {
     m_explicit.setExplicitDerivative(derivative);
     m_evaluator.setExplicitDerivative(derivative);
     m_reports_by_derivative = derivative != nullptr;
 }
 
-void StiffnessSwitchingIntegrator::setJacobianRefreshInterval(int steps) {
+void BogackiShampineRosenbrockIntegrator::setJacobianRefreshInterval(int steps) {
     requireParameter(steps >= 1, "integrator", "jacobian_refresh_interval", steps,
                      "an integer >= 1 (accepted W steps)");
     m_jacobian_refresh_steps = steps;
 }
 
-void StiffnessSwitchingIntegrator::setFinalTime(double t_final_s) {
+void BogackiShampineRosenbrockIntegrator::setFinalTime(double t_final_s) {
     requireParameter(!std::isnan(t_final_s), "integrator", "final_time", t_final_s,
                      "a time [s] or +infinity");
     m_final_time_s = t_final_s;
 }
 
-void StiffnessSwitchingIntegrator::setReportStage(Stage stage) {
+void BogackiShampineRosenbrockIntegrator::setReportStage(Stage stage) {
     if (stage < Stage::Time || stage > Stage::Acceleration) {
         throw InvalidParameterError("integrator: report_stage = " + stage.getName() +
                                     " is out of range; allowed: a stage from Time to "
@@ -93,7 +93,7 @@ void StiffnessSwitchingIntegrator::setReportStage(Stage stage) {
     m_report_stage = stage;
 }
 
-void StiffnessSwitchingIntegrator::initialize(const State& state) {
+void BogackiShampineRosenbrockIntegrator::initialize(const State& state) {
     m_explicit.setInitialStepSize(m_initial_step_s);
     m_explicit.initialize(state); // refuses what neither method handles
     m_report_state = &m_explicit.getState();
@@ -122,20 +122,20 @@ void StiffnessSwitchingIntegrator::initialize(const State& state) {
     }
 }
 
-const State& StiffnessSwitchingIntegrator::getState() const {
+const State& BogackiShampineRosenbrockIntegrator::getState() const {
     return *m_report_state;
 }
 
-int StiffnessSwitchingIntegrator::getNumStepsAttempted() const {
+int BogackiShampineRosenbrockIntegrator::getNumStepsAttempted() const {
     return m_explicit_attempts_done + m_explicit.getNumStepsAttempted() + m_w_attempts;
 }
 
-int StiffnessSwitchingIntegrator::getNumRealizations() const {
+int BogackiShampineRosenbrockIntegrator::getNumRealizations() const {
     return m_explicit_realizations_done + m_explicit.getNumRealizations() +
            m_evaluator.getNumRealizations() + m_report_evaluator.getNumRealizations();
 }
 
-bool StiffnessSwitchingIntegrator::explicitStep(double t_stop_s) {
+bool BogackiShampineRosenbrockIntegrator::explicitStep(double t_stop_s) {
     m_report_state = &m_explicit.getState(); // also what a failure leaves behind
     const double t_stop = std::min(t_stop_s, m_final_time_s);
     m_explicit.step(t_stop);
@@ -149,7 +149,7 @@ bool StiffnessSwitchingIntegrator::explicitStep(double t_stop_s) {
     return m_policy.onExplicitStep(m_explicit.getLastStepSize(), m_probed_radius_per_s);
 }
 
-void StiffnessSwitchingIntegrator::probeSpectralRadius() {
+void BogackiShampineRosenbrockIntegrator::probeSpectralRadius() {
     // One step of the nonlinear power method (as RKC estimates its spectral radius): the
     // direction persists between probes, so successive probes converge on the dominant mode.
     const Vector& y = m_explicit.getY();
@@ -180,7 +180,7 @@ void StiffnessSwitchingIntegrator::probeSpectralRadius() {
     m_probed_radius_per_s = std::sqrt(w_norm2) / v_norm;
 }
 
-void StiffnessSwitchingIntegrator::enterRosenbrockPhase() {
+void BogackiShampineRosenbrockIntegrator::enterRosenbrockPhase() {
     if (m_state_has_history) {
         m_evaluator.adoptState(m_explicit.getState()); // the history the explicit steps made
     }
@@ -197,7 +197,7 @@ void StiffnessSwitchingIntegrator::enterRosenbrockPhase() {
     computeJacobian();
 }
 
-void StiffnessSwitchingIntegrator::enterExplicitPhase() {
+void BogackiShampineRosenbrockIntegrator::enterExplicitPhase() {
     m_explicit_steps_done += m_explicit.getNumStepsTaken();
     m_explicit_attempts_done += m_explicit.getNumStepsAttempted();
     m_explicit_realizations_done += m_explicit.getNumRealizations();
@@ -209,7 +209,7 @@ void StiffnessSwitchingIntegrator::enterExplicitPhase() {
     ++m_switches;
 }
 
-void StiffnessSwitchingIntegrator::computeJacobian() {
+void BogackiShampineRosenbrockIntegrator::computeJacobian() {
     const int n = m_y.size();
     ++m_jacobians;
     m_steps_since_jacobian = 0;
@@ -259,7 +259,7 @@ void StiffnessSwitchingIntegrator::computeJacobian() {
     m_spectral_radius_per_s = counted > 0 ? std::exp(log_growth / counted) : 0.0;
 }
 
-void StiffnessSwitchingIntegrator::factorIterationMatrix(double h) {
+void BogackiShampineRosenbrockIntegrator::factorIterationMatrix(double h) {
     const int n = m_y.size();
     double* a = m_lu.data();
     for (int r = 0; r < n; ++r) {
@@ -297,7 +297,7 @@ void StiffnessSwitchingIntegrator::factorIterationMatrix(double h) {
     }
 }
 
-void StiffnessSwitchingIntegrator::solveIterationMatrix(double* b) const {
+void BogackiShampineRosenbrockIntegrator::solveIterationMatrix(double* b) const {
     const int n = m_y.size();
     const double* a = m_lu.data();
     for (int k = 0; k < n; ++k) {
@@ -314,7 +314,7 @@ void StiffnessSwitchingIntegrator::solveIterationMatrix(double* b) const {
     }
 }
 
-void StiffnessSwitchingIntegrator::rosenbrockStep() {
+void BogackiShampineRosenbrockIntegrator::rosenbrockStep() {
     // Refreshed here rather than after the last accepted step, so the working state that
     // after_step() sees is that step's end, not a Jacobian column's perturbed point.
     if (m_steps_since_jacobian >= m_jacobian_refresh_steps) {
@@ -346,7 +346,7 @@ void StiffnessSwitchingIntegrator::rosenbrockStep() {
     }
 }
 
-double StiffnessSwitchingIntegrator::attemptRosenbrockStep(double h) {
+double BogackiShampineRosenbrockIntegrator::attemptRosenbrockStep(double h) {
     const int n = m_y.size();
     double* combination = m_work.data(); // Σ_j γ_ij k_j
     factorIterationMatrix(h);
@@ -387,7 +387,7 @@ double StiffnessSwitchingIntegrator::attemptRosenbrockStep(double h) {
     return detail::scaledMaxNorm(m_error, m_trial);
 }
 
-void StiffnessSwitchingIntegrator::acceptRosenbrockStep(const detail::ClippedStep& step,
+void BogackiShampineRosenbrockIntegrator::acceptRosenbrockStep(const detail::ClippedStep& step,
                                                         double norm) {
     m_t_previous_s = m_t_s;
     m_y_previous = m_y;
@@ -408,7 +408,7 @@ void StiffnessSwitchingIntegrator::acceptRosenbrockStep(const detail::ClippedSte
     }
 }
 
-const State& StiffnessSwitchingIntegrator::interpolateTo(double t_s) {
+const State& BogackiShampineRosenbrockIntegrator::interpolateTo(double t_s) {
     const double h = m_t_s - m_t_previous_s;
     const double theta = h > 0.0 ? (t_s - m_t_previous_s) / h : 1.0;
     // Cubic Hermite basis on [0, 1].

@@ -2,7 +2,7 @@
 
 #include "musclesim/base/NumberText.h"
 #include "musclesim/integrators/BogackiShampineIntegrator.h"
-#include "musclesim/integrators/StiffnessSwitchingIntegrator.h"
+#include "musclesim/integrators/BogackiShampineRosenbrockIntegrator.h"
 #include "musclesim/simulation/AccuracyCalibration.h"
 
 #include <cmath>
@@ -169,7 +169,7 @@ protected:
     IntegratorStatistics getSegmentStatistics() const override { return countsOf(m_integrator); }
 
 private:
-    StiffnessSwitchingIntegrator m_integrator;
+    BogackiShampineRosenbrockIntegrator m_integrator;
 };
 
 } // namespace

@@ -51,14 +51,14 @@ struct ClippedStep;
 /// Supports what BogackiShampineIntegrator supports (no constraints, no events), with the same
 /// failure semantics: a throwing trial stage rejects the step (×0.1); a step that can no longer
 /// advance throws std::runtime_error, leaving the last accepted state in getState().
-class StiffnessSwitchingIntegrator {
+class BogackiShampineRosenbrockIntegrator {
 public:
     /// Which method to use: switching (default), or one of the two throughout (for comparison
     /// and for systems known to be stiff or not).
     enum class Mode { Switching, ExplicitOnly, RosenbrockOnly };
 
     /// `system` must outlive the integrator and have been realized through Topology.
-    explicit StiffnessSwitchingIntegrator(const SimTK::System& system);
+    explicit BogackiShampineRosenbrockIntegrator(const SimTK::System& system);
 
     /// As BogackiShampineIntegrator::setAccuracy (the same error norm in both methods).
     void setAccuracy(double accuracy);
@@ -179,7 +179,7 @@ private:
 };
 
 template <class AfterStep>
-const SimTK::State& StiffnessSwitchingIntegrator::advanceTo(double t_report_s,
+const SimTK::State& BogackiShampineRosenbrockIntegrator::advanceTo(double t_report_s,
                                                             AfterStep&& after_step) {
     for (;;) {
         if (!m_in_w_phase) {

@@ -2,7 +2,7 @@
 /** @file
 ExplicitDerivative: ẏ = f(t, y) of a Simbody System computed without realizing a State.
 
-musclesim's own integrators (BogackiShampineIntegrator, StiffnessSwitchingIntegrator) spend
+musclesim's own integrators (BogackiShampineIntegrator, BogackiShampineRosenbrockIntegrator) spend
 nearly all their time in trial evaluations whose State nobody reads: only ẏ goes on. A model that
 can compute ẏ by itself (model/PinTreeDynamics.h) hands them one of these; every evaluation then
 calls it instead of System::realize(), and the working State is only set to (t, y), to be realized

@@ -2,10 +2,10 @@
 
 namespace musclesim {
 
-/// When StiffnessSwitchingIntegrator changes method: plain bookkeeping over the step sizes and
+/// When BogackiShampineRosenbrockIntegrator changes method: plain bookkeeping over the step sizes and
 /// spectral-radius estimates the integrator reports, with no system or state, so the rules can
 /// be tested on synthetic sequences. The values and their reasons are in
-/// StiffnessSwitchingIntegrator's class comment.
+/// BogackiShampineRosenbrockIntegrator's class comment.
 ///
 /// Explicit → W: after an explicit step of size h not cut short by a sample time, with the probed
 /// spectral radius ρ, h ρ > 1.5 counts as a stiff step; 6 other steps in a row reset the count;

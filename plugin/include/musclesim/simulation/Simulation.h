@@ -32,7 +32,7 @@ enum class IntegratorKind {
     CPodes,
     BogackiShampine,
     /// Bogacki–Shampine 3(2), switching to the Rosenbrock-W ROS34PW2 where stiffness limits it
-    /// (StiffnessSwitchingIntegrator).
+    /// (BogackiShampineRosenbrockIntegrator).
     BogackiShampineRosenbrock,
     /// Whichever of bs23-rosw and rk-merson reaches the accuracy asked in less time
     /// (resolveIntegrator, AccuracyCalibration.h).
@@ -64,7 +64,7 @@ struct SimulationOptions {
     /// false: every sample time ends an integrator step (samples are true integrator states);
     /// true: steps run freely and samples are interpolated (fewer steps). Not for bs23 and
     /// bs23-rosw, which have their own rule: bs23 ends a step at every sample; bs23-rosw does in
-    /// its explicit stretches and interpolates in its stiff ones (StiffnessSwitchingIntegrator).
+    /// its explicit stretches and interpolates in its stiff ones (BogackiShampineRosenbrockIntegrator).
     bool interpolate_outputs = false;
     /// No integrator step longer than this [s]. simulate() lowers it to a quarter of the
     /// shortest reflex delay of the model, so a delayed value is always interpolated in the
