@@ -10,6 +10,7 @@
 #include <functional>
 #include <iostream>
 #include <string>
+#include <utility>
 
 namespace musclesim {
 namespace {
@@ -55,6 +56,34 @@ TEST(ModelSpecValidation, NamesTheElementAndField) {
     // Zero inertia is allowed (OpenSim's README arm has point masses).
     EXPECT_EQ(errorOf([](ModelSpec& m) { m.bodies[0].inertia_kgm2 = {0, 0, 0, 0, 0, 0}; }),
               "(no error)");
+}
+
+/// The kind and name the error carries as fields (what a file reader points at its element by).
+std::pair<ModelElementKind, std::string> elementOf(const std::function<void(ModelSpec&)>& mutate) {
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    mutate(spec);
+    try {
+        spec.validate();
+    } catch (const InvalidModelError& e) {
+        return {e.getElementKind(), e.getElementName()};
+    }
+    return {ModelElementKind::Model, "(no error)"};
+}
+
+TEST(ModelSpecValidation, TheErrorCarriesTheElementsKindAndName) {
+    using Kind = ModelElementKind;
+    EXPECT_EQ(elementOf([](ModelSpec& m) { m.bodies[1].mass_kg = -1.0; }),
+              std::make_pair(Kind::Body, std::string("radius")));
+    EXPECT_EQ(elementOf([](ModelSpec& m) { m.joints[1].parent_body = "scapula"; }),
+              std::make_pair(Kind::Joint, std::string("elbow")));
+    EXPECT_EQ(elementOf([](ModelSpec& m) { m.muscles[0].path.pop_back(); }),
+              std::make_pair(Kind::Muscle, std::string("biceps")));
+    EXPECT_EQ(elementOf([](ModelSpec& m) {
+                  m.coordinate_limits.push_back({"limit", "no_such_coordinate", {}});
+              }),
+              std::make_pair(Kind::CoordinateLimit, std::string("limit")));
+    EXPECT_EQ(elementOf([](ModelSpec& m) { m.gravity_mps2[1] = NAN; }),
+              std::make_pair(Kind::Model, std::string("bicep_curl")));
 }
 
 TEST(ModelSpecValidation, RefusesAJointLoopNotConnectedToGround) {
