@@ -54,100 +54,112 @@ bool isReadByAForce(const ModelSpec& spec, const std::string& coordinate) {
 BuiltModel::BuiltModel(const ModelSpec& spec)
     : m_spec(spec), m_matter(m_system), m_forces(m_system) {
     m_spec.validate();
-    m_bodies.emplace("ground", m_matter.updGround());
+    addJoints();
+    Force::Gravity(m_forces, m_matter, toVec3(m_spec.gravity_mps2));
+    for (const MuscleSpec& muscle : m_spec.muscles) {
+        addMuscle(muscle);
+    }
+    addCoordinateLimits();
+    m_system.realizeTopology();
+}
 
-    // Joints in tree order: a joint is added once its parent body exists.
+void BuiltModel::addJoints() {
+    m_bodies.emplace("ground", m_matter.updGround());
     std::vector<bool> added(m_spec.joints.size(), false);
     for (std::size_t remaining = m_spec.joints.size(); remaining > 0;) {
         const std::size_t before = remaining;
         for (std::size_t k = 0; k < m_spec.joints.size(); ++k) {
-            const PinJointSpec& joint = m_spec.joints[k];
-            if (added[k] || !m_bodies.count(joint.parent_body)) {
+            if (added[k] || !m_bodies.count(m_spec.joints[k].parent_body)) {
                 continue;
             }
-            const BodySpec* body = nullptr;
-            for (const BodySpec& b : m_spec.bodies) {
-                body = b.name == joint.child_body ? &b : body;
-            }
-            const Body::Rigid rigid(toMassProperties(*body));
-            const bool welded = joint.locked && !isReadByAForce(m_spec, joint.coordinate_name);
-            const bool prescribed = joint.prescribed_angle != nullptr;
-            MobilizedBody mobilized;
-            if (welded) {
-                // The pin's X_FM at the locked angle, folded into the weld's parent frame.
-                mobilized =
-                    MobilizedBody::Weld(m_bodies.at(joint.parent_body),
-                                        toTransform(joint.parent_frame) *
-                                            Transform(Rotation(joint.default_value_rad, ZAxis)),
-                                        rigid, toTransform(joint.child_frame));
-            } else {
-                MobilizedBody::Pin pin(m_bodies.at(joint.parent_body),
-                                       toTransform(joint.parent_frame), rigid,
-                                       toTransform(joint.child_frame));
-                pin.setDefaultAngle(joint.default_value_rad);
-                if (joint.locked) {
-                    Motion::Steady(pin, 0.0);
-                }
-                if (prescribed) {
-                    addPrescribedAngleMotion(pin, joint.prescribed_angle);
-                }
-                mobilized = pin;
-            }
-            m_bodies.emplace(joint.child_body, mobilized);
-            m_coordinates.push_back({joint.name, joint.coordinate_name, mobilized, joint.locked,
-                                     prescribed, joint.default_value_rad,
-                                     welded ? 0.0 : joint.default_speed_radps, welded});
+            addJoint(m_spec.joints[k]);
             added[k] = true;
             --remaining;
         }
         if (remaining == before) {
             throw InvalidModelError("model '" + m_spec.name +
-                                    "': joints do not form a tree rooted "
-                                    "at ground");
+                                    "': joints do not form a tree rooted at ground");
         }
     }
+}
 
-    Force::Gravity(m_forces, m_matter, toVec3(m_spec.gravity_mps2));
-
-    for (const MuscleSpec& spec_muscle : m_spec.muscles) {
-        std::vector<PathPoint> points;
-        for (const PathPointSpec& point : spec_muscle.path) {
-            points.push_back({point.name, m_bodies.at(point.body), toVec3(point.location_m)});
-        }
-        const ConstantExcitation zero(0.0);
-        const ExcitationSource& excitation = spec_muscle.excitation
-                                                 ? *spec_muscle.excitation
-                                                 : static_cast<const ExcitationSource&>(zero);
-        m_muscles.emplace_back(m_forces, MillardMuscle(spec_muscle.name, spec_muscle.parameters),
-                               MusclePath(spec_muscle.name + "/path", points), excitation);
-        for (const ReflexSpec& reflex : spec_muscle.reflexes) {
-            MuscleReflex built{reflex.name, reflex.law, {}, {}, reflex.lag_s};
-            for (const BuiltCoordinate& coordinate : m_coordinates) {
-                if (coordinate.coordinate_name == reflex.law->getCoordinate()) {
-                    built.joint = coordinate.body;
-                }
-            }
-            if (reflex.delay_s > 0.0) {
-                // Each input the law reads through its own delay line in the State.
-                for (int k = 0; k < kNumReflexInputs; ++k) {
-                    const auto input = static_cast<ReflexInput>(k);
-                    if (reflex.law->readsInput(input)) {
-                        const Measure_<double> sensor =
-                            makeReflexSensor(m_forces, m_muscles.back(), input, built.joint);
-                        m_delays.emplace_back(m_forces, sensor, reflex.delay_s);
-                        built.delayed_inputs.push_back({input, m_delays.back()});
-                    }
-                }
-            }
-            m_muscles.back().addReflex(built);
-        }
-        const MillardMuscleParameters& p = spec_muscle.parameters;
-        if (spec_muscle.excitation_clamp == ExcitationClamp::ZeroToOne) {
-            m_muscles.back().setExcitationBounds(0.0, 1.0);
-        } else if (spec_muscle.excitation_clamp == ExcitationClamp::ControlRange) {
-            m_muscles.back().setExcitationBounds(p.min_control, p.max_control);
-        }
+void BuiltModel::addJoint(const PinJointSpec& joint) {
+    const BodySpec* body = nullptr;
+    for (const BodySpec& b : m_spec.bodies) {
+        body = b.name == joint.child_body ? &b : body;
     }
+    const Body::Rigid rigid(toMassProperties(*body));
+    const bool welded = joint.locked && !isReadByAForce(m_spec, joint.coordinate_name);
+    const bool prescribed = joint.prescribed_angle != nullptr;
+    MobilizedBody mobilized;
+    if (welded) {
+        // The pin's X_FM at the locked angle, folded into the weld's parent frame.
+        mobilized = MobilizedBody::Weld(m_bodies.at(joint.parent_body),
+                                        toTransform(joint.parent_frame) *
+                                            Transform(Rotation(joint.default_value_rad, ZAxis)),
+                                        rigid, toTransform(joint.child_frame));
+    } else {
+        MobilizedBody::Pin pin(m_bodies.at(joint.parent_body), toTransform(joint.parent_frame),
+                               rigid, toTransform(joint.child_frame));
+        pin.setDefaultAngle(joint.default_value_rad);
+        if (joint.locked) {
+            Motion::Steady(pin, 0.0);
+        }
+        if (prescribed) {
+            addPrescribedAngleMotion(pin, joint.prescribed_angle);
+        }
+        mobilized = pin;
+    }
+    m_bodies.emplace(joint.child_body, mobilized);
+    m_coordinates.push_back({joint.name, joint.coordinate_name, mobilized, joint.locked, prescribed,
+                             joint.default_value_rad, welded ? 0.0 : joint.default_speed_radps,
+                             welded});
+}
+
+void BuiltModel::addMuscle(const MuscleSpec& spec) {
+    std::vector<PathPoint> points;
+    for (const PathPointSpec& point : spec.path) {
+        points.push_back({point.name, m_bodies.at(point.body), toVec3(point.location_m)});
+    }
+    const ConstantExcitation zero(0.0);
+    const ExcitationSource& excitation =
+        spec.excitation ? *spec.excitation : static_cast<const ExcitationSource&>(zero);
+    MuscleForce& muscle =
+        m_muscles.emplace_back(m_forces, MillardMuscle(spec.name, spec.parameters),
+                               MusclePath(spec.name + "/path", points), excitation);
+    addReflexes(muscle, spec);
+    const MillardMuscleParameters& p = spec.parameters;
+    if (spec.excitation_clamp == ExcitationClamp::ZeroToOne) {
+        muscle.setExcitationBounds(0.0, 1.0);
+    } else if (spec.excitation_clamp == ExcitationClamp::ControlRange) {
+        muscle.setExcitationBounds(p.min_control, p.max_control);
+    }
+}
+
+void BuiltModel::addReflexes(MuscleForce& muscle, const MuscleSpec& spec) {
+    for (const ReflexSpec& reflex : spec.reflexes) {
+        MuscleReflex built{reflex.name, reflex.law, {}, {}, reflex.lag_s};
+        for (const BuiltCoordinate& coordinate : m_coordinates) {
+            if (coordinate.coordinate_name == reflex.law->getCoordinate()) {
+                built.joint = coordinate.body;
+            }
+        }
+        if (reflex.delay_s > 0.0) {
+            for (int k = 0; k < kNumReflexInputs; ++k) {
+                const auto input = static_cast<ReflexInput>(k);
+                if (reflex.law->readsInput(input)) {
+                    const Measure_<double> sensor =
+                        makeReflexSensor(m_forces, muscle, input, built.joint);
+                    m_delays.emplace_back(m_forces, sensor, reflex.delay_s);
+                    built.delayed_inputs.push_back({input, m_delays.back()});
+                }
+            }
+        }
+        muscle.addReflex(built);
+    }
+}
+
+void BuiltModel::addCoordinateLimits() {
     for (const CoordinateLimitSpec& limit : m_spec.coordinate_limits) {
         for (const BuiltCoordinate& coordinate : m_coordinates) {
             if (coordinate.coordinate_name == limit.coordinate) {
@@ -156,7 +168,6 @@ BuiltModel::BuiltModel(const ModelSpec& spec)
             }
         }
     }
-    m_system.realizeTopology();
 }
 
 const MobilizedBody& BuiltModel::getBody(const std::string& name) const {

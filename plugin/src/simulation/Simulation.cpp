@@ -110,6 +110,123 @@ void validateOptions(const SimulationOptions& o) {
     }
 }
 
+/// The options a run uses: the integrator resolved, every option and the model checked against
+/// the run's span from `t0_s`.
+SimulationOptions resolveRunOptions(const BuiltModel& model, double t0_s,
+                                    const SimulationOptions& requested) {
+    SimulationOptions options = requested;
+    options.integrator = resolveIntegrator(requested.integrator, requested.accuracy);
+    validateOptions(options);
+    requireDelaysShorterThanTheRun(model, options.t_end_s - t0_s);
+    if (!(options.t_end_s > t0_s)) {
+        throw InvalidParameterError("simulation: t_end = " + formatNumber(options.t_end_s) +
+                                    " s is not allowed; it must be after the initial state's "
+                                    "time " +
+                                    formatNumber(t0_s) + " s");
+    }
+    return options;
+}
+
+/// ẏ by musclesim's plain code when asked and the integrator is musclesim's own (Simbody's
+/// integrators realize their own states); null otherwise.
+std::unique_ptr<PinTreeDynamics> makePinTreeDynamicsIfUsed(const BuiltModel& model,
+                                                           const SimulationOptions& options) {
+    const bool own_integrator = options.integrator == IntegratorKind::BogackiShampine ||
+                                options.integrator == IntegratorKind::BogackiShampineRosenbrock;
+    return options.evaluate_by_pin_tree_dynamics && own_integrator ? PinTreeDynamics::make(model)
+                                                                   : nullptr;
+}
+
+/// The stepper of a run. A delayed reflex reads a history of accepted steps: no step longer than
+/// a quarter of the shortest delay, so the delayed time is always inside it (never
+/// extrapolated).
+std::unique_ptr<detail::Stepper> makeRunStepper(const BuiltModel& model,
+                                                const SimulationOptions& options,
+                                                Stage sample_stage,
+                                                PinTreeDynamics* pin_tree_dynamics) {
+    SimulationOptions stepping = options;
+    const double shortest_delay_s = model.getShortestReflexDelay();
+    stepping.max_step_s = std::min(options.max_step_s, shortest_delay_s / 4.0);
+    return detail::makeStepper(model.getSystem(), stepping,
+                               {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion(),
+                                sample_stage, pin_tree_dynamics});
+}
+
+/// Warns once per muscle, in the result and the log, when its fiber is clamped at its minimum
+/// length; called with every accepted state.
+class ClampReporter {
+public:
+    ClampReporter(const BuiltModel& model, std::vector<SimulationWarning>& warnings)
+        : m_model(model), m_warnings(warnings), m_reported(model.getMuscles().size(), false) {}
+
+    void operator()(const State& state) {
+        for (std::size_t k = 0; k < m_model.getMuscles().size(); ++k) {
+            const MuscleForce& muscle = m_model.getMuscles()[k];
+            if (!muscle.mayBeClamped(state)) {
+                continue; // (without solving: with plain-code dynamics the state is unrealized)
+            }
+            m_model.getSystem().realize(state, Stage::Velocity); // nothing to do if realized
+            muscle.realizeOutputs(state);
+            if (!m_reported[k] && muscle.getOutputs(state).clamped) {
+                m_reported[k] = true;
+                m_warnings.push_back(
+                    {state.getTime(), muscle.getName() + ": fiber at its minimum length " +
+                                          formatNumber(muscle.getMuscle().getMinimumFiberLength()) +
+                                          " m and shortening; clamped (forces 0) from " +
+                                          describeState(m_model, state)});
+                logMessage(LogLevel::Warning, m_warnings.back().message);
+            }
+        }
+    }
+
+private:
+    const BuiltModel& m_model;
+    std::vector<SimulationWarning>& m_warnings;
+    std::vector<bool> m_reported;
+};
+
+/// The integration in segments between the times some excitation jumps. At a jump a segment
+/// ends and the next starts an ulp later: the excitation's value exactly at the jump is
+/// OpenSim's (the sample there shows it), and no step uses it for time after the jump.
+class JumpSegments {
+public:
+    JumpSegments(const BuiltModel& model, double t0_s, double t_end_s)
+        : m_jumps(collectJumpTimes(model, t0_s, t_end_s)), m_t_end_s(t_end_s) {}
+
+    /// Where the current segment ends: the next jump or the run's end.
+    double segmentEnd() const { return m_next < m_jumps.size() ? m_jumps[m_next] : m_t_end_s; }
+
+    /// Steps to `t_report_s`, through every jump before it.
+    void advanceTo(detail::Stepper& stepper, double t_report_s,
+                   const std::function<void(const State&)>& after_step) {
+        while (m_next < m_jumps.size() && m_jumps[m_next] < t_report_s) {
+            stepper.advanceTo(m_jumps[m_next], after_step);
+            restartAfterJump(stepper);
+        }
+        stepper.advanceTo(t_report_s, after_step);
+    }
+
+    /// After the sample at `t_report_s`: a jump exactly there (before the end) starts the next
+    /// segment.
+    void restartIfJumpAt(detail::Stepper& stepper, double t_report_s) {
+        if (m_next < m_jumps.size() && m_jumps[m_next] == t_report_s && t_report_s < m_t_end_s) {
+            restartAfterJump(stepper);
+        }
+    }
+
+private:
+    void restartAfterJump(detail::Stepper& stepper) {
+        State after = stepper.getState();
+        after.updTime() = std::nextafter(m_jumps[m_next], SimTK::Infinity);
+        ++m_next;
+        stepper.restart(after, segmentEnd());
+    }
+
+    std::vector<double> m_jumps; // ascending, each once
+    std::size_t m_next = 0;
+    double m_t_end_s;
+};
+
 } // namespace
 
 const char* toString(IntegratorKind kind) {
@@ -174,112 +291,54 @@ SimulationResult simulate(const BuiltModel& model, const SimulationOptions& opti
 
 SimulationResult simulateFrom(const BuiltModel& model, const State& initial_state,
                               const SimulationOptions& requested) {
-    SimulationOptions options = requested;
-    options.integrator = resolveIntegrator(requested.integrator, requested.accuracy);
-    validateOptions(options);
-    requireDelaysShorterThanTheRun(model, options.t_end_s - initial_state.getTime());
-    const System& system = model.getSystem();
+    // Samples at t0 + k * interval up to t_end (the end time, not a duration): a run may start
+    // from any state's time.
+    const double t0 = initial_state.getTime();
+    const SimulationOptions options = resolveRunOptions(model, t0, requested);
+    const double t_end = options.t_end_s;
     SimulationResult result;
     result.trajectory = makeTrajectory(model);
 
-    // A delayed reflex reads a history of accepted steps: no step longer than a quarter of the
-    // shortest delay, so the delayed time is always inside it (never extrapolated).
-    SimulationOptions stepping = options;
-    const double shortest_delay_s = model.getShortestReflexDelay();
-    stepping.max_step_s = std::min(options.max_step_s, shortest_delay_s / 4.0);
-    // Outlives the stepper, which evaluates with it. Simbody's integrators realize their own
-    // states, so their samples are read from them.
-    const bool own_integrator = options.integrator == IntegratorKind::BogackiShampine ||
-                                options.integrator == IntegratorKind::BogackiShampineRosenbrock;
+    // Outlives the stepper, which evaluates with it.
     const std::unique_ptr<PinTreeDynamics> pin_tree_dynamics =
-        options.evaluate_by_pin_tree_dynamics && own_integrator ? PinTreeDynamics::make(model)
-                                                                : nullptr;
+        makePinTreeDynamicsIfUsed(model, options);
     // Samples are read at the stage sampleRow needs: a sample interpolated inside a step is
     // realized no further (Velocity unless a prescribed coordinate's torque is recorded); by
     // plain code, not at all (Time: the State only carries t and y to the sample).
     const Stage sample_stage = pin_tree_dynamics ? Stage::Time : getSampleStage(model);
-    std::unique_ptr<detail::Stepper> stepper =
-        detail::makeStepper(system, stepping,
-                            {std::isfinite(shortest_delay_s), !model.hasTimeVaryingMotion(),
-                             sample_stage, pin_tree_dynamics.get()});
+    const std::unique_ptr<detail::Stepper> stepper =
+        makeRunStepper(model, options, sample_stage, pin_tree_dynamics.get());
     RowSampler sampler(model, pin_tree_dynamics.get());
     auto sample = [&](const State& state) -> const std::vector<double>& {
         if (!pin_tree_dynamics) {
-            system.realize(state, sample_stage);
+            model.getSystem().realize(state, sample_stage);
         }
         return sampler.sample(state);
     };
-
-    std::vector<bool> clamp_reported(model.getMuscles().size(), false);
-    auto checkClamps = [&](const State& state) {
-        for (std::size_t k = 0; k < model.getMuscles().size(); ++k) {
-            const MuscleForce& muscle = model.getMuscles()[k];
-            if (!muscle.mayBeClamped(state)) {
-                continue; // (without solving: with plain-code dynamics the state is unrealized)
-            }
-            system.realize(state, Stage::Velocity); // nothing to do if the step realized it
-            muscle.realizeOutputs(state);
-            if (!clamp_reported[k] && muscle.getOutputs(state).clamped) {
-                clamp_reported[k] = true;
-                result.warnings.push_back(
-                    {state.getTime(), muscle.getName() + ": fiber at its minimum length " +
-                                          formatNumber(muscle.getMuscle().getMinimumFiberLength()) +
-                                          " m and shortening; clamped (forces 0) from " +
-                                          describeState(model, state)});
-                logMessage(LogLevel::Warning, result.warnings.back().message);
-            }
-        }
-    };
-    const std::function<void(const State&)> after_step = checkClamps;
+    ClampReporter reportClamps(model, result.warnings);
+    const std::function<void(const State&)> after_step = std::ref(reportClamps);
 
     const auto start = std::chrono::steady_clock::now();
-    // Samples at t0 + k * interval up to t_end (the end time, not a duration): a run may start
-    // from any state's time.
-    const double t0 = initial_state.getTime();
-    const double t_end = options.t_end_s;
-    if (!(t_end > t0)) {
-        throw InvalidParameterError("simulation: t_end = " + formatNumber(t_end) +
-                                    " s is not allowed; it must be after the initial state's "
-                                    "time " +
-                                    formatNumber(t0) + " s");
-    }
     const auto num_intervals =
         static_cast<long>(std::ceil((t_end - t0) / options.output_interval_s - 1e-9));
     // Room for every row at once, up to a million (a longer table grows as it goes).
     result.trajectory.reserveRows(
         std::min<std::size_t>(static_cast<std::size_t>(num_intervals) + 1, 1'000'000));
-    // Where an excitation jumps, a segment of the integration ends and the next starts an ulp
-    // later (Stepper): its value exactly at the jump is OpenSim's (the sample there shows it),
-    // and no step uses it for time after the jump.
-    const std::vector<double> jumps = collectJumpTimes(model, t0, t_end);
-    std::size_t next_jump = 0;
-    auto segmentEnd = [&] { return next_jump < jumps.size() ? jumps[next_jump] : t_end; };
-    auto restartAfterJump = [&] {
-        State after = stepper->getState();
-        after.updTime() = std::nextafter(jumps[next_jump], SimTK::Infinity);
-        ++next_jump;
-        stepper->restart(after, segmentEnd());
-    };
+    JumpSegments segments(model, t0, t_end);
     try {
-        stepper->start(initial_state, segmentEnd());
+        stepper->start(initial_state, segments.segmentEnd());
         result.trajectory.appendRow(sample(stepper->getState()));
-        checkClamps(stepper->getState());
+        reportClamps(stepper->getState());
         for (long k = 1; k <= num_intervals; ++k) {
             const double t_report =
                 std::min(t_end, t0 + static_cast<double>(k) * options.output_interval_s);
-            while (next_jump < jumps.size() && jumps[next_jump] < t_report) {
-                stepper->advanceTo(jumps[next_jump], after_step);
-                restartAfterJump();
-            }
-            stepper->advanceTo(t_report, after_step);
+            segments.advanceTo(*stepper, t_report, after_step);
             const State& state = stepper->getState();
             result.trajectory.appendRow(sample(state));
             if (options.progress) {
                 options.progress(state.getTime(), t_end);
             }
-            if (next_jump < jumps.size() && jumps[next_jump] == t_report && t_report < t_end) {
-                restartAfterJump();
-            }
+            segments.restartIfJumpAt(*stepper, t_report);
         }
         result.completed = true;
         result.stopped_at_s = stepper->getState().getTime();

@@ -153,48 +153,44 @@ std::optional<Shard> shardInName(const std::string& name, const std::string& pre
     return Shard{std::stol(middle.substr(0, of)), std::stol(middle.substr(of + 4))};
 }
 
-} // namespace
-
-MergeReport mergeSweepShards(const std::vector<std::string>& folders,
-                             const std::string& output_directory) {
-    if (folders.empty()) {
-        throw std::invalid_argument("sweep-merge: no folders given");
+/// The complete shards' manifests in `folder`, appended to `shards`. A record without its
+/// manifest (a shard stopped or still running) is refused, as is a folder with no complete shard.
+void readShardsOfFolder(const std::string& folder, std::vector<ShardManifest>& shards) {
+    std::error_code error;
+    if (!fs::is_directory(folder, error)) {
+        throw std::invalid_argument(folder + ": not a folder");
     }
-    std::vector<ShardManifest> shards;
-    for (const std::string& folder : folders) {
-        std::error_code error;
-        if (!fs::is_directory(folder, error)) {
-            throw std::invalid_argument(folder + ": not a folder");
-        }
-        std::size_t found = 0;
-        for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
-            const std::string name = entry.path().filename().string();
-            const auto record_shard = shardInName(name, "progress_", ".csv");
-            if (name == "sweep.txt" || shardInName(name, "sweep_", ".txt")) {
-                ShardManifest m = readManifest(entry.path());
-                if (!m.merged) {
-                    shards.push_back(std::move(m));
-                    ++found;
-                }
-            } else if (record_shard) {
-                const fs::path manifest =
-                    entry.path().parent_path() / shardFiles(*record_shard).manifest;
-                if (!fs::exists(manifest)) {
-                    throw std::invalid_argument(
-                        entry.path().string() + ": shard " + std::to_string(record_shard->index) +
-                        "/" + std::to_string(record_shard->count) +
-                        " is not complete (a record without its manifest " +
-                        manifest.filename().string() +
-                        "): it was stopped or is still running; run it again with --resume");
-                }
+    std::size_t found = 0;
+    for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
+        const std::string name = entry.path().filename().string();
+        const auto record_shard = shardInName(name, "progress_", ".csv");
+        if (name == "sweep.txt" || shardInName(name, "sweep_", ".txt")) {
+            ShardManifest m = readManifest(entry.path());
+            if (!m.merged) {
+                shards.push_back(std::move(m));
+                ++found;
+            }
+        } else if (record_shard) {
+            const fs::path manifest =
+                entry.path().parent_path() / shardFiles(*record_shard).manifest;
+            if (!fs::exists(manifest)) {
+                throw std::invalid_argument(
+                    entry.path().string() + ": shard " + std::to_string(record_shard->index) + "/" +
+                    std::to_string(record_shard->count) +
+                    " is not complete (a record without its manifest " +
+                    manifest.filename().string() +
+                    "): it was stopped or is still running; run it again with --resume");
             }
         }
-        if (found == 0) {
-            throw std::invalid_argument(folder +
-                                        ": no complete sweep shard (no sweep_shard_K_of_N.txt or "
-                                        "sweep.txt written by musclesim sweep)");
-        }
     }
+    if (found == 0) {
+        throw std::invalid_argument(folder +
+                                    ": no complete sweep shard (no sweep_shard_K_of_N.txt or "
+                                    "sweep.txt written by musclesim sweep)");
+    }
+}
+
+void requireOneSweep(const std::vector<ShardManifest>& shards) {
     for (const ShardManifest& m : shards) {
         if (m.hash != shards.front().hash) {
             throw std::invalid_argument(m.path + ": sweep " + m.hash + ", but " +
@@ -204,6 +200,11 @@ MergeReport mergeSweepShards(const std::vector<std::string>& folders,
                                         "settings differ); merge each sweep's shards on their own");
         }
     }
+}
+
+/// The shards with runs, in run order, covering every run of the sweep exactly once; sorts
+/// `shards`. A run twice or missing is refused, naming the runs and shards.
+std::vector<const ShardManifest*> shardsCoveringTheSweep(std::vector<ShardManifest>& shards) {
     std::sort(shards.begin(), shards.end(), [](const ShardManifest& a, const ShardManifest& b) {
         return a.first != b.first ? a.first < b.first : a.end < b.end;
     });
@@ -235,28 +236,50 @@ MergeReport mergeSweepShards(const std::vector<std::string>& folders,
                                     " missing: no complete shard in the folders given holds "
                                     "them; run that shard and merge again");
     }
+    return in_order;
+}
 
-    MergeReport report;
-    report.sweep_hash = shards.front().hash;
-    report.shards = in_order.size();
-    report.runs = total;
-    std::string header, lines;
-    for (const ShardManifest* m : in_order) {
-        appendShardSummary(*m, header, lines, report.failed);
-    }
+/// The merged summary.csv and its manifest sweep.txt (which says it was merged).
+void writeMergedSweep(const std::string& output_directory, const std::string& summary,
+                      const MergeReport& report) {
     fs::create_directories(output_directory);
-    report.summary_path = (fs::path(output_directory) / "summary.csv").string();
-    io::writeTextFileAtomically(report.summary_path, header + lines);
+    io::writeTextFileAtomically(report.summary_path, summary);
     std::ostringstream manifest;
     manifest << "musclesim sweep shard\n"
              << "sweep " << report.sweep_hash << "\n"
              << "shard 1/1\n"
-             << "runs 0 " << total << " " << total << "\n"
+             << "runs 0 " << report.runs << " " << report.runs << "\n"
              << "summary summary.csv\n"
              << "failed " << report.failed << "\n"
              << "merged " << report.shards << " shards\n";
     io::writeTextFileAtomically((fs::path(output_directory) / "sweep.txt").string(),
                                 manifest.str());
+}
+
+} // namespace
+
+MergeReport mergeSweepShards(const std::vector<std::string>& folders,
+                             const std::string& output_directory) {
+    if (folders.empty()) {
+        throw std::invalid_argument("sweep-merge: no folders given");
+    }
+    std::vector<ShardManifest> shards;
+    for (const std::string& folder : folders) {
+        readShardsOfFolder(folder, shards);
+    }
+    requireOneSweep(shards);
+    const std::vector<const ShardManifest*> in_order = shardsCoveringTheSweep(shards);
+
+    MergeReport report;
+    report.sweep_hash = shards.front().hash;
+    report.shards = in_order.size();
+    report.runs = shards.front().total;
+    std::string header, lines;
+    for (const ShardManifest* m : in_order) {
+        appendShardSummary(*m, header, lines, report.failed);
+    }
+    report.summary_path = (fs::path(output_directory) / "summary.csv").string();
+    writeMergedSweep(output_directory, header + lines, report);
     return report;
 }
 

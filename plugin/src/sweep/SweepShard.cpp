@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace musclesim::sweep {
 
@@ -128,6 +129,110 @@ std::string seconds(double s) {
     return text;
 }
 
+/// The shard's completion record opened for appending, one flushed write per summary line (a
+/// kill loses at most the line being written); closed when it goes.
+class RecordAppender {
+public:
+    explicit RecordAppender(const std::string& path)
+        : m_path(path), m_file(std::fopen(path.c_str(), "ab")) {
+        if (!m_file) {
+            throw std::runtime_error(m_path + ": cannot append to the record");
+        }
+    }
+    ~RecordAppender() { std::fclose(m_file); }
+    RecordAppender(const RecordAppender&) = delete;
+    RecordAppender& operator=(const RecordAppender&) = delete;
+
+    void append(const std::string& line) {
+        if (std::fputs(line.c_str(), m_file) < 0 || std::fflush(m_file) != 0) {
+            throw std::runtime_error(m_path + ": cannot append to the record");
+        }
+    }
+
+private:
+    std::string m_path;
+    std::FILE* m_file;
+};
+
+/// A progress line every twentieth of the runs and at the end: done, failed, rate and the time
+/// left (with the clock time it ends).
+class ShardProgress {
+public:
+    explicit ShardProgress(std::string who)
+        : m_who(std::move(who)), m_started(std::chrono::steady_clock::now()) {}
+
+    /// The line to log after `done` of `total` runs, or "" between twentieths.
+    std::string update(std::size_t done, std::size_t total, bool completed) {
+        m_failed += completed ? 0 : 1;
+        const int twentieth = static_cast<int>(20 * done / total);
+        if (twentieth <= m_last_twentieth && done != total) {
+            return "";
+        }
+        m_last_twentieth = twentieth;
+        const double elapsed_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - m_started).count();
+        const double rate = static_cast<double>(done) / std::max(elapsed_s, 1e-9);
+        const double left_s = static_cast<double>(total - done) / rate;
+        char text[160];
+        std::snprintf(text, sizeof text, "%zu/%zu runs (%d%%), %zu failed, %.1f runs/s, ", done,
+                      total, static_cast<int>(100 * done / total), m_failed, rate);
+        if (done == total) {
+            return m_who + text + "done";
+        }
+        const auto ends = std::chrono::system_clock::now() +
+                          std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                              std::chrono::duration<double>(left_s));
+        return m_who + text + "about " + seconds(left_s) + " left (ends ~" + clockTime(ends) + ")";
+    }
+
+private:
+    std::string m_who;
+    std::chrono::steady_clock::time_point m_started;
+    std::size_t m_failed = 0;
+    int m_last_twentieth = 0;
+};
+
+/// The runs of `runs` with no line in `lines` yet, in run order.
+std::vector<SweepRun> runsNotRecorded(const std::vector<SweepRun>& runs,
+                                      const std::map<std::size_t, std::string>& lines) {
+    std::vector<SweepRun> to_run;
+    for (const SweepRun& run : runs) {
+        if (lines.count(run.number) == 0) {
+            to_run.push_back(run);
+        }
+    }
+    return to_run;
+}
+
+/// The shard's summary: the header and every recorded line in run order. Returns how many runs
+/// failed.
+std::size_t writeShardSummary(const std::string& path, const std::string& header,
+                              const std::map<std::size_t, std::string>& lines) {
+    std::size_t failed = 0;
+    io::writeFileAtomically(path, [&](std::FILE* file) {
+        std::fputs(header.c_str(), file);
+        for (const auto& [number, line] : lines) {
+            std::fputs(line.c_str(), file);
+            failed += sweepSummaryLineStatus(line) == "failed" ? 1 : 0;
+        }
+    });
+    return failed;
+}
+
+/// The manifest that says the shard is complete (sweep-merge reads it).
+void writeShardManifest(const std::string& path, const ShardReport& report, const Shard& shard,
+                        const ShardFiles& names, std::size_t first, std::size_t end,
+                        std::size_t sweep_size) {
+    std::ostringstream manifest;
+    manifest << "musclesim sweep shard\n"
+             << "sweep " << report.sweep_hash << "\n"
+             << "shard " << shard.index << "/" << shard.count << "\n"
+             << "runs " << first << " " << end << " " << sweep_size << "\n"
+             << "summary " << names.summary << "\n"
+             << "failed " << report.failed << "\n";
+    io::writeTextFileAtomically(path, manifest.str());
+}
+
 } // namespace
 
 ShardFiles shardFiles(const Shard& shard) {
@@ -171,19 +276,13 @@ ShardReport runSweepShard(const SweepDefinition& sweep, const Shard& shard,
         io::writeTextFileAtomically(record_path, title + header);
     }
     report.done_before = lines.size();
-    std::vector<SweepRun> to_run;
-    for (const SweepRun& run : runs) {
-        if (lines.count(run.number) == 0) {
-            to_run.push_back(run);
-        }
-    }
-
+    const std::vector<SweepRun> to_run = runsNotRecorded(runs, lines);
     if (resume && options.save == SaveMode::Full) {
         removeTablesCutShort(to_run, options.output_directory);
     }
 
     auto say = [&](const std::string& line) {
-        if (log) {
+        if (log && !line.empty()) {
             log(line);
         }
     };
@@ -198,71 +297,26 @@ ShardReport runSweepShard(const SweepDefinition& sweep, const Shard& shard,
         ", " + std::to_string(to_run.size()) + " to run on " + std::to_string(options.threads) +
         " thread(s), sweep " + report.sweep_hash);
 
-    std::FILE* record = std::fopen(record_path.c_str(), "ab");
-    if (!record) {
-        throw std::runtime_error(record_path + ": cannot append to the record");
-    }
-    const auto started = std::chrono::steady_clock::now();
-    std::size_t failed_now = 0;
-    int last_twentieth = 0;
-    SweepOptions run_options = options;
-    run_options.progress = [&](std::size_t done, std::size_t total, const SweepOutcome& outcome) {
-        // to_run is in run order (selectShard keeps it).
-        const SweepRun& run =
-            *std::lower_bound(to_run.begin(), to_run.end(), outcome.run_number,
-                              [](const SweepRun& r, std::size_t n) { return r.number < n; });
-        const std::string line = sweepSummaryLine(run, outcome, muscles, options);
-        // One write per line, flushed: a kill loses at most the line being written.
-        if (std::fputs(line.c_str(), record) < 0 || std::fflush(record) != 0) {
-            throw std::runtime_error(record_path + ": cannot append to the record");
-        }
-        lines.emplace(outcome.run_number, line);
-        failed_now += outcome.completed ? 0 : 1;
-        const int twentieth = static_cast<int>(20 * done / total);
-        if (twentieth > last_twentieth || done == total) {
-            last_twentieth = twentieth;
-            const double elapsed_s =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-            const double rate = static_cast<double>(done) / std::max(elapsed_s, 1e-9);
-            const double left_s = static_cast<double>(total - done) / rate;
-            char text[160];
-            std::snprintf(text, sizeof text, "%zu/%zu runs (%d%%), %zu failed, %.1f runs/s, ", done,
-                          total, static_cast<int>(100 * done / total), failed_now, rate);
-            say(who + text +
-                (done == total
-                     ? std::string("done")
-                     : "about " + seconds(left_s) + " left (ends ~" +
-                           clockTime(
-                               std::chrono::system_clock::now() +
-                               std::chrono::duration_cast<std::chrono::system_clock::duration>(
-                                   std::chrono::duration<double>(left_s))) +
-                           ")"));
-        }
-    };
-    try {
+    {
+        RecordAppender record(record_path);
+        ShardProgress progress(who);
+        SweepOptions run_options = options;
+        run_options.progress = [&](std::size_t done, std::size_t total,
+                                   const SweepOutcome& outcome) {
+            // to_run is in run order (selectShard keeps it).
+            const SweepRun& run =
+                *std::lower_bound(to_run.begin(), to_run.end(), outcome.run_number,
+                                  [](const SweepRun& r, std::size_t n) { return r.number < n; });
+            const std::string line = sweepSummaryLine(run, outcome, muscles, options);
+            record.append(line);
+            lines.emplace(outcome.run_number, line);
+            say(progress.update(done, total, outcome.completed));
+        };
         runSweep(to_run, run_options);
-    } catch (...) {
-        std::fclose(record);
-        throw;
     }
-    std::fclose(record);
     report.ran = to_run.size();
-
-    io::writeFileAtomically(report.summary_path, [&](std::FILE* file) {
-        std::fputs(header.c_str(), file);
-        for (const auto& [number, line] : lines) {
-            std::fputs(line.c_str(), file);
-            report.failed += sweepSummaryLineStatus(line) == "failed" ? 1 : 0;
-        }
-    });
-    std::ostringstream manifest;
-    manifest << "musclesim sweep shard\n"
-             << "sweep " << report.sweep_hash << "\n"
-             << "shard " << shard.index << "/" << shard.count << "\n"
-             << "runs " << first << " " << end << " " << sweep_size << "\n"
-             << "summary " << names.summary << "\n"
-             << "failed " << report.failed << "\n";
-    io::writeTextFileAtomically(manifest_path, manifest.str());
+    report.failed = writeShardSummary(report.summary_path, header, lines);
+    writeShardManifest(manifest_path, report, shard, names, first, end, sweep_size);
     return report;
 }
 

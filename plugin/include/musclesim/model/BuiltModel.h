@@ -83,6 +83,14 @@ public:
                                   std::vector<EquilibriumResult>* equilibria = nullptr) const;
 
 private:
+    /// The joints in tree order (each once its parent body exists), each with its child body.
+    void addJoints();
+    void addJoint(const PinJointSpec& joint);
+    void addMuscle(const MuscleSpec& muscle);
+    /// The muscle's reflexes, each delayed input through its own delay line in the State.
+    void addReflexes(MuscleForce& muscle, const MuscleSpec& spec);
+    void addCoordinateLimits();
+
     ModelSpec m_spec;
     SimTK::MultibodySystem m_system;
     SimTK::SimbodyMatterSubsystem m_matter;
