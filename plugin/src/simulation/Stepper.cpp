@@ -40,6 +40,12 @@ public:
         m_integrator->setAllowInterpolation(options.interpolate_outputs ||
                                             kind == IntegratorKind::CPodes);
         m_integrator->setReturnEveryInternalStep(true);
+        if (kind == IntegratorKind::CPodes) {
+            // Where every evaluation fails (a model that cannot go on), CPodes retries its step
+            // without end once the step has shrunk to nothing, where Simbody's Runge-Kutta
+            // integrators stop. A minimum step far below any an accurate run takes stops it.
+            m_integrator->setMinimumStepSize(1e-14);
+        }
         if (std::isfinite(options.max_step_s)) {
             m_integrator->setMaximumStepSize(options.max_step_s);
         }
