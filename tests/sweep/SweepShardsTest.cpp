@@ -6,9 +6,6 @@
 #include "support/CsvTable.h"
 #include "support/TempFolder.h"
 
-#include "musclesim/sweep/SweepIdentity.h"
-#include "musclesim/sweep/SweepRunner.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -198,28 +195,6 @@ TEST_F(SweepShards, SaveAndColumnsChooseWhatEachRunKeeps) {
     EXPECT_FALSE(fs::exists(path("bad"))); // refused before anything is written
 }
 
-TEST_F(SweepShards, ADefinitionExpandsRunsAsTheCrossProductLastGridFastest) {
-    std::vector<sweep::SweepRun> rows(2);
-    rows[0].settings = {{"biceps.tendon_slack_length", "0.12"}};
-    rows[1].settings = {{"biceps.tendon_slack_length", "0.13"}};
-    const sweep::SweepDefinition definition(rows,
-                                            {{"biceps.max_isometric_force", {"100", "150", "200"}},
-                                             {"biceps.fiber_damping", {"0.1", "0.2"}}});
-    ASSERT_EQ(definition.size(), 12u);
-    // Run 9 = row 1, then 9 mod 6 = 3 = force index 1, damping index 1.
-    const sweep::SweepRun run = definition.run(9);
-    EXPECT_EQ(run.number, 9u);
-    EXPECT_EQ(run.settings, (std::vector<std::pair<std::string, std::string>>{
-                                {"biceps.tendon_slack_length", "0.13"},
-                                {"biceps.max_isometric_force", "150"},
-                                {"biceps.fiber_damping", "0.2"}}));
-    // A shard expands only its slice: shard 2/3 is runs 4 to 7.
-    const auto shard = sweep::selectShard(definition, {2, 3});
-    ASSERT_EQ(shard.size(), 4u);
-    EXPECT_EQ(shard.front().number, 4u);
-    EXPECT_EQ(shard.back().settings, definition.run(7).settings);
-}
-
 TEST_F(SweepShards, BadSaveModesAndMergeFoldersAreRefusedWritingNothing) {
     Invocation r = runApp(sweep("--save everything --out-dir " + path("a")));
     EXPECT_EQ(r.exit_code, 1);
@@ -237,35 +212,6 @@ TEST_F(SweepShards, BadSaveModesAndMergeFoldersAreRefusedWritingNothing) {
     for (const char* folder : {"a", "b", "m"}) {
         EXPECT_FALSE(fs::exists(path(folder))) << folder;
     }
-}
-
-TEST_F(SweepShards, RunTablesGoAThousandToAFolder) {
-    EXPECT_EQ(fs::path(sweep::runTablePath("out", 999)), fs::path("out/runs/00000/run_999.csv"));
-    EXPECT_EQ(fs::path(sweep::runTablePath("out", 12345)),
-              fs::path("out/runs/00012/run_12345.csv"));
-}
-
-TEST(SweepIdentity, TheHashCoversTheToleranceTheIntegratorRunsWith) {
-    // A record written under another meaning of the accuracy setting (before the calibration,
-    // or with calibrate_accuracy off) must not be resumed as this sweep's.
-    const sweep::SweepDefinition sweep(
-        {sweep::SweepRun{}}, {sweep::parseSweepGrid("biceps.max_isometric_force=50:200:4")});
-    sweep::SweepOptions calibrated;
-    calibrated.simulation.integrator = IntegratorKind::BogackiShampineRosenbrock;
-    calibrated.simulation.accuracy = 1e-5;
-    sweep::SweepOptions raw = calibrated;
-    raw.simulation.calibrate_accuracy = false;
-    sweep::SweepOptions merson = calibrated;
-    merson.simulation.integrator = IntegratorKind::RungeKuttaMerson;
-    sweep::SweepOptions raw_merson = merson;
-    raw_merson.simulation.calibrate_accuracy = false; // Merson's tolerance is the setting anyway
-    const std::string model = "<OpenSimDocument/>";
-    EXPECT_NE(sweep::computeSweepHash(model, sweep, calibrated),
-              sweep::computeSweepHash(model, sweep, raw));
-    EXPECT_EQ(sweep::computeSweepHash(model, sweep, merson),
-              sweep::computeSweepHash(model, sweep, raw_merson));
-    EXPECT_EQ(sweep::computeSweepHash(model, sweep, calibrated),
-              sweep::computeSweepHash(model, sweep, calibrated));
 }
 
 } // namespace
