@@ -10,7 +10,9 @@ if(NOT pybind11_FOUND)
 endif()
 message(STATUS "musclesim Python module: for ${Python_EXECUTABLE} (${Python_VERSION})")
 
-pybind11_add_module(musclesim_python src/musclesim_module.cpp)
+pybind11_add_module(musclesim_python
+    src/musclesim_module.cpp src/ClinicalTestBindings.cpp src/Model.cpp src/ModelBindings.cpp
+    src/Result.cpp src/SweepBindings.cpp)
 set_target_properties(musclesim_python PROPERTIES
     OUTPUT_NAME musclesim
     MUSCLESIM_SHARED_MATH ON # LAPACK and BLAS as shared libraries (cmake/StaticApp.cmake)
