@@ -177,6 +177,34 @@ TEST_F(SweepShards, ResumeRefusesTheRecordOfAnotherSweep) {
         << r.output;
 }
 
+TEST_F(SweepShards, ResumeAndMergeRefuseADamagedLineNamingIt) {
+    ASSERT_EQ(runApp(sweep("--out-dir " + path("s"))).exit_code, 0);
+    // A whole line that musclesim did not write, where run 3's was.
+    const std::string record = fileText(path("s/progress_shard_1_of_1.csv"));
+    std::size_t start = 0;
+    for (int line = 0; line < 2 + 3; ++line) {
+        start = record.find('\n', start) + 1;
+    }
+    const std::size_t end = record.find('\n', start) + 1;
+    overwrite("s/progress_shard_1_of_1.csv",
+              record.substr(0, start) + "3,garbage\n" + record.substr(end));
+    Invocation r = runApp(sweep("--resume --out-dir " + path("s")));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, path("s/progress_shard_1_of_1.csv") +
+                                       ": summary line '3,garbage': 2 fields"))
+        << r.output;
+    // The same line in a complete shard's summary stops the merge, naming file and line.
+    ASSERT_EQ(runApp(sweep("--out-dir " + path("t"))).exit_code, 0);
+    const std::string summary = fileText(path("t/summary.csv"));
+    start = summary.find('\n') + 1;
+    overwrite("t/summary.csv", summary.substr(0, start) + "0,garbage\n" +
+                                   summary.substr(summary.find('\n', start) + 1));
+    r = runApp("sweep-merge " + path("t") + " --out-dir " + path("m"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_TRUE(contains(r.output, path("t/summary.csv") + ":2: summary line '0,garbage'"))
+        << r.output;
+}
+
 TEST_F(SweepShards, SaveAndColumnsChooseWhatEachRunKeeps) {
     ASSERT_EQ(runApp(sweep("--save summary --out-dir " + path("summary"))).exit_code, 0);
     EXPECT_FALSE(fs::exists(path("summary/runs")));

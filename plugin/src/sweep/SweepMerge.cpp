@@ -96,6 +96,7 @@ void appendShardSummary(const ShardManifest& m, std::string& header, std::string
         throw std::invalid_argument(m.summary_path +
                                     ": its header differs from the other shards' (another model)");
     }
+    const std::size_t num_muscles = sweepSummaryMuscleCount(this_header);
     std::size_t expected = m.first;
     std::size_t position = header_end + 1;
     for (int line_number = 2; position < text.size(); ++line_number) {
@@ -117,7 +118,12 @@ void appendShardSummary(const ShardManifest& m, std::string& header, std::string
                                                                  ": a duplicated or foreign line)"
                                                            : ""));
         }
-        failed += sweepSummaryLineStatus(line) == "failed" ? 1 : 0;
+        try {
+            failed += parseSweepSummaryLine(line, num_muscles).outcome.completed ? 0 : 1;
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument(where + ": " + e.what() + "; run shard " + m.shard +
+                                        " again (without --resume)");
+        }
         out += line;
         ++expected;
         position = line_end + 1;

@@ -67,6 +67,7 @@ std::map<std::size_t, std::string> readRecord(const std::string& path, const std
         throw std::invalid_argument(path + ": its second line is not this sweep's summary header");
     }
     position += header.size();
+    const std::size_t num_muscles = sweepSummaryMuscleCount(header);
     while (position < text.size()) {
         const auto line_end = text.find('\n', position);
         if (line_end == std::string::npos) {
@@ -78,6 +79,13 @@ std::map<std::size_t, std::string> readRecord(const std::string& path, const std
         if (!lineRunNumber(line, number) || number < first || number >= end) {
             throw std::invalid_argument(path + ": line '" + line.substr(0, line.size() - 1) +
                                         "' is not a summary line of a run of this shard");
+        }
+        try {
+            parseSweepSummaryLine(line, num_muscles);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument(path + ": " + e.what() +
+                                        "; the record is damaged: run without --resume to start "
+                                        "this shard afresh");
         }
         lines.emplace(number, line);
         position = line_end + 1;

@@ -28,6 +28,24 @@ std::string sweepSummaryLine(const SweepRun& run, const SweepOutcome& outcome,
 /// The status field ("completed" or "failed") of a summary line.
 std::string sweepSummaryLineStatus(const std::string& line);
 
+/// The number of muscles a summary header (sweepSummaryHeader's) has columns for.
+std::size_t sweepSummaryMuscleCount(const std::string& header);
+
+/// A summary line read back: its run number, settings and excitation as written, t_end and the
+/// outcome (the fiber forces' maxima only: the line holds no minima).
+struct SweepSummaryRow {
+    std::size_t run_number = 0;
+    std::string settings; ///< "NAME=VALUE NAME=VALUE"
+    std::string excitation;
+    double t_end_s = 0.0;
+    SweepOutcome outcome;
+};
+
+/// Reads one summary line (with or without its line end) of a model with `num_muscles` muscles,
+/// as sweepSummaryLine writes it; throws std::invalid_argument naming the field and what it
+/// holds for anything else (a line cut short, a field that is not a number, an unknown status).
+SweepSummaryRow parseSweepSummaryLine(const std::string& line, std::size_t num_muscles);
+
 /// Writes the summary atomically to `path`; throws std::runtime_error naming it if it cannot.
 /// `runs` and `outcomes` are in the same order; `muscles` names the model's muscles.
 void writeSweepSummary(const std::string& path, const std::vector<SweepRun>& runs,
