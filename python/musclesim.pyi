@@ -77,13 +77,17 @@ def sweep(
     out_dir: Optional[str] = None,
     save: Optional[str] = None,
     columns: Sequence[str] = (),
+    shard: Optional[str] = None,
+    resume: bool = False,
 ) -> dict[str, Union[npt.NDArray[np.float64], list[str]]]:
     """Runs the model over listed runs ({--set name: value, 'excitation': form, 't_end': s}, a
     runs file's rows) crossed with a grid of --set values (the first name slowest, every run
     slower than the grid) on `threads` threads, the GIL released; the summary as arrays by name:
     run (from 0, as the app numbers them), completed, each varied setting (NaN where a run leaves
     it), t_end and excitation (with runs), min_angle, max_angle, final_angle [rad],
-    max_fiber_force [N], message."""
+    max_fiber_force [N], message. shard ('K/N') and resume run one slice of the sweep as
+    `musclesim sweep --shard --resume` does, writing its record, summary and manifest into
+    out_dir (which they need) for `musclesim sweep-merge`; the arrays are then the shard's."""
 
 def stretch_test(
     model: Model,

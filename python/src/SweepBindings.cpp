@@ -8,6 +8,8 @@
 #include "musclesim/simulation/AccuracyCalibration.h"
 #include "musclesim/sweep/SweepPlan.h"
 #include "musclesim/sweep/SweepRunner.h"
+#include "musclesim/sweep/SweepShard.h"
+#include "musclesim/sweep/SweepSummary.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -17,6 +19,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <optional>
 #include <string>
@@ -108,23 +111,9 @@ py::array_t<double> settingColumn(const std::vector<sweep::SweepRun>& runs,
     return values;
 }
 
-py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
-                        const std::optional<py::list>& listed, double t_end,
-                        const std::optional<std::string>& excitation, int threads,
-                        const std::string& integrator, double accuracy, double output_interval,
-                        const std::optional<std::string>& out_dir,
-                        const std::optional<std::string>& save,
-                        const std::vector<std::string>& columns) {
-    std::vector<sweep::SweepGrid> axes;
-    if (grid) {
-        for (const auto& item : *grid) {
-            axes.push_back(gridAxis(py::str(item.first), item.second));
-        }
-    }
-    // As `musclesim sweep --runs --grid` orders them: the listed runs slowest, the last axis
-    // fastest, numbered from 0.
-    std::vector<sweep::SweepRun> runs = sweep::crossWithGrids(listedRuns(listed), axes);
-    // Names whose values the summary lists: the listed runs' settings, then the grid's.
+/// Names whose values the summary lists: the listed runs' settings, then the grid's, in the order
+/// they first appear.
+std::vector<std::string> variedSettingNames(const std::vector<sweep::SweepRun>& runs) {
     std::vector<std::string> varied;
     for (const sweep::SweepRun& run : runs) {
         for (const auto& setting : run.settings) {
@@ -133,10 +122,16 @@ py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
             }
         }
     }
-    const auto base = model.settingPairs();
-    for (sweep::SweepRun& run : runs) {
-        run.settings.insert(run.settings.begin(), base.begin(), base.end());
-    }
+    return varied;
+}
+
+/// What every run of a Python sweep shares, checked as the app checks --save and --columns.
+sweep::SweepOptions sweepOptions(const Model& model, double t_end,
+                                 const std::optional<std::string>& excitation, int threads,
+                                 const std::string& integrator, double accuracy,
+                                 double output_interval, const std::optional<std::string>& out_dir,
+                                 const std::optional<std::string>& save,
+                                 const std::vector<std::string>& columns) {
     sweep::SweepOptions options;
     options.model_path = model.path();
     options.simulation.t_end_s = t_end;
@@ -166,16 +161,28 @@ py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
             : (std::filesystem::temp_directory_path() /
                ("musclesim-sweep-" + std::to_string(reinterpret_cast<std::uintptr_t>(&options))))
                   .string();
+    return options;
+}
+
+/// The outcomes a shard's summary holds, in run order (resumed runs included).
+std::vector<sweep::SweepOutcome> readShardOutcomes(const std::string& summary_path,
+                                                   std::size_t num_muscles) {
+    std::ifstream file(summary_path, std::ios::binary);
+    std::string line;
+    std::getline(file, line); // the header
     std::vector<sweep::SweepOutcome> outcomes;
-    {
-        py::gil_scoped_release release;
-        outcomes = sweep::runSweep(runs, options);
-        if (temporary) {
-            std::error_code ignored;
-            std::filesystem::remove_all(options.output_directory, ignored);
-        }
+    while (std::getline(file, line)) {
+        outcomes.push_back(sweep::parseSweepSummaryLine(line, num_muscles).outcome);
     }
-    const std::vector<std::string> muscles = sweep::readSweepMuscleNames(model.path());
+    return outcomes;
+}
+
+/// The summary as NumPy arrays by name (musclesim.sweep's docstring lists them).
+py::dict summaryArrays(const std::vector<sweep::SweepRun>& runs,
+                       const std::vector<sweep::SweepOutcome>& outcomes,
+                       const std::vector<std::string>& varied,
+                       const std::vector<std::string>& muscles, bool listed, double t_end,
+                       const std::optional<std::string>& excitation) {
     const std::size_t n = outcomes.size();
     py::dict summary;
     auto column = [&](const std::string& name, auto value_of) {
@@ -225,28 +232,90 @@ py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
     return summary;
 }
 
+py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
+                        const std::optional<py::list>& listed, double t_end,
+                        const std::optional<std::string>& excitation, int threads,
+                        const std::string& integrator, double accuracy, double output_interval,
+                        const std::optional<std::string>& out_dir,
+                        const std::optional<std::string>& save,
+                        const std::vector<std::string>& columns,
+                        const std::optional<std::string>& shard_text, bool resume) {
+    std::vector<sweep::SweepGrid> axes;
+    if (grid) {
+        for (const auto& item : *grid) {
+            axes.push_back(gridAxis(py::str(item.first), item.second));
+        }
+    }
+    const bool as_shard = shard_text.has_value() || resume;
+    if (as_shard && !out_dir) {
+        throw std::invalid_argument("shard and resume need out_dir: the shard's record, summary "
+                                    "and manifest go there, as `musclesim sweep --shard K/N "
+                                    "--out-dir DIR` writes them");
+    }
+    const sweep::Shard shard = sweep::parseShard(shard_text.value_or("1/1"));
+    // As `musclesim sweep --runs --grid` orders them: the listed runs slowest, the last axis
+    // fastest, numbered from 0; the model's own settings first in every run.
+    std::vector<sweep::SweepRun> rows = listedRuns(listed);
+    const std::vector<std::string> varied =
+        variedSettingNames(sweep::selectShard(sweep::SweepDefinition(rows, axes), shard));
+    const auto base = model.settingPairs();
+    for (sweep::SweepRun& row : rows) {
+        row.settings.insert(row.settings.begin(), base.begin(), base.end());
+    }
+    const sweep::SweepDefinition definition(std::move(rows), std::move(axes));
+    const std::vector<sweep::SweepRun> runs = sweep::selectShard(definition, shard);
+    const sweep::SweepOptions options =
+        sweepOptions(model, t_end, excitation, threads, integrator, accuracy, output_interval,
+                     out_dir, save, columns);
+    const std::vector<std::string> muscles = sweep::readSweepMuscleNames(model.path());
+    std::vector<sweep::SweepOutcome> outcomes;
+    {
+        py::gil_scoped_release release;
+        if (as_shard) {
+            // Progress as the app prints it (a shard is cluster work), on the process's stderr.
+            const sweep::ShardReport report = sweep::runSweepShard(
+                definition, shard, options, resume,
+                [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+            outcomes = readShardOutcomes(report.summary_path, muscles.size());
+        } else {
+            outcomes = sweep::runSweep(runs, options);
+            if (!out_dir) {
+                std::error_code ignored;
+                std::filesystem::remove_all(options.output_directory, ignored);
+            }
+        }
+    }
+    return summaryArrays(runs, outcomes, varied, muscles, listed.has_value(), t_end, excitation);
+}
+
 } // namespace
 
 void bindSweep(py::module_& m) {
-    m.def("sweep", &runPythonSweep, py::arg("model"), py::arg("grid") = py::none(),
-          py::arg("runs") = py::none(), py::arg("t_end") = 10.0, py::arg("excitation") = py::none(),
-          py::arg("threads") = 1, py::arg("integrator") = toString(kDefaultIntegrator),
-          py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.01,
-          py::arg("out_dir") = py::none(), py::arg("save") = py::none(),
-          py::arg("columns") = std::vector<std::string>{},
-          "Runs the model over listed runs crossed with a grid of --set values on `threads` "
-          "threads, as `musclesim sweep --runs --grid` does, the GIL released; returns the "
-          "summary as NumPy arrays by name: run (from 0, as the app numbers them), completed "
-          "(1/0), each varied setting's values (NaN where a run leaves it), t_end and "
-          "excitation (with runs), min_angle, max_angle, final_angle [rad], max_fiber_force [N] "
-          "(per muscle, '<muscle>.' prefixed when several), and message (why a run failed).\n\n"
-          "grid: {name: (start, stop, count)} or {name: [values]}, the first name slowest; "
-          "runs: [{name: value, 'excitation': form, 't_end': s}, ...], a runs file's rows, "
-          "crossed with the grid (each run slower than every grid name); "
-          "excitation: every run's, a form of run's --excitation; out_dir: keep each run's "
-          "table there, as runs/<n/1000>/run_<n>.csv (None: not written); save: 'full' or "
-          "'summary' as --save (default: full with out_dir); columns: the outputs each table "
-          "keeps, as --columns (default all). The model's own settings apply to every run.");
+    m.def(
+        "sweep", &runPythonSweep, py::arg("model"), py::arg("grid") = py::none(),
+        py::arg("runs") = py::none(), py::arg("t_end") = 10.0, py::arg("excitation") = py::none(),
+        py::arg("threads") = 1, py::arg("integrator") = toString(kDefaultIntegrator),
+        py::arg("accuracy") = kDefaultAccuracy, py::arg("output_interval") = 0.01,
+        py::arg("out_dir") = py::none(), py::arg("save") = py::none(),
+        py::arg("columns") = std::vector<std::string>{}, py::arg("shard") = py::none(),
+        py::arg("resume") = false,
+        "Runs the model over listed runs crossed with a grid of --set values on `threads` "
+        "threads, as `musclesim sweep --runs --grid` does, the GIL released; returns the "
+        "summary as NumPy arrays by name: run (from 0, as the app numbers them), completed "
+        "(1/0), each varied setting's values (NaN where a run leaves it), t_end and "
+        "excitation (with runs), min_angle, max_angle, final_angle [rad], max_fiber_force [N] "
+        "(per muscle, '<muscle>.' prefixed when several), and message (why a run failed).\n\n"
+        "grid: {name: (start, stop, count)} or {name: [values]}, the first name slowest; "
+        "runs: [{name: value, 'excitation': form, 't_end': s}, ...], a runs file's rows, "
+        "crossed with the grid (each run slower than every grid name); "
+        "excitation: every run's, a form of run's --excitation; out_dir: keep each run's "
+        "table there, as runs/<n/1000>/run_<n>.csv (None: not written); save: 'full' or "
+        "'summary' as --save (default: full with out_dir); columns: the outputs each table "
+        "keeps, as --columns (default all); shard: 'K/N', run only the K-th of N slices as --shard "
+        "does, writing its record, summary and manifest into out_dir for `musclesim "
+        "sweep-merge` (progress on stderr); resume: run only the shard's runs missing from "
+        "its record in out_dir, as --resume (the summary then holds every run of the shard). "
+        "The model's own settings apply to every run.");
 }
 
 } // namespace musclesim::python

@@ -283,6 +283,49 @@ def test_a_sweep_saves_as_the_apps_save_and_columns(tmp_path):
                         save="summary", columns=["elbow_angle"])
 
 
+def test_sweep_shards_are_the_apps_and_merge_into_the_whole(tmp_path):
+    model = musclesim.Model(STUDY_ARM)
+    grid = {"biceps.max_isometric_force": (80, 200, 5)}
+    whole = musclesim.sweep(model, grid, t_end=0.2)
+    out = tmp_path / "shards"
+    parts = [musclesim.sweep(model, grid, t_end=0.2, out_dir=str(out), save="summary",
+                             shard=f"{k}/2") for k in (1, 2)]
+    # Each shard's arrays are its slice of the whole sweep's, bit for bit.
+    assert list(parts[0]["run"]) + list(parts[1]["run"]) == list(whole["run"])
+    np.testing.assert_array_equal(np.concatenate([p["max_angle"] for p in parts]),
+                                  whole["max_angle"])
+    np.testing.assert_array_equal(
+        np.concatenate([p["biceps.max_isometric_force"] for p in parts]),
+        whole["biceps.max_isometric_force"])
+    # The app merges what Python's shards wrote (record, summary, manifest as --shard writes).
+    subprocess.run([APP, "sweep-merge", str(out), "--out-dir", str(tmp_path / "merged")],
+                   check=True, capture_output=True)
+    with open(tmp_path / "merged" / "summary.csv", newline="") as file:
+        rows = list(csv.DictReader(file))
+    np.testing.assert_array_equal([float(row["max_angle_rad"]) for row in rows],
+                                  whole["max_angle"])
+
+
+def test_a_resumed_sweep_runs_only_what_its_record_lacks(tmp_path):
+    model = musclesim.Model(STUDY_ARM)
+    grid = {"biceps.max_isometric_force": (80, 200, 4)}
+    out = tmp_path / "s"
+    first = musclesim.sweep(model, grid, t_end=0.2, out_dir=str(out), save="summary",
+                            shard="1/1")
+    # As a kill leaves it: the record's last run gone, no manifest.
+    record = out / "progress_shard_1_of_1.csv"
+    record.write_text("".join(record.read_text().splitlines(keepends=True)[:-1]))
+    (out / "sweep.txt").unlink()
+    again = musclesim.sweep(model, grid, t_end=0.2, out_dir=str(out), save="summary",
+                            resume=True)
+    np.testing.assert_array_equal(again["max_angle"], first["max_angle"])
+    assert (out / "sweep.txt").exists()
+    with pytest.raises(musclesim.InputError, match="need out_dir"):
+        musclesim.sweep(model, grid, t_end=0.2, shard="1/2")
+    with pytest.raises(musclesim.InputError):
+        musclesim.sweep(model, grid, t_end=0.2, out_dir=str(out), shard="3/2")
+
+
 def keyword_names(function):
     """The keyword arguments of a pybind11 function, from the signature its docstring starts with."""
     signature = function.__doc__.splitlines()[0]
