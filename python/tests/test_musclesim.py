@@ -102,6 +102,7 @@ def test_get_is_typed_as_the_listing_is():
     assert isinstance(model.get("biceps.path.origin"), str)
     for line in model.properties.splitlines():
         name, text = line.split(" = ", 1)
+        text = text.split("  # ")[0]  # the unit, after a number
         value = model.get(name)
         if isinstance(value, bool):
             assert text == ("true" if value else "false"), line

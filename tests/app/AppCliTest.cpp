@@ -641,10 +641,14 @@ TEST_F(AppCli, ModelListsEveryPropertyAndWritesTheChangedModel) {
     // The listing: every property with what --set would name it, defaults included.
     const Invocation listing = run("model " + model() + " --set biceps.fiber_damping=0.2");
     ASSERT_EQ(listing.exit_code, 0) << listing.output;
-    EXPECT_TRUE(contains(listing.output, "biceps.max_isometric_force = 109\n")) << listing.output;
-    EXPECT_TRUE(contains(listing.output, "biceps.fiber_damping = 0.2\n")) << listing.output;
-    EXPECT_TRUE(contains(listing.output, "biceps.deactivation_time_constant = 0.04\n"));
-    EXPECT_TRUE(contains(listing.output, "elbow_coord_0.default_value = 1.5707963267948966\n"));
+    EXPECT_TRUE(contains(listing.output, "biceps.max_isometric_force = 109  # N\n"))
+        << listing.output;
+    EXPECT_TRUE(contains(listing.output, "biceps.fiber_damping = 0.2  # F_max/v_max\n"))
+        << listing.output;
+    EXPECT_TRUE(contains(listing.output, "biceps.deactivation_time_constant = 0.04  # s\n"));
+    EXPECT_TRUE(
+        contains(listing.output, "elbow_coord_0.default_value = 1.5707963267948966  # rad\n"));
+    EXPECT_TRUE(contains(listing.output, "biceps.ignore_tendon_compliance = false\n")); // no unit
 
     // Written with a setting, the new file runs as the original does with that setting.
     const Invocation written =

@@ -9,6 +9,7 @@
 #include "musclesim/model/BuiltModel.h"
 #include "musclesim/simulation/Simulation.h"
 
+#include "support/ModelFiles.h"
 #include "support/TempFolder.h"
 
 #include <gtest/gtest.h>
@@ -27,28 +28,6 @@ std::string fileText(const std::string& path) {
     std::ostringstream text;
     text << file.rdbuf();
     return text.str();
-}
-
-std::vector<std::string> modelFilesIn(const std::string& folder) {
-    std::vector<std::string> files;
-    for (const auto& entry : fs::directory_iterator(folder)) {
-        if (entry.path().extension() == ".osim") {
-            files.push_back(entry.path().string());
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
-std::vector<std::string> everyModelFile() {
-    std::vector<std::string> files;
-    for (const std::string& folder :
-         {std::string(MUSCLESIM_MODELS_DIR), std::string(MUSCLESIM_DATA_DIR) + "/osim",
-          std::string(MUSCLESIM_DATA_DIR) + "/simulations_t2"}) {
-        const auto more = modelFilesIn(folder);
-        files.insert(files.end(), more.begin(), more.end());
-    }
-    return files;
 }
 
 /// Two models' excitations: the same values and derivatives at 2,401 times over [−1, 23] s (past
@@ -85,8 +64,9 @@ std::string propertiesBesidesExcitations(const ModelSpec& model) {
 }
 
 TEST(OsimWriter, AFileOpenSimWroteComesBackByteForByte) {
-    std::vector<std::string> files = modelFilesIn(std::string(MUSCLESIM_DATA_DIR) + "/osim");
-    const auto models = modelFilesIn(MUSCLESIM_MODELS_DIR);
+    std::vector<std::string> files =
+        test::modelFilesBelow(std::string(MUSCLESIM_DATA_DIR) + "/osim");
+    const auto models = test::modelFilesBelow(MUSCLESIM_MODELS_DIR);
     files.insert(files.end(), models.begin(), models.end());
     ASSERT_GE(files.size(), 6u); // data/osim's two OpenSim outputs and models/' four
     const test::TempFolder folder("writer_bytes");
@@ -101,7 +81,7 @@ TEST(OsimWriter, ReadWriteReadGivesTheSameModelForEveryModelFile) {
     const test::TempFolder folder("writer_round_trip");
     // A sub-folder, so a relative controls_file must be renamed to stay the same file.
     fs::create_directory(folder.getPath() / "elsewhere");
-    for (const std::string& path : everyModelFile()) {
+    for (const std::string& path : test::everyModelFile()) {
         const std::string out = folder.file("elsewhere/" + fs::path(path).filename().string());
         const WrittenModel written = writeOsimFile(path, {}, out);
         const ModelSpec original = readOsimFile(path);

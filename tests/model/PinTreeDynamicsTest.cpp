@@ -4,6 +4,9 @@
 // at states far from equilibrium, on every kind of model element it covers.
 
 #include "musclesim/model/PinTreeDynamics.h"
+
+#include "support/ModelFiles.h"
+
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/model/BuiltModel.h"
@@ -184,18 +187,6 @@ TEST(PinTreeDynamics, ALaggedReflexOnTheElbowAsInSimbody) {
     expectSameAsSimbody("lagged reflex", BuiltModel(spec));
 }
 
-/// Every .osim file below `folder`.
-std::vector<std::string> modelFilesBelow(const std::string& folder) {
-    std::vector<std::string> files;
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(folder)) {
-        if (entry.path().extension() == ".osim") {
-            files.push_back(entry.path().string());
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 /// True if some reflex of `spec` senses through a transmission delay (its history lives in the
 /// State, which PinTreeDynamics does not keep).
 bool hasDelayedReflex(const ModelSpec& spec) {
@@ -214,9 +205,7 @@ TEST(PinTreeDynamics, EveryModelFileRunsAlikeThroughBothEngines) {
     // kind the reader builds: muscles, joint limits, each function, controls files, reflexes),
     // through the plain-code derivative and Simbody's realization. A model it cannot compute
     // must be one PinTreeDynamics documents refusing (a delayed reflex), never a silent gap.
-    std::vector<std::string> files = modelFilesBelow(kModels);
-    const std::vector<std::string> data = modelFilesBelow(MUSCLESIM_DATA_DIR);
-    files.insert(files.end(), data.begin(), data.end());
+    const std::vector<std::string> files = test::everyModelFile();
     ASSERT_GE(files.size(), 14u); // models/ (4) and data/ (osim, simulations_t2, reflex)
     int compared = 0;
     for (const std::string& file : files) {

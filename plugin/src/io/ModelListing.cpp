@@ -6,26 +6,27 @@
 
 #include <array>
 #include <optional>
+#include <type_traits>
 
 namespace musclesim::io {
 
 namespace {
 
-/// Collects `component.property` entries.
+/// Collects `component.property` entries, each number with its unit.
 class Lines {
 public:
     explicit Lines(std::vector<ListedProperty>& out) : m_out(out) {}
 
-    void add(const std::string& name, double value) { push(name, value); }
-    void add(const std::string& name, bool value) { push(name, value); }
-    void add(const std::string& name, const std::string& value) { push(name, value); }
+    void add(const std::string& name, double value, const char* unit) { push(name, value, unit); }
+    void add(const std::string& name, bool value) { push(name, value, ""); }
+    void add(const std::string& name, const std::string& value) { push(name, value, ""); }
     void add(const std::string& name, const char* value) = delete; // would become a bool
-    void add(const std::string& name, const std::optional<double>& value) {
-        push(name, value ? ListedValue(*value) : ListedValue(std::monostate{}));
+    void add(const std::string& name, const std::optional<double>& value, const char* unit) {
+        push(name, value ? ListedValue(*value) : ListedValue(std::monostate{}), unit);
     }
     template <std::size_t N>
-    void add(const std::string& name, const std::array<double, N>& values) {
-        push(name, std::vector<double>(values.begin(), values.end()));
+    void add(const std::string& name, const std::array<double, N>& values, const char* unit) {
+        push(name, std::vector<double>(values.begin(), values.end()), unit);
     }
     /// Every row of `rows` that has a field, as `prefix` + its name. `target` is a copy: a row's
     /// field points into a mutable Target.
@@ -33,15 +34,24 @@ public:
     void addRows(const std::string& prefix, const std::vector<detail::PropertyRow<Target>>& rows,
                  Target target) {
         for (const detail::PropertyRow<Target>& row : rows) {
-            if (row.field) {
-                std::visit([&](auto* field) { add(prefix + row.name, *field); }, row.field(target));
+            if (!row.field) {
+                continue;
             }
+            std::visit(
+                [&](auto* field) {
+                    if constexpr (std::is_same_v<decltype(field), bool*>) {
+                        add(prefix + row.name, *field);
+                    } else {
+                        add(prefix + row.name, *field, row.unit);
+                    }
+                },
+                row.field(target));
         }
     }
 
 private:
-    void push(const std::string& name, ListedValue value) {
-        m_out.push_back({name, std::move(value)});
+    void push(const std::string& name, ListedValue value, const char* unit) {
+        m_out.push_back({name, std::move(value), unit ? unit : ""});
     }
 
     std::vector<ListedProperty>& m_out;
@@ -50,16 +60,16 @@ private:
 void listFrame(Lines& lines, const std::string& joint, const char* which, const std::string& body,
                const OffsetFrameSpec& frame) {
     lines.add(joint + "." + which + "_body", body);
-    lines.add(joint + "." + which + "_frame.translation", frame.translation_m);
-    lines.add(joint + "." + which + "_frame.orientation", frame.orientation_rad);
+    lines.add(joint + "." + which + "_frame.translation", frame.translation_m, "m");
+    lines.add(joint + "." + which + "_frame.orientation", frame.orientation_rad, "rad");
 }
 
 void listJoint(Lines& lines, const PinJointSpec& j) {
     listFrame(lines, j.name, "parent", j.parent_body, j.parent_frame);
     listFrame(lines, j.name, "child", j.child_body, j.child_frame);
     const std::string c = j.coordinate_name;
-    lines.add(c + ".default_value", j.default_value_rad);
-    lines.add(c + ".default_speed_value", j.default_speed_radps);
+    lines.add(c + ".default_value", j.default_value_rad, "rad");
+    lines.add(c + ".default_speed_value", j.default_speed_radps, "rad/s");
     lines.add(c + ".locked", j.locked);
 }
 
@@ -104,11 +114,11 @@ std::vector<ListedProperty> listModelPropertyValues(const ModelSpec& model) {
     std::vector<ListedProperty> out;
     Lines lines(out);
     lines.add("model.name", model.name);
-    lines.add("model.gravity", model.gravity_mps2);
+    lines.add("model.gravity", model.gravity_mps2, "m/s^2");
     for (const BodySpec& body : model.bodies) {
-        lines.add(body.name + ".mass", body.mass_kg);
-        lines.add(body.name + ".mass_center", body.mass_center_m);
-        lines.add(body.name + ".inertia", body.inertia_kgm2);
+        lines.add(body.name + ".mass", body.mass_kg, "kg");
+        lines.add(body.name + ".mass_center", body.mass_center_m, "m");
+        lines.add(body.name + ".inertia", body.inertia_kgm2, "kg m^2");
     }
     for (const PinJointSpec& joint : model.joints) {
         listJoint(lines, joint);
@@ -144,7 +154,8 @@ std::string formatListedValue(const ListedValue& value) {
 std::string listModelProperties(const ModelSpec& model) {
     std::string out;
     for (const ListedProperty& property : listModelPropertyValues(model)) {
-        out += property.name + " = " + formatListedValue(property.value) + "\n";
+        out += property.name + " = " + formatListedValue(property.value) +
+               (property.unit.empty() ? "" : "  # " + property.unit) + "\n";
     }
     return out;
 }

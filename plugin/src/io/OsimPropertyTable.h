@@ -25,6 +25,9 @@ template <class Target> struct PropertyRow {
     /// Where its value goes; null for a property the reader handles itself (an object such as a
     /// path or a curve, a socket, or one it checks and ignores).
     PropertyField (*field)(Target&);
+    /// The value's unit as the listing shows it (ModelListing.h says the symbols); null for a
+    /// flag or a row without a field.
+    const char* unit = nullptr;
 };
 
 using MuscleRow = PropertyRow<MillardMuscleParameters>;

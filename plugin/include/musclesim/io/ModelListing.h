@@ -1,9 +1,16 @@
 #pragma once
 /** @file
 A model as a list of properties: every property of a ModelSpec under OpenSim's property names (the
-names `--set` takes), `COMPONENT.PROPERTY`, with its typed value. As text, one
-`COMPONENT.PROPERTY = VALUE` line each, numbers in the fewest digits that read back exactly: what
-`musclesim model MODEL.osim` prints and Python's `Model.get` reads. It shows what musclesim read,
+names `--set` takes), `COMPONENT.PROPERTY`, with its typed value and unit. As text, one
+`COMPONENT.PROPERTY = VALUE` line each, numbers in the fewest digits that read back exactly and a
+number's unit after `  # `: what `musclesim model MODEL.osim` prints and Python's `Model.get`
+reads.
+
+Units are SI symbols (`N`, `m`, `s`, `rad`, `kg`, `kg m^2`, `m/s^2`, `rad/s`; OpenSim's
+CoordinateLimitForce is in degrees: `deg`, `N m/deg`, `N m s/deg`), `1` for a pure number, and a
+muscle's own scales for its normalized quantities: `l_opt` (its optimal_fiber_length), `l_s` (its
+tendon_slack_length), `F_max` (its max_isometric_force), `v_max` (its max_contraction_velocity,
+in l_opt/s); a strain is in the length it is a fraction of. It shows what musclesim read,
 defaults included, so a researcher sees every value the simulation uses; two models with the same
 listing and the same excitations simulate the same.
 */
@@ -23,6 +30,7 @@ using ListedValue = std::variant<double, bool, std::string, std::vector<double>,
 struct ListedProperty {
     std::string name; ///< `COMPONENT.PROPERTY`, as `--set` takes it
     ListedValue value;
+    std::string unit; ///< a number's, as above; empty for a flag or text
 };
 
 /// Every property, in the model's order: the model, bodies, joints and their coordinates,
