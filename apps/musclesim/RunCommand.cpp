@@ -5,6 +5,7 @@
 #include "Provenance.h"
 #include "musclesim/io/Animation.h"
 #include "musclesim/io/AtomicFile.h"
+#include "musclesim/io/ExcitationText.h"
 #include "musclesim/io/Motion.h"
 #include "musclesim/io/Plot.h"
 #include "musclesim/io/ResultTable.h"
@@ -122,13 +123,8 @@ CommandAction addRunOptions(CLI::App& command) {
     addSimulationOptions(command, run.simulation, parsed->choice, "Simulated time [s]");
     addRepeatableOption(command, "--excitation", run.excitations,
                         "Replace a control, repeatable, in order: [MUSCLE=]FORM (without MUSCLE, "
-                        "every muscle's), FORM one of step:T0,T1,U0,U1 (StepFunction), constant:U, "
-                        "linear:T,U;T,U;... (PiecewiseLinearFunction), piecewise-constant:T,U;... "
-                        "(PiecewiseConstantFunction), spline:T,U;... (SimmSpline), "
-                        "sine:AMPLITUDE,OMEGA,PHASE,OFFSET (Sine, OMEGA in rad/s), "
-                        "file:CONTROLS.sto[:METHOD] (a column per muscle, read as OpenSim's "
-                        "PrescribedController reads it: METHOD 0 piecewise constant, 1 linear "
-                        "(default), 3 cubic, 5 quintic); quote forms with ';'");
+                        "every muscle's), FORM one of " +
+                            io::describeExcitationForms() + "; quote forms with ';'");
     addSetOption(command, run.settings);
     addReflexOption(command, run.reflexes);
     command

@@ -75,8 +75,9 @@ const std::string& simulateDoc() {
     static const std::string kDoc = std::string(
         "Simulates as `musclesim run` does, muscles equilibrated at t = 0.\n\n"
         "t_end: simulated time [s]. excitation: every muscle's control, a form of run's "
-        "--excitation ('step:T0,T1,U0,U1', 'constant:U', 'linear:T,U;...', 'spline:...', "
-        "'sine:...', 'file:CONTROLS.sto', each with an optional 'MUSCLE=' prefix) or "
+        "--excitation (" +
+        io::describeExcitationForms() +
+        "; each with an optional 'MUSCLE=' prefix) or "
         "(times, values) for a piecewise-linear control; None keeps the model's. reflexes: "
         "run's --reflex forms. integrator: auto (default: bs23-rosw at accuracy " +
         formatNumber(kAutomaticTightestLowOrderAccuracy) +

@@ -16,11 +16,6 @@ namespace musclesim::io {
 
 namespace {
 
-const char* const kForms =
-    "allowed: step:T0,T1,U0,U1, constant:U, linear:T,U;T,U;..., piecewise-constant:T,U;..., "
-    "spline:T,U;..., sine:AMPLITUDE,OMEGA,PHASE,OFFSET, file:CONTROLS.sto[:METHOD], each "
-    "optionally prefixed MUSCLE=";
-
 std::vector<std::string> split(const std::string& text, char separator) {
     std::vector<std::string> parts;
     std::stringstream stream(text);
@@ -56,7 +51,8 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& con
     for (const std::string& field : split(text, ',')) {
         const std::optional<double> value = parseNumber(field);
         if (!value) {
-            throw std::invalid_argument(context + ": '" + field + "' is not a number; " + kForms);
+            throw std::invalid_argument(context + ": '" + field + "' is not a number; " +
+                                        allowedExcitationForms());
         }
         values.push_back(*value);
     }
@@ -97,7 +93,7 @@ ControlsFileForm parseFileForm(const std::string& body, const std::string& conte
         name = body.substr(0, colon);
     }
     if (name.empty()) {
-        throw std::invalid_argument(context + ": no file named; " + kForms);
+        throw std::invalid_argument(context + ": no file named; " + allowedExcitationForms());
     }
     form.path = resolveControlsFile(name, model_path);
     return form;
@@ -107,35 +103,83 @@ ControlsFileForm parseFileForm(const std::string& body, const std::string& conte
 
 namespace {
 
+/// "T,U;T,U;..." as the times and values of a function through the points.
+template <class Function>
+std::shared_ptr<const ExcitationSource> makeThroughPoints(const std::string& body,
+                                                          const std::string& context) {
+    std::vector<double> t, u;
+    parsePoints(body, context, t, u);
+    return std::make_shared<Function>(t, u);
+}
+
+/// `count` comma-separated numbers, or the allowed forms in the message.
+std::vector<double> parseNumberList(const std::string& body, std::size_t count,
+                                    const std::string& context) {
+    const std::vector<double> values =
+        body.empty() ? std::vector<double>{} : parseNumbers(body, context);
+    if (values.size() != count) {
+        throw std::invalid_argument(context + ": " + allowedExcitationForms());
+    }
+    return values;
+}
+
+std::shared_ptr<const ExcitationSource> makeStep(const std::string& body,
+                                                 const std::string& context) {
+    const std::vector<double> v = parseNumberList(body, 4, context);
+    return std::make_shared<StepExcitation>(StepExcitation::Parameters{v[0], v[1], v[2], v[3]});
+}
+
+std::shared_ptr<const ExcitationSource> makeConstant(const std::string& body,
+                                                     const std::string& context) {
+    return std::make_shared<ConstantExcitation>(parseNumberList(body, 1, context)[0]);
+}
+
+std::shared_ptr<const ExcitationSource> makeSine(const std::string& body,
+                                                 const std::string& context) {
+    const std::vector<double> v = parseNumberList(body, 4, context);
+    return std::make_shared<SineFunction>(SineFunction::Parameters{v[0], v[1], v[2], v[3]});
+}
+
+/// One form: its kind (before the colon), what follows the colon, what it is in OpenSim, and how
+/// it is made (null for `file:`, which applyExcitationText reads).
+struct FormRow {
+    const char* kind;
+    const char* arguments;
+    const char* opensim;
+    std::shared_ptr<const ExcitationSource> (*make)(const std::string& body,
+                                                    const std::string& context);
+};
+
+const std::vector<FormRow>& formRows() {
+    static const std::vector<FormRow> kRows = {
+        {"step", "T0,T1,U0,U1", "StepFunction: U0 until T0, U1 from T1 [s]", &makeStep},
+        {"constant", "U", "Constant", &makeConstant},
+        {"linear", "T,U;T,U;...", "PiecewiseLinearFunction through the points, linear beyond",
+         &makeThroughPoints<PiecewiseLinearFunction>},
+        {"piecewise-constant", "T,U;...",
+         "PiecewiseConstantFunction: each value held until the next time",
+         &makeThroughPoints<PiecewiseConstantFunction>},
+        {"spline", "T,U;...", "SimmSpline through the points", &makeThroughPoints<SimmSpline>},
+        {"sine", "AMPLITUDE,OMEGA,PHASE,OFFSET",
+         "Sine: AMPLITUDE sin(OMEGA t + PHASE) + OFFSET, OMEGA in rad/s", &makeSine},
+        {"file", "CONTROLS.sto[:METHOD]",
+         "a column per muscle, read as OpenSim's PrescribedController reads it: METHOD 0 "
+         "piecewise constant, 1 linear (default), 3 cubic, 5 quintic",
+         nullptr},
+    };
+    return kRows;
+}
+
 std::shared_ptr<const ExcitationSource> parseFunctionForm(const std::string& text,
                                                           const std::string& where) {
     const ExcitationForm form = splitForm(text);
     const std::string context = where + " " + text;
-    if (form.kind == "linear" || form.kind == "piecewise-constant" || form.kind == "spline") {
-        std::vector<double> t, u;
-        parsePoints(form.body, context, t, u);
-        if (form.kind == "linear") {
-            return std::make_shared<PiecewiseLinearFunction>(t, u);
+    for (const FormRow& row : formRows()) {
+        if (form.kind == row.kind && row.make) {
+            return row.make(form.body, context);
         }
-        if (form.kind == "piecewise-constant") {
-            return std::make_shared<PiecewiseConstantFunction>(t, u);
-        }
-        return std::make_shared<SimmSpline>(t, u);
     }
-    const std::vector<double> values =
-        form.body.empty() ? std::vector<double>{} : parseNumbers(form.body, context);
-    if (form.kind == "step" && values.size() == 4) {
-        return std::make_shared<StepExcitation>(
-            StepExcitation::Parameters{values[0], values[1], values[2], values[3]});
-    }
-    if (form.kind == "constant" && values.size() == 1) {
-        return std::make_shared<ConstantExcitation>(values[0]);
-    }
-    if (form.kind == "sine" && values.size() == 4) {
-        return std::make_shared<SineFunction>(
-            SineFunction::Parameters{values[0], values[1], values[2], values[3]});
-    }
-    throw std::invalid_argument(context + ": " + kForms);
+    throw std::invalid_argument(context + ": " + allowedExcitationForms());
 }
 
 } // namespace
@@ -199,11 +243,29 @@ void applyExcitationText(ModelSpec& spec, const std::string& text, const std::st
     }
 }
 
+std::string allowedExcitationForms() {
+    std::string text = "allowed: ";
+    for (const FormRow& row : formRows()) {
+        text += std::string(row.kind) + ":" + row.arguments + ", ";
+    }
+    return text + "each optionally prefixed MUSCLE=";
+}
+
+std::string describeExcitationForms() {
+    std::string text;
+    for (const FormRow& row : formRows()) {
+        text += std::string(text.empty() ? "" : ", ") + row.kind + ":" + row.arguments + " (" +
+                row.opensim + ")";
+    }
+    return text;
+}
+
 void checkExcitationText(const std::string& text, const std::string& where) {
     const ExcitationForm form = splitForm(text);
     if (form.kind == "file") {
         if (form.body.empty() || form.body.front() == ':') {
-            throw std::invalid_argument(where + " " + text + ": no file named; " + kForms);
+            throw std::invalid_argument(where + " " + text + ": no file named; " +
+                                        allowedExcitationForms());
         }
         return;
     }

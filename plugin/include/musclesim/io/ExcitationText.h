@@ -1,19 +1,11 @@
 #pragma once
 /** @file
-The one-line excitation forms of the command line (`--excitation`) and of sweep run files, each
-an OpenSim function:
-
-| form | OpenSim function |
-|---|---|
-| `step:T0,T1,U0,U1` | StepFunction (transition start and end times [s], start and end values) |
-| `constant:U` | Constant |
-| `linear:T,U;T,U;...` | PiecewiseLinearFunction through the points (linear beyond them) |
-| `piecewise-constant:T,U;...` | PiecewiseConstantFunction (each value held until the next time) |
-| `spline:T,U;...` | SimmSpline through the points |
-| `sine:AMPLITUDE,OMEGA,PHASE,OFFSET` | Sine: AMPLITUDE sin(OMEGA t + PHASE) + OFFSET, OMEGA in
-rad/s | | `file:CONTROLS.sto[:METHOD]` | a controls file, a column per muscle, read as a
-PrescribedController reads it (METHOD its interpolation_method: 0 piecewise constant, 1 linear
-(default), 3 cubic, 5 quintic) |
+The one-line excitation forms of the command line (`--excitation`), of sweep run files and of
+Python's `excitation=`, each an OpenSim function: `KIND:ARGUMENTS`, such as `step:T0,T1,U0,U1`
+(StepFunction), `linear:T,U;T,U;...` (PiecewiseLinearFunction) or `file:CONTROLS.sto[:METHOD]` (a
+controls file, read as a PrescribedController reads it). The forms are one table in
+ExcitationText.cpp, from which the parser, its error messages and the help texts
+(describeExcitationForms, as `musclesim run --help` shows it) are made.
 
 Prefixed `MUSCLE=` a form sets that muscle's excitation only (`biceps=sine:0.2,6.28,0,0.5`);
 otherwise every muscle's (a controls file: each muscle from its own column).
@@ -26,6 +18,14 @@ otherwise every muscle's (a controls file: each muscle from its own column).
 #include <string>
 
 namespace musclesim::io {
+
+/// "allowed: step:T0,T1,U0,U1, constant:U, ..., each optionally prefixed MUSCLE=": what the
+/// parse errors say.
+std::string allowedExcitationForms();
+
+/// Every form with what it is in OpenSim, for help texts: "step:T0,T1,U0,U1 (StepFunction),
+/// constant:U (Constant), ...".
+std::string describeExcitationForms();
 
 /// Parses one form other than `file:`; throws std::invalid_argument starting with
 /// "<where> <text>: " and saying which forms are allowed (`where` names the option or file
