@@ -33,6 +33,18 @@ struct IntegrationChoiceText {
 
     IntegratorKind integratorKind() const;
     std::optional<ActivationFormulation> activationFormulation() const;
+    /// Sets both once the command line is parsed.
+    void applyTo(IntegratorKind& integrator,
+                 std::optional<ActivationFormulation>& activation_formulation) const {
+        integrator = integratorKind();
+        activation_formulation = activationFormulation();
+    }
+};
+
+/// What a command's action holds: its options and the integration choice given with them.
+template <class Options> struct OptionsAndIntegrationChoice {
+    Options options;
+    IntegrationChoiceText choice;
 };
 
 /// --accuracy, --integrator and --activation-formulation.

@@ -122,11 +122,7 @@ int runPendulumCommand(const PendulumCommandOptions& options) {
 namespace {
 
 CommandAction addPendulumOptions(CLI::App& command) {
-    struct Parsed {
-        PendulumCommandOptions options;
-        IntegrationChoiceText choice;
-    };
-    auto parsed = std::make_shared<Parsed>();
+    auto parsed = std::make_shared<OptionsAndIntegrationChoice<PendulumCommandOptions>>();
     PendulumCommandOptions& options = parsed->options;
     addClinicalTestOptions(command, options, parsed->choice);
     command.add_option("--release", options.release_deg, "The angle let go from [deg]")
@@ -141,8 +137,8 @@ CommandAction addPendulumOptions(CLI::App& command) {
         ->check(positiveNumber())
         ->capture_default_str();
     return [parsed] {
-        parsed->options.simulation.integrator = parsed->choice.integratorKind();
-        parsed->options.activation_formulation = parsed->choice.activationFormulation();
+        parsed->choice.applyTo(parsed->options.simulation.integrator,
+                               parsed->options.activation_formulation);
         return runPendulumCommand(parsed->options);
     };
 }

@@ -151,9 +151,9 @@ CommandAction addRunOptions(CLI::App& command) {
                      "Start from the file's default_fiber_length instead of the static "
                      "equilibrium");
     return [parsed] {
-        parsed->run.simulation.integrator = parsed->choice.integratorKind();
+        parsed->choice.applyTo(parsed->run.simulation.integrator,
+                               parsed->run.activation_formulation);
         parsed->run.simulation.equilibrate = !parsed->no_equilibrate;
-        parsed->run.activation_formulation = parsed->choice.activationFormulation();
         return runModel(parsed->run);
     };
 }

@@ -101,11 +101,7 @@ int runStretchCommand(const StretchCommandOptions& options) {
 namespace {
 
 CommandAction addStretchOptions(CLI::App& command) {
-    struct Parsed {
-        StretchCommandOptions options;
-        IntegrationChoiceText choice;
-    };
-    auto parsed = std::make_shared<Parsed>();
+    auto parsed = std::make_shared<OptionsAndIntegrationChoice<StretchCommandOptions>>();
     StretchCommandOptions& options = parsed->options;
     addClinicalTestOptions(command, options, parsed->choice);
     command
@@ -138,8 +134,8 @@ CommandAction addStretchOptions(CLI::App& command) {
         ->check(positiveNumber())
         ->capture_default_str();
     return [parsed] {
-        parsed->options.simulation.integrator = parsed->choice.integratorKind();
-        parsed->options.activation_formulation = parsed->choice.activationFormulation();
+        parsed->choice.applyTo(parsed->options.simulation.integrator,
+                               parsed->options.activation_formulation);
         return runStretchCommand(parsed->options);
     };
 }

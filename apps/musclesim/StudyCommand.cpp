@@ -264,11 +264,7 @@ int runStudy(const StudyOptions& options) {
 namespace {
 
 CommandAction addStudyOptions(CLI::App& command) {
-    struct Parsed {
-        StudyOptions options;
-        IntegrationChoiceText choice;
-    };
-    auto parsed = std::make_shared<Parsed>();
+    auto parsed = std::make_shared<OptionsAndIntegrationChoice<StudyOptions>>();
     StudyOptions& options = parsed->options;
     command.add_option("--out-dir", options.output_directory, "Folder for the results")
         ->capture_default_str();
@@ -276,8 +272,7 @@ CommandAction addStudyOptions(CLI::App& command) {
         ->capture_default_str();
     addIntegrationOptions(command, options.accuracy, parsed->choice);
     return [parsed] {
-        parsed->options.integrator = parsed->choice.integratorKind();
-        parsed->options.activation_formulation = parsed->choice.activationFormulation();
+        parsed->choice.applyTo(parsed->options.integrator, parsed->options.activation_formulation);
         return runStudy(parsed->options);
     };
 }

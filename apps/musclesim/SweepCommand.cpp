@@ -62,11 +62,7 @@ int runSweepCommand(const SweepCommandOptions& options) {
 namespace {
 
 CommandAction addSweepOptions(CLI::App& command) {
-    struct Parsed {
-        SweepCommandOptions options;
-        IntegrationChoiceText choice;
-    };
-    auto parsed = std::make_shared<Parsed>();
+    auto parsed = std::make_shared<OptionsAndIntegrationChoice<SweepCommandOptions>>();
     SweepCommandOptions& options = parsed->options;
     sweep::SweepOptions& sweep = options.sweep;
     command.add_option("MODEL", sweep.model_path, "The .osim model file")->required();
@@ -109,8 +105,8 @@ CommandAction addSweepOptions(CLI::App& command) {
         "--excitation", sweep.excitation,
         "Every run's excitation unless its row gives one: [MUSCLE=]FORM as run's --excitation");
     return [parsed] {
-        parsed->options.sweep.simulation.integrator = parsed->choice.integratorKind();
-        parsed->options.sweep.activation_formulation = parsed->choice.activationFormulation();
+        parsed->choice.applyTo(parsed->options.sweep.simulation.integrator,
+                               parsed->options.sweep.activation_formulation);
         return runSweepCommand(parsed->options);
     };
 }
