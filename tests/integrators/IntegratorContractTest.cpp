@@ -135,6 +135,20 @@ TEST_P(IntegratorContract, AFailingEvaluationStopsTheRunWithItsTimeAndState) {
     EXPECT_THAT(result.failure_message, HasSubstr("biceps.activation = "));
 }
 
+TEST_P(IntegratorContract, AFailureOfTheFirstEvaluationStopsAtTheInitialState) {
+    // Before the integrator has a state of its own, the run reports the one it started from.
+    ModelSpec spec = makeArmModel(studyArmParameters());
+    spec.muscles[0].excitation = std::make_shared<test::FailingExcitation>(0.0);
+    const BuiltModel model(spec);
+    const SimulationResult result =
+        simulateFrom(model, model.makeInitialState(false), optionsAt(1e-5, 1.0));
+    EXPECT_FALSE(result.completed);
+    EXPECT_EQ(result.stopped_at_s, 0.0);
+    EXPECT_EQ(result.trajectory.getNumRows(), 0u);
+    EXPECT_THAT(result.failure_message, HasSubstr("integration stopped at t = 0 s"));
+    EXPECT_THAT(result.failure_message, HasSubstr("last state: t = 0 s"));
+}
+
 TEST_P(IntegratorContract, ResultsDoNotDependOnWhatTheModelRanBefore) {
     const BuiltModel model(makeArmModel(studyArmParameters()));
     const SimulationOptions options = optionsAt(1e-5, 1.0);

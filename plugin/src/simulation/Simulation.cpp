@@ -325,8 +325,10 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     result.trajectory.reserveRows(
         std::min<std::size_t>(static_cast<std::size_t>(num_intervals) + 1, 1'000'000));
     JumpSegments segments(model, t0, t_end);
+    bool started = false; // until then the stepper has no state of its own to report
     try {
         stepper->start(initial_state, segments.segmentEnd());
+        started = true;
         result.trajectory.appendRow(sample(stepper->getState()));
         reportClamps(stepper->getState());
         for (long k = 1; k <= num_intervals; ++k) {
@@ -343,11 +345,12 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
         result.completed = true;
         result.stopped_at_s = stepper->getState().getTime();
     } catch (const std::exception& e) {
+        const State& last = started ? stepper->getState() : initial_state;
         result.completed = false;
-        result.stopped_at_s = stepper->getState().getTime();
+        result.stopped_at_s = last.getTime();
         result.failure_message = "integration stopped at t = " + formatNumber(result.stopped_at_s) +
                                  " s: " + oneLine(e.what()) +
-                                 "; last state: " + describeState(model, stepper->getState());
+                                 "; last state: " + describeState(model, last);
     }
     const auto stop = std::chrono::steady_clock::now();
 
