@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace musclesim {
@@ -78,6 +80,18 @@ TEST(SweepRunner, AFailingRunIsAnOutcomeAndTheOthersRun) {
         << outcomes[2].message; // the message names what is wrong
     // A stronger biceps lifts the forearm further: the runs differ as their settings do.
     EXPECT_LT(outcomes[0].angle_rad.maximum, outcomes[5].angle_rad.maximum);
+}
+
+TEST(SweepRunner, StartsNoMoreThreadsThanRunsOrHardwareThreads) {
+    const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    EXPECT_EQ(sweep::sweepThreads(100000, 3), std::min(3, hardware));
+    EXPECT_EQ(sweep::sweepThreads(100000, 1'000'000), hardware);
+    EXPECT_EQ(sweep::sweepThreads(1, 1'000'000), 1);
+    EXPECT_EQ(sweep::sweepThreads(4, 0), 1); // a sweep of no runs still has its caller's thread
+    // A request the system could never start (it aborted the process before) runs.
+    const test::TempFolder folder("sweep_runner");
+    const auto outcomes = sweep::runSweep(sixRuns(), summaryOnly(100000, folder.file("out")));
+    EXPECT_EQ(outcomes.size(), 6u);
 }
 
 TEST(SweepRunner, SummaryOnlyWritesNoTables) {

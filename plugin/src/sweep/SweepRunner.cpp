@@ -6,6 +6,7 @@
 #include "musclesim/model/BuiltModel.h"
 #include "musclesim/simulation/TrajectoryColumns.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 namespace musclesim::sweep {
@@ -194,6 +196,16 @@ void checkSweep(const std::vector<SweepRun>& runs, const SweepOptions& options) 
     }
 }
 
+int sweepThreads(int requested, std::size_t num_runs) {
+    std::size_t threads = static_cast<std::size_t>(std::max(requested, 1));
+    threads = std::min(threads, std::max<std::size_t>(num_runs, 1));
+    const unsigned hardware = std::thread::hardware_concurrency(); // 0: not known
+    if (hardware > 0) {
+        threads = std::min<std::size_t>(threads, hardware);
+    }
+    return static_cast<int>(threads);
+}
+
 std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const SweepOptions& options) {
     checkSweep(runs, options);
     const std::string model_text = readSweepModelText(options.model_path);
@@ -229,8 +241,18 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const Swee
         }
     };
     std::vector<std::thread> pool;
-    for (int t = 1; t < options.threads; ++t) {
-        pool.emplace_back(work);
+    try {
+        for (int t = 1; t < sweepThreads(options.threads, runs.size()); ++t) {
+            pool.emplace_back(work);
+        }
+    } catch (const std::system_error& e) { // the system would not start another thread
+        stop = true;
+        for (std::thread& thread : pool) {
+            thread.join();
+        }
+        throw std::runtime_error("sweep: cannot start thread " + std::to_string(pool.size() + 2) +
+                                 " of --threads " + std::to_string(options.threads) + " (" +
+                                 e.what() + "); give fewer");
     }
     work();
     for (std::thread& thread : pool) {

@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 namespace musclesim::sweep {
@@ -200,6 +201,19 @@ private:
     int m_last_twentieth = 0;
 };
 
+/// "2 thread(s)", with why when fewer than asked: "2 thread(s) (of --threads 64: 12 runs, 2
+/// hardware threads)".
+std::string threadsText(int requested, std::size_t num_runs) {
+    const int used = sweepThreads(requested, num_runs);
+    std::string text = std::to_string(used) + " thread(s)";
+    if (used < requested) {
+        text += " (of --threads " + std::to_string(requested) + ": " + std::to_string(num_runs) +
+                " run(s), " + std::to_string(std::thread::hardware_concurrency()) +
+                " hardware threads)";
+    }
+    return text;
+}
+
 /// The runs of `runs` with no line in `lines` yet, in run order.
 std::vector<SweepRun> runsNotRecorded(const std::vector<SweepRun>& runs,
                                       const std::map<std::size_t, std::string>& lines) {
@@ -302,8 +316,8 @@ ShardReport runSweepShard(const SweepDefinition& sweep, const Shard& shard,
         " of " + std::to_string(sweep_size) + ", " + std::to_string(runs.size()) +
         " in this shard" +
         (resume ? ", " + std::to_string(lines.size()) + " already recorded" : std::string()) +
-        ", " + std::to_string(to_run.size()) + " to run on " + std::to_string(options.threads) +
-        " thread(s), sweep " + report.sweep_hash);
+        ", " + std::to_string(to_run.size()) + " to run on " +
+        threadsText(options.threads, to_run.size()) + ", sweep " + report.sweep_hash);
 
     {
         RecordAppender record(record_path);

@@ -47,7 +47,9 @@ struct SweepOptions {
     SimulationOptions simulation;          ///< every run's settings (a run's t_end overrides)
     std::optional<std::string> excitation; ///< every run's excitation unless its row gives one
     std::optional<ActivationFormulation> activation_formulation; ///< every muscle's, if given
-    int threads = 1;                                             ///< worker threads, >= 1
+    /// Worker threads, >= 1; more than the runs or the machine's cores are not started
+    /// (sweepThreads).
+    int threads = 1;
     std::string output_directory = "sweep"; ///< runs/ go here (created if missing)
     SaveMode save = SaveMode::Full;
     /// With SaveMode::Full, the columns each run's table keeps (time always first); empty: all.
@@ -67,6 +69,11 @@ std::vector<std::string> readSweepMuscleNames(const std::string& model_path);
 /// Throws std::invalid_argument, as runSweep does before its first run, for a bad model file or
 /// options: a thread count below 1, an excitation the model cannot take, an unknown column.
 void checkSweep(const std::vector<SweepRun>& runs, const SweepOptions& options);
+
+/// The threads a sweep of `num_runs` runs starts for `requested`: no more than the runs and than
+/// the machine's hardware threads (when it reports them), at least 1. Each run is alone on its
+/// thread, so the outcomes are the same whatever the count.
+int sweepThreads(int requested, std::size_t num_runs);
 
 /// Runs `runs` and returns their outcomes in the same order. Throws std::invalid_argument for a
 /// bad model file or options (an unknown column among `columns`) before any run starts; a run
