@@ -222,6 +222,10 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
          "--integrator euler: allowed: auto, bs23-rosw, bs23, rk-merson, rk-feldberg, rk3, "
          "cpodes"},
         {"run " + m + " --excitation step:1,2", "--excitation step:1,2: allowed: step:T0,T1,U0,U1"},
+        // A table no memory holds is refused before the run (a row count that overflowed wrote
+        // one row and exited 0).
+        {"run " + m + " --t-end 1e20", "is 1e+22 rows; a run keeps at most 10000000"},
+        {"run " + m + " --output-interval 1e-9", "is 10000000001 rows; a run keeps at most 10000000"},
     };
     for (const Refusal& refusal : refusals) {
         SCOPED_TRACE(refusal.arguments);

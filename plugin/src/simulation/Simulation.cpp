@@ -124,6 +124,15 @@ SimulationOptions resolveRunOptions(const BuiltModel& model, double t0_s,
                                     "time " +
                                     formatNumber(t0_s) + " s");
     }
+    const double rows = std::ceil((options.t_end_s - t0_s) / options.output_interval_s) + 1;
+    if (!(rows <= static_cast<double>(kMaxSampleRows))) {
+        throw InvalidParameterError(
+            "simulation: " + formatNumber(options.t_end_s - t0_s) + " s sampled every " +
+            formatNumber(options.output_interval_s) + " s is " +
+            (rows < 1e15 ? std::to_string(static_cast<long long>(rows)) : formatNumber(rows, 3)) +
+            " rows; a run keeps at most " + std::to_string(kMaxSampleRows) +
+            ": give a longer output interval or a shorter run");
+    }
     return options;
 }
 
@@ -183,6 +192,30 @@ private:
     const BuiltModel& m_model;
     std::vector<SimulationWarning>& m_warnings;
     std::vector<bool> m_reported;
+};
+
+/// Stops a run that takes more steps than its budget (kStepBudgetBase + kStepBudgetPerSecond per
+/// simulated second), naming the budget; called with every accepted state.
+class StepBudget {
+public:
+    explicit StepBudget(double duration_s)
+        : m_budget(kStepBudgetBase + kStepBudgetPerSecond * duration_s) {}
+
+    void operator()(const State& state) {
+        if (++m_steps > m_budget) {
+            throw std::runtime_error(
+                "more than " + formatNumber(m_budget, 3) +
+                " steps, the budget of a run this long (" + formatNumber(kStepBudgetBase, 3) +
+                " + " + formatNumber(kStepBudgetPerSecond, 3) +
+                " per simulated second), by t = " + formatNumber(state.getTime()) +
+                " s: the model is far stiffer than a physiological one (check its forces and "
+                "masses) or the accuracy is too tight");
+        }
+    }
+
+private:
+    double m_budget;
+    double m_steps = 0;
 };
 
 /// The integration in segments between the times some excitation jumps. At a jump a segment
@@ -316,7 +349,11 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
         return sampler.sample(state);
     };
     ClampReporter reportClamps(model, result.warnings);
-    const std::function<void(const State&)> after_step = std::ref(reportClamps);
+    StepBudget budget(t_end - t0);
+    const std::function<void(const State&)> after_step = [&](const State& state) {
+        reportClamps(state);
+        budget(state);
+    };
 
     const auto start = std::chrono::steady_clock::now();
     const auto num_intervals =

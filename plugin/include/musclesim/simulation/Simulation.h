@@ -50,6 +50,15 @@ IntegratorKind parseIntegratorKind(const std::string& name);
 constexpr IntegratorKind kDefaultIntegrator = IntegratorKind::Automatic;
 constexpr double kDefaultAccuracy = 1e-5;
 
+/// A run's budgets, so no input makes it run without end or fill the memory: a table of at most
+/// kMaxSampleRows rows (more is refused before the run starts, naming the rows it would have),
+/// and at most kStepBudgetBase + kStepBudgetPerSecond steps per simulated second (past it the
+/// run stops, keeping its rows: a model that needs more is stiffer than any physiological
+/// one, and the study's run takes about 1,500 steps in 10 s).
+constexpr std::size_t kMaxSampleRows = 10'000'000;
+constexpr double kStepBudgetBase = 100'000;
+constexpr double kStepBudgetPerSecond = 100'000;
+
 struct SimulationOptions {
     double t_end_s = 10.0;           ///< simulated time [s], > 0
     double output_interval_s = 0.01; ///< sampling interval [s], > 0
@@ -64,7 +73,8 @@ struct SimulationOptions {
     /// false: every sample time ends an integrator step (samples are true integrator states);
     /// true: steps run freely and samples are interpolated (fewer steps). Not for bs23 and
     /// bs23-rosw, which have their own rule: bs23 ends a step at every sample; bs23-rosw does in
-    /// its explicit stretches and interpolates in its stiff ones (BogackiShampineRosenbrockIntegrator).
+    /// its explicit stretches and interpolates in its stiff ones
+    /// (BogackiShampineRosenbrockIntegrator).
     bool interpolate_outputs = false;
     /// No integrator step longer than this [s]. simulate() lowers it to a quarter of the
     /// shortest reflex delay of the model, so a delayed value is always interpolated in the
