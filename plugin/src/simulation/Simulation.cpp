@@ -194,6 +194,33 @@ private:
     std::vector<bool> m_reported;
 };
 
+/// Throws, naming the first column that is not finite, unless every value of `row` is: a run
+/// stops at a non-finite output rather than write it (the rows before are kept).
+void requireFiniteRow(const std::vector<double>& row, const Trajectory& trajectory) {
+    for (std::size_t k = 0; k < row.size(); ++k) {
+        if (!std::isfinite(row[k])) {
+            throw std::runtime_error("the output " + trajectory.getColumnNames()[k] + " is " +
+                                     formatNumber(row[k]) +
+                                     ": an input is beyond what the model can take (an "
+                                     "excitation, a reflex's gain or lag, a parameter)");
+        }
+    }
+}
+
+/// Throws unless every state variable is finite; called with every accepted state, so a run
+/// stops at the step where its state stops being a number.
+void requireFiniteState(const State& state) {
+    const SimTK::Vector& y = state.getY();
+    for (int k = 0; k < y.size(); ++k) {
+        if (!std::isfinite(y[k])) {
+            throw std::runtime_error("state variable " + std::to_string(k) + " of the system is " +
+                                     formatNumber(y[k]) +
+                                     ": an input is beyond what the model can take (an "
+                                     "excitation, a reflex's gain or lag, a parameter)");
+        }
+    }
+}
+
 /// Stops a run that takes more steps than its budget (kStepBudgetBase + kStepBudgetPerSecond per
 /// simulated second), naming the budget; called with every accepted state.
 class StepBudget {
@@ -351,8 +378,14 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     ClampReporter reportClamps(model, result.warnings);
     StepBudget budget(t_end - t0);
     const std::function<void(const State&)> after_step = [&](const State& state) {
+        requireFiniteState(state);
         reportClamps(state);
         budget(state);
+    };
+    auto appendSample = [&](const State& state) {
+        const std::vector<double>& row = sample(state);
+        requireFiniteRow(row, result.trajectory);
+        result.trajectory.appendRow(row);
     };
 
     const auto start = std::chrono::steady_clock::now();
@@ -366,14 +399,14 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     try {
         stepper->start(initial_state, segments.segmentEnd());
         started = true;
-        result.trajectory.appendRow(sample(stepper->getState()));
+        appendSample(stepper->getState());
         reportClamps(stepper->getState());
         for (long k = 1; k <= num_intervals; ++k) {
             const double t_report =
                 std::min(t_end, t0 + static_cast<double>(k) * options.output_interval_s);
             segments.advanceTo(*stepper, t_report, after_step);
             const State& state = stepper->getState();
-            result.trajectory.appendRow(sample(state));
+            appendSample(state);
             if (options.progress) {
                 options.progress(state.getTime(), t_end);
             }
