@@ -43,6 +43,17 @@ std::vector<std::size_t> evenlySpreadFrames(const io::Animation& animation) {
 int runModel(const RunOptions& options) {
     const ModelSpec spec = loadModel(options);
     // Where the results go is checked before spending time on the run.
+    std::vector<io::NamedPath> outputs;
+    for (const auto& [option, path] :
+         {std::pair{"--out", &options.output_path}, std::pair{"--plot", &options.plot_path},
+          std::pair{"--motion", &options.motion_path},
+          std::pair{"--animate", &options.animation_path},
+          std::pair{"--stills", &options.stills_path}}) {
+        if (*path) {
+            outputs.push_back({option, **path});
+        }
+    }
+    io::requireDistinctFiles(outputs, {{"the model", options.model_path}});
     if (options.output_path) {
         io::requireWritableTablePath(*options.output_path, "--out");
     }

@@ -189,6 +189,8 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
         << "<OpenSimDocument Version=\"40600\"><Model name=\"m\">\n<JointSet><objects>\n"
            "<WeldJoint name=\"w\"/></objects></JointSet></Model></OpenSimDocument>";
     const std::string m = model();
+    fs::copy_file(m, path("copy.osim"));
+    fs::create_directories(path("folder.csv"));
     const std::vector<Refusal> refusals = {
         {"run " + path("missing.osim"),
          "musclesim: error: " + path("missing.osim") + ": cannot open the model file"},
@@ -225,7 +227,16 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
         // A table no memory holds is refused before the run (a row count that overflowed wrote
         // one row and exited 0).
         {"run " + m + " --t-end 1e20", "is 1e+22 rows; a run keeps at most 10000000"},
-        {"run " + m + " --output-interval 1e-9", "is 10000000001 rows; a run keeps at most 10000000"},
+        {"run " + m + " --output-interval 1e-9",
+         "is 10000000001 rows; a run keeps at most 10000000"},
+        // An output never replaces an input, another output or what is not a file.
+        {"run " + path("copy.osim") + " --plot " + path("copy.osim"),
+         "--plot " + path("copy.osim") + ": the same file as the model"},
+        {"run " + m + " --out " + path("x.csv") + " --plot " + m_dir.string() + "/./x.csv",
+         "the same file as --out " + path("x.csv") + "; give each output its own file"},
+        {"run " + m + " --out " + m_dir.string(), "the extension must be .sto or .csv"},
+        {"run " + m + " --out " + path("folder.csv"),
+         "--out " + path("folder.csv") + ": not a regular file"},
     };
     for (const Refusal& refusal : refusals) {
         SCOPED_TRACE(refusal.arguments);
@@ -235,6 +246,7 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
         EXPECT_THAT(r.output, Not(HasSubstr("simulated in"))); // refused before running
         EXPECT_LT(r.output.size(), 2000u) << "a message, not a dump";
     }
+    EXPECT_EQ(fileText(path("copy.osim")), fileText(m)); // the input is as it was
 }
 
 TEST_F(AppCli, AMissingControlsFileIsRefusedWithItsLine) {

@@ -47,6 +47,47 @@ void requireOutputFolder(const std::string& path, const std::string& option) {
         throw std::invalid_argument(option + " " + path + ": the folder " + folder.string() +
                                     " does not exist; create it first");
     }
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        throw std::invalid_argument(option + " " + path +
+                                    ": not a regular file (a folder, a device or a pipe); an "
+                                    "output replaces only a file: give a file name");
+    }
+}
+
+namespace {
+
+/// The path as the file system resolves it (links and '..' followed), for comparing.
+std::filesystem::path resolved(const std::string& path) {
+    std::error_code error;
+    const std::filesystem::path canonical =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(path), error);
+    return error ? std::filesystem::absolute(path) : canonical;
+}
+
+} // namespace
+
+void requireDistinctFiles(const std::vector<NamedPath>& outputs,
+                          const std::vector<NamedPath>& inputs) {
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const std::filesystem::path output = resolved(outputs[i].path);
+        for (const NamedPath& input : inputs) {
+            if (output == resolved(input.path)) {
+                throw std::invalid_argument(outputs[i].option + " " + outputs[i].path +
+                                            ": the same file as " + input.option + " " +
+                                            input.path +
+                                            ", which it would replace; an output "
+                                            "never replaces what the run reads");
+            }
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if (output == resolved(outputs[j].path)) {
+                throw std::invalid_argument(outputs[i].option + " " + outputs[i].path +
+                                            ": the same file as " + outputs[j].option + " " +
+                                            outputs[j].path + "; give each output its own file");
+            }
+        }
+    }
 }
 
 } // namespace musclesim::io

@@ -8,6 +8,7 @@ mid-write leaves at most the temporary file, never a truncated file under the fi
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace musclesim::io {
 
@@ -20,7 +21,20 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
 void writeTextFileAtomically(const std::string& path, const std::string& text);
 
 /// Throws std::invalid_argument "<option> <path>: the folder ... does not exist" unless the
-/// folder `path` would go into exists: checked before a long run, not after it.
+/// folder `path` would go into exists, and refuses a `path` that exists and is not a regular
+/// file (a folder, a device, a pipe: an output replaces only a file): checked before a long
+/// run, not after it.
 void requireOutputFolder(const std::string& path, const std::string& option);
+
+/// An output given by an option: the option's name and the path.
+struct NamedPath {
+    std::string option; ///< "--out", or "the model" for an input
+    std::string path;
+};
+
+/// Throws std::invalid_argument naming both unless every output is a file of its own: none is
+/// one of `inputs` (an output never replaces what the run reads) or another output.
+void requireDistinctFiles(const std::vector<NamedPath>& outputs,
+                          const std::vector<NamedPath>& inputs);
 
 } // namespace musclesim::io
