@@ -13,7 +13,7 @@ CLI::Validator numberRule(bool (*allowed)(double), const std::string& rule) {
         [allowed, rule](std::string& text) -> std::string {
             const std::optional<double> value = parseNumber(text);
             if (!value) {
-                return "'" + text + "' is not a number";
+                return describeNotANumber(text);
             }
             if (!allowed(*value)) {
                 return text + " is not allowed; it must be " + rule;

@@ -43,6 +43,23 @@ int main(int argc, char** argv) {
     // listed by name and description (all the top-level --help shows), and a first word that
     // names none is an error whatever options they have.
     const std::string chosen = argc > 1 ? argv[1] : "";
+    if (chosen.empty() || chosen[0] != '-') {
+        bool known = false;
+        std::string names;
+        for (const musclesim::app::Command* command : kCommands) {
+            known = known || chosen == command->name;
+            names += std::string(names.empty() ? "" : ", ") + command->name;
+        }
+        if (!known) {
+            std::fprintf(stderr,
+                         "musclesim: error: %s; the commands are %s (musclesim --help says "
+                         "what each does)\n",
+                         chosen.empty() ? "give a command"
+                                        : ("'" + chosen + "' is not a command").c_str(),
+                         names.c_str());
+            return 1;
+        }
+    }
     musclesim::app::CommandAction action;
     for (const musclesim::app::Command* command : kCommands) {
         CLI::App* subcommand = app.add_subcommand(command->name, command->description);

@@ -32,7 +32,15 @@ std::shared_ptr<Result> simulateModel(const Model& model, double t_end,
         io::applyExcitationText(spec, excitation.cast<std::string>(), "excitation", model.path());
     } else if (!excitation.is_none()) {
         // (times, values): a piecewise-linear function, as OpenSim's PiecewiseLinearFunction.
-        const auto pair = excitation.cast<std::pair<std::vector<double>, std::vector<double>>>();
+        std::pair<std::vector<double>, std::vector<double>> pair;
+        try {
+            pair = excitation.cast<std::pair<std::vector<double>, std::vector<double>>>();
+        } catch (const py::cast_error&) {
+            throw std::invalid_argument(
+                "excitation: " + std::string(py::repr(excitation)) +
+                " is neither a form (a str such as 'step:0.5,0.6,0.05,1') nor (times, values), "
+                "two sequences of numbers");
+        }
         std::string text = "linear:";
         char point[64];
         for (std::size_t k = 0; k < pair.first.size(); ++k) {

@@ -284,6 +284,13 @@ def test_a_sweep_saves_as_the_apps_save_and_columns(tmp_path):
                         save="summary", columns=["elbow_angle"])
 
 
+def test_an_excitation_of_another_type_is_an_input_error():
+    model = musclesim.Model(STUDY_ARM)
+    for excitation in (5, [1, 2, 3], ("a", "b"), {"t": 1}):
+        with pytest.raises(musclesim.InputError, match="is neither a form"):
+            model.simulate(t_end=0.1, excitation=excitation)
+
+
 def test_sweep_shards_are_the_apps_and_merge_into_the_whole(tmp_path):
     model = musclesim.Model(STUDY_ARM)
     grid = {"biceps.max_isometric_force": (80, 200, 5)}

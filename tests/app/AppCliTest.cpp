@@ -229,6 +229,13 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
         {"run " + m + " --t-end 1e20", "is 1e+22 rows; a run keeps at most 10000000"},
         {"run " + m + " --output-interval 1e-9",
          "is 10000000001 rows; a run keeps at most 10000000"},
+        // Messages that say what happened.
+        {"runn " + m, "'runn' is not a command; the commands are run, model, sweep"},
+        {"", "give a command; the commands are run, model"},
+        {"run " + m_dir.string(), m_dir.string() + ": a folder, not the model file"},
+        {"run /dev/zero", "/dev/zero: not a regular file (a device or a pipe)"},
+        {"run " + m + " --t-end 1e400", "'1e400' is too large for a double"},
+        {"run " + m + " --excitation constant:1e999", "'1e999' is too large for a double"},
         // An output never replaces an input, another output or what is not a file.
         {"run " + path("copy.osim") + " --plot " + path("copy.osim"),
          "--plot " + path("copy.osim") + ": the same file as the model"},

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <limits>
 
 namespace musclesim {
 
@@ -30,6 +31,30 @@ std::optional<double> parseNumber(std::string_view text) {
         return std::nullopt;
     }
     return value;
+}
+
+std::string whyNotANumber(std::string_view text) {
+    std::string_view digits = text;
+    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+') {
+        digits.remove_prefix(1);
+    }
+    double value = 0.0;
+    const char* end = digits.data() + digits.size();
+    const auto result = std::from_chars(digits.data(), end, value);
+    if (result.ec != std::errc::result_out_of_range || result.ptr != end) {
+        return "not a number";
+    }
+    // Out of range either way: the exponent's sign says which.
+    const auto e = digits.find_first_of("eE");
+    const bool small = e != std::string_view::npos && e + 1 < digits.size() && digits[e + 1] == '-';
+    return small ? "too small for a double: a magnitude must be 0 or at least " +
+                       formatNumber(std::numeric_limits<double>::denorm_min(), 2)
+                 : "too large for a double: its magnitude must be at most " +
+                       formatNumber(std::numeric_limits<double>::max(), 2);
+}
+
+std::string describeNotANumber(std::string_view text) {
+    return "'" + std::string(text) + "' is " + whyNotANumber(text);
 }
 
 } // namespace musclesim

@@ -51,7 +51,7 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& con
     for (const std::string& field : split(text, ',')) {
         const std::optional<double> value = parseNumber(field);
         if (!value) {
-            throw std::invalid_argument(context + ": '" + field + "' is not a number; " +
+            throw std::invalid_argument(context + ": " + describeNotANumber(field) + "; " +
                                         allowedExcitationForms());
         }
         values.push_back(*value);

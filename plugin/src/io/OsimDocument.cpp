@@ -2,6 +2,7 @@
 
 #include "OsimDocument.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -37,6 +38,16 @@ XMLElement* parseOpenSimDocument(tinyxml2::XMLDocument& document, const std::str
 }
 
 std::string readWholeFile(const std::string& path, const char* what) {
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (std::filesystem::is_directory(status)) {
+        throw OsimError(path + ": a folder, not the " + std::string(what) +
+                        " (give the .osim file itself)");
+    }
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        throw OsimError(path + ": not a regular file (a device or a pipe), so not the " +
+                        std::string(what));
+    }
     std::ifstream file(path, std::ios::binary);
     if (!file) {
         throw OsimError(path + ": cannot open the " + what);

@@ -114,8 +114,8 @@ std::optional<double> ElementReader::number(const char* tag) {
     const std::string text = trimmed(c->GetText());
     double value = 0.0;
     if (!parseDouble(text, value)) {
-        fail(c, "<" + std::string(tag) + "> of " + describe(m_element) + " is '" + text +
-                    "', not a number");
+        fail(c, "<" + std::string(tag) + "> of " + describe(m_element) + " is '" + text + "', " +
+                    whyNotANumber(text));
     }
     return value;
 }
@@ -164,7 +164,7 @@ std::vector<double> ElementReader::numberList(const char* tag) {
         double value = 0.0;
         if (!parseDouble(token, value)) {
             fail(c, "<" + std::string(tag) + "> of " + describe(m_element) + " has '" + token +
-                        "', not a number");
+                        "', " + whyNotANumber(token));
         }
         values.push_back(value);
     }

@@ -25,4 +25,11 @@ std::string formatNumber(double value, int significant_digits);
 /// No surrounding blanks.
 std::optional<double> parseNumber(std::string_view text);
 
+/// Why parseNumber refuses `text`, for messages: "too large for a double: its magnitude must be
+/// at most 1.8e+308" (or too small), or "not a number".
+std::string whyNotANumber(std::string_view text);
+
+/// "'<text>' is " + whyNotANumber(text).
+std::string describeNotANumber(std::string_view text);
+
 } // namespace musclesim
