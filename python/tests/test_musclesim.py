@@ -284,6 +284,18 @@ def test_a_sweep_saves_as_the_apps_save_and_columns(tmp_path):
                         save="summary", columns=["elbow_angle"])
 
 
+def test_a_sweep_refuses_what_a_run_would_before_its_first_run(tmp_path):
+    model = musclesim.Model(STUDY_ARM)
+    grid = {"biceps.max_isometric_force": [100, -5]}
+    with pytest.raises(musclesim.InputError, match="run 1's biceps.max_isometric_force=-5"):
+        musclesim.sweep(model, grid, t_end=0.1, out_dir=str(tmp_path / "a"))
+    assert not (tmp_path / "a").exists()
+    with pytest.raises(musclesim.InputError, match="t_end = -1 is out of range"):
+        musclesim.sweep(model, {"biceps.max_isometric_force": [100]}, t_end=-1)
+    with pytest.raises(musclesim.InputError, match="accuracy = 2 is out of range"):
+        musclesim.sweep(model, {"biceps.max_isometric_force": [100]}, t_end=0.1, accuracy=2)
+
+
 def test_an_excitation_of_another_type_is_an_input_error():
     model = musclesim.Model(STUDY_ARM)
     for excitation in (5, [1, 2, 3], ("a", "b"), {"t": 1}):

@@ -501,15 +501,24 @@ TEST_F(AppCli, SweepRefusesBadPlans) {
         EXPECT_EQ(r.exit_code, refusal.exit_code) << r.output;
         EXPECT_THAT(r.output, HasSubstr(refusal.message_part));
     }
-    // A bad value in one run is that run's failure, reported in the summary; the others run.
+    // A value the model refuses, in any run, stops the sweep before its first run.
     std::ofstream(path("runs2.csv")) << "biceps.max_isometric_force\n109\n-5\n";
-    const Invocation r = run("sweep " + model() + " --t-end 0.1 --runs " + path("runs2.csv") +
-                             " --out-dir " + path("o"));
+    Invocation r = run("sweep " + model() + " --t-end 0.1 --runs " + path("runs2.csv") +
+                       " --out-dir " + path("o"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_THAT(r.output, HasSubstr("sweep: run 1's biceps.max_isometric_force=-5: "));
+    EXPECT_THAT(r.output, HasSubstr("max_isometric_force = -5 is out of range"));
+    EXPECT_FALSE(fs::exists(path("o")));
+    // Settings refused only together are that run's failure, reported in the summary; the
+    // others run.
+    std::ofstream(path("runs3.csv")) << "biceps.min_control,biceps.max_control\n0.01,1\n0.9,0.5\n";
+    r = run("sweep " + model() + " --t-end 0.1 --runs " + path("runs3.csv") + " --out-dir " +
+            path("p"));
     EXPECT_EQ(r.exit_code, 3);
-    const std::string summary = fileText(path("o") + "/summary.csv");
-    EXPECT_TRUE(contains(summary, "0,\"biceps.max_isometric_force=109\",\"\",0.1,completed"))
-        << summary;
-    EXPECT_TRUE(contains(summary, "max_isometric_force = -5 is out of range")) << summary;
+    const std::string summary = fileText(path("p") + "/summary.csv");
+    EXPECT_THAT(summary, HasSubstr("0,\"biceps.min_control=0.01 biceps.max_control=1\",\"\",0.1,"
+                                   "completed"));
+    EXPECT_THAT(summary, HasSubstr("max_control = 0.5 is out of range"));
 }
 
 /// The study arm with a second flexor: a copy of the biceps named "brachialis" with half its

@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,16 +20,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Six short runs of the study arm over its strength, one of them impossible (a negative
-/// strength).
+/// Six short runs of the study arm over its strength, the third impossible in its combination
+/// of settings (each valid alone: min_control above max_control), which only its run finds.
 std::vector<sweep::SweepRun> sixRuns() {
     std::vector<sweep::SweepRun> runs;
-    for (const char* force : {"60", "90", "-1", "150", "180", "210"}) {
+    for (const char* force : {"60", "90", "120", "150", "180", "210"}) {
         sweep::SweepRun run;
         run.number = runs.size();
         run.settings = {{"biceps.max_isometric_force", force}};
         runs.push_back(run);
     }
+    runs[2].settings.push_back({"biceps.min_control", "0.9"});
+    runs[2].settings.push_back({"biceps.max_control", "0.5"});
     return runs;
 }
 
@@ -76,7 +78,7 @@ TEST(SweepRunner, AFailingRunIsAnOutcomeAndTheOthersRun) {
     for (std::size_t k = 0; k < outcomes.size(); ++k) {
         EXPECT_EQ(outcomes[k].completed, k != 2) << "run " << k << ": " << outcomes[k].message;
     }
-    EXPECT_NE(outcomes[2].message.find("max_isometric_force"), std::string::npos)
+    EXPECT_NE(outcomes[2].message.find("max_control = 0.5 is out of range"), std::string::npos)
         << outcomes[2].message; // the message names what is wrong
     // A stronger biceps lifts the forearm further: the runs differ as their settings do.
     EXPECT_LT(outcomes[0].angle_rad.maximum, outcomes[5].angle_rad.maximum);
@@ -92,6 +94,27 @@ TEST(SweepRunner, StartsNoMoreThreadsThanRunsOrHardwareThreads) {
     const test::TempFolder folder("sweep_runner");
     const auto outcomes = sweep::runSweep(sixRuns(), summaryOnly(100000, folder.file("out")));
     EXPECT_EQ(outcomes.size(), 6u);
+}
+
+TEST(SweepRunner, ASettingOrOptionARunWouldRefuseStopsTheSweepBeforeItsFirstRun) {
+    const test::TempFolder folder("sweep_runner");
+    std::vector<sweep::SweepRun> runs = sixRuns();
+    runs[4].settings[0].second = "-5"; // a strength the model refuses
+    try {
+        sweep::runSweep(runs, summaryOnly(1, folder.file("a")));
+        ADD_FAILURE() << "a negative strength was run";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("sweep: run 4's biceps.max_isometric_force=-5: "),
+                  std::string::npos)
+            << e.what();
+    }
+    runs = sixRuns();
+    runs[1].settings[0].first = "biceps.max_isometric_forse";
+    EXPECT_THROW(sweep::runSweep(runs, summaryOnly(1, folder.file("b"))), std::invalid_argument);
+    runs = sixRuns();
+    runs[3].t_end_s = -1.0;
+    EXPECT_THROW(sweep::runSweep(runs, summaryOnly(1, folder.file("c"))), std::invalid_argument);
+    EXPECT_FALSE(fs::exists(folder.file("a"))); // refused before anything is written
 }
 
 TEST(SweepRunner, SummaryOnlyWritesNoTables) {

@@ -156,7 +156,9 @@ TEST_F(SweepShards, ResumeRunsOnlyTheRunsMissingFromTheRecord) {
 }
 
 TEST_F(SweepShards, AFailedRunIsRecordedAndNotRunAgain) {
-    overwrite("runs.csv", "biceps.max_isometric_force\n109\n-5\n");
+    // Each setting alone is valid (checked before the sweep starts); together the second row's
+    // min_control exceeds its max_control, which only its run finds.
+    overwrite("runs.csv", "biceps.min_control,biceps.max_control\n0.01,1\n0.9,0.5\n");
     const std::string command = "sweep " + test::modelPath("study_arm.osim") +
                                 " --t-end 0.1 --runs " + path("runs.csv") + " --out-dir " +
                                 path("s");

@@ -110,6 +110,19 @@ void validateOptions(const SimulationOptions& o) {
     }
 }
 
+/// A run from `t0_s` keeps at most kMaxSampleRows rows; refused before it starts.
+void requireRowsWithinTheLimit(const SimulationOptions& options, double t0_s) {
+    const double rows = std::ceil((options.t_end_s - t0_s) / options.output_interval_s) + 1;
+    if (!(rows <= static_cast<double>(kMaxSampleRows))) {
+        throw InvalidParameterError(
+            "simulation: " + formatNumber(options.t_end_s - t0_s) + " s sampled every " +
+            formatNumber(options.output_interval_s) + " s is " +
+            (rows < 1e15 ? std::to_string(static_cast<long long>(rows)) : formatNumber(rows, 3)) +
+            " rows; a run keeps at most " + std::to_string(kMaxSampleRows) +
+            ": give a longer output interval or a shorter run");
+    }
+}
+
 /// The options a run uses: the integrator resolved, every option and the model checked against
 /// the run's span from `t0_s`.
 SimulationOptions resolveRunOptions(const BuiltModel& model, double t0_s,
@@ -124,15 +137,7 @@ SimulationOptions resolveRunOptions(const BuiltModel& model, double t0_s,
                                     "time " +
                                     formatNumber(t0_s) + " s");
     }
-    const double rows = std::ceil((options.t_end_s - t0_s) / options.output_interval_s) + 1;
-    if (!(rows <= static_cast<double>(kMaxSampleRows))) {
-        throw InvalidParameterError(
-            "simulation: " + formatNumber(options.t_end_s - t0_s) + " s sampled every " +
-            formatNumber(options.output_interval_s) + " s is " +
-            (rows < 1e15 ? std::to_string(static_cast<long long>(rows)) : formatNumber(rows, 3)) +
-            " rows; a run keeps at most " + std::to_string(kMaxSampleRows) +
-            ": give a longer output interval or a shorter run");
-    }
+    requireRowsWithinTheLimit(options, t0_s);
     return options;
 }
 
@@ -322,6 +327,13 @@ IntegratorKind parseIntegratorKind(const std::string& name) {
     throw std::invalid_argument("--integrator " + name +
                                 ": allowed: auto, bs23-rosw, bs23, rk-merson, rk-feldberg, rk3, "
                                 "cpodes");
+}
+
+void checkSimulationOptions(const SimulationOptions& options) {
+    SimulationOptions resolved = options;
+    resolved.integrator = resolveIntegrator(options.integrator, options.accuracy);
+    validateOptions(resolved);
+    requireRowsWithinTheLimit(resolved, 0.0);
 }
 
 SimulationResult simulate(const BuiltModel& model, const SimulationOptions& options) {

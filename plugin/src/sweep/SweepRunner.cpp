@@ -112,6 +112,58 @@ SweepOutcome runOne(const SweepRun& run, const std::string& model_text,
 
 } // namespace
 
+namespace {
+
+/// Each distinct setting of the runs, applied alone to the model as its run would apply it: an
+/// unknown property or a value the model refuses stops the sweep before its first run, naming
+/// the first run that makes it. (Settings refused only together stay their run's failure.)
+void checkEverySetting(const std::vector<SweepRun>& runs, const std::string& model_text,
+                       const SweepOptions& options) {
+    std::set<std::pair<std::string, std::string>> seen;
+    std::vector<std::pair<std::pair<std::string, std::string>, std::size_t>> first_run_of;
+    for (const SweepRun& run : runs) { // in run order, so the first failing run is named
+        for (const auto& setting : run.settings) {
+            if (seen.insert(setting).second) {
+                first_run_of.emplace_back(setting, run.number);
+            }
+        }
+    }
+    for (const auto& [setting, run_number] : first_run_of) {
+        const std::string text = setting.first + "=" + setting.second;
+        try {
+            io::parseOsimText(model_text, options.model_path, {io::parsePropertySetting(text)});
+        } catch (const std::exception& e) {
+            throw std::invalid_argument("sweep: run " + std::to_string(run_number) + "'s " + text +
+                                        ": " + e.what() + "; no run was started");
+        }
+    }
+}
+
+/// The simulation options every run runs with (its own t_end, if it has one), checked as
+/// simulate() checks them, before the first run.
+void checkEveryRunsOptions(const std::vector<SweepRun>& runs, const SimulationOptions& shared) {
+    std::set<double> seen;
+    std::vector<std::pair<double, std::size_t>> first_run_of; // (t_end [s], run), in run order
+    for (const SweepRun& run : runs) {
+        const double t_end_s = run.t_end_s.value_or(shared.t_end_s);
+        if (seen.insert(t_end_s).second) {
+            first_run_of.emplace_back(t_end_s, run.number);
+        }
+    }
+    for (const auto& [t_end_s, run_number] : first_run_of) {
+        SimulationOptions options = shared;
+        options.t_end_s = t_end_s;
+        try {
+            checkSimulationOptions(options);
+        } catch (const std::exception& e) {
+            throw std::invalid_argument("sweep: run " + std::to_string(run_number) + ": " +
+                                        e.what() + "; no run was started");
+        }
+    }
+}
+
+} // namespace
+
 std::string readSweepModelText(const std::string& model_path) {
     std::ifstream file(model_path, std::ios::binary);
     if (!file) {
@@ -177,6 +229,8 @@ void checkSweep(const std::vector<SweepRun>& runs, const SweepOptions& options) 
         ModelSpec spec = probe;
         io::applyExcitationText(spec, excitation, "excitation", options.model_path);
     }
+    checkEverySetting(runs, model_text, options);
+    checkEveryRunsOptions(runs, options.simulation);
     if (!options.columns.empty()) {
         const Trajectory columns = makeTrajectory(BuiltModel(probe));
         for (const std::string& column : options.columns) {

@@ -132,4 +132,9 @@ SimulationResult simulate(const BuiltModel& model, const SimulationOptions& opti
 SimulationResult simulateFrom(const BuiltModel& model, const SimTK::State& initial_state,
                               const SimulationOptions& options);
 
+/// Throws InvalidParameterError, as simulate() does before it runs, for options it refuses: a
+/// t_end, output interval or accuracy out of range, an integrator option it does not have, or
+/// more rows than kMaxSampleRows from t = 0.
+void checkSimulationOptions(const SimulationOptions& options);
+
 } // namespace musclesim
