@@ -292,6 +292,30 @@ TEST_F(AppCli, AGnuplotThatStopsReadingIsAnErrorWithAMessage) {
     EXPECT_FALSE(fs::exists(path("o.png")));
 }
 
+TEST_F(AppCli, AFigureGnuplotCouldNotWriteWholeIsAnErrorAndNothingIsLeft) {
+    // A gnuplot that reports success but writes half a PNG (as on a full disk) and the rest of
+    // the image to its standard output (as where it cannot open the file): musclesim said
+    // "wrote", exit 0, and the image's bytes reached its own output.
+    fs::create_directories(path("bin"));
+    std::ofstream(path("bin/gnuplot"))
+        << "#!/bin/sh\n[ \"$1\" = --version ] && exit 0\n"
+           "out=$(sed -n \"s/^set output '\\(.*\\)'$/\\1/p\" | head -n 1)\n"
+           "printf '\\211PNG\\r\\n\\032\\n0123456789abcdef' > \"$out\"\n"
+           "printf 'IMAGE-BYTES-ON-STDOUT'\nexit 0\n";
+    fs::permissions(path("bin/gnuplot"), fs::perms::owner_all);
+    const Invocation r = run("run " + model() + " --t-end 0.2 --plot " + path("o.png"),
+                             "PATH=" + path("bin") + ":$PATH ");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("cannot write " + path("o.png") +
+                                    ": gnuplot could not write the figure whole"));
+    EXPECT_THAT(r.output, Not(HasSubstr("IMAGE-BYTES-ON-STDOUT")));
+    EXPECT_THAT(r.output, Not(HasSubstr("wrote " + path("o.png"))));
+    for (const auto& entry : fs::directory_iterator(m_dir)) { // neither it nor a partial file
+        EXPECT_EQ(entry.path().filename().string().find("o.png"), std::string::npos)
+            << entry.path();
+    }
+}
+
 TEST_F(AppCli, AMidRunFailureKeepsTheRowsAndSaysWhere) {
     // An absurd excitation from 0.5 s on drives the activation state to overflow: the integrator
     // cannot advance past 0.5 s.

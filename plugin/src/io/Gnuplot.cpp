@@ -42,6 +42,28 @@ bool writeWithoutSigpipe(std::FILE* pipe, const std::string& text) {
 }
 } // namespace
 
+namespace {
+
+/// Whether `path` holds a whole PNG (ending with its IEND chunk) or, `gif_expected`, a whole GIF
+/// (ending with its trailer byte): gnuplot reports no error when the disk fills up mid-image, and a
+/// file it could not open is never written at all.
+bool isCompleteImage(const std::string& path, bool gif_expected) {
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                         &std::fclose);
+    if (!file || std::fseek(file.get(), -12, SEEK_END) != 0) {
+        return false; // missing, or shorter than any image
+    }
+    unsigned char tail[12] = {};
+    if (std::fread(tail, 1, sizeof tail, file.get()) != sizeof tail) {
+        return false;
+    }
+    const bool png = tail[4] == 'I' && tail[5] == 'E' && tail[6] == 'N' && tail[7] == 'D';
+    const bool gif = tail[11] == 0x3B;
+    return gif_expected ? gif : png;
+}
+
+} // namespace
+
 namespace detail {
 
 std::string gnuplotQuoted(const std::string& text) {
@@ -62,12 +84,21 @@ void runGnuplotInto(const std::string& path, const char* what,
     // gnuplot draws into a temporary file beside the target, renamed when it succeeded, so a
     // reader never sees half a file (the same rule as io/AtomicFile.h).
     const std::string partial = path + ".partial-" + std::to_string(getpid());
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> pipe(popen("gnuplot", "w"), &pclose);
+    // Its standard output goes nowhere: where it cannot open the output file, gnuplot writes
+    // the image there instead (it would land in musclesim's own output).
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> pipe(popen("gnuplot > /dev/null", "w"),
+                                                         &pclose);
     if (!pipe) {
         throw PlotError("cannot start gnuplot to draw " + path);
     }
     const bool written = writeWithoutSigpipe(pipe.get(), script(partial));
     const int status = pclose(pipe.release());
+    const bool gif = path.size() >= 4 && path.compare(path.size() - 4, 4, ".gif") == 0;
+    if (written && status == 0 && !isCompleteImage(partial, gif)) {
+        std::remove(partial.c_str());
+        throw PlotError("cannot write " + path + ": gnuplot could not write the " + what +
+                        " whole (the folder is not writable, or the disk is full)");
+    }
     if (!written || status != 0) {
         std::remove(partial.c_str());
         throw PlotError("gnuplot failed drawing " + path + " (" +
