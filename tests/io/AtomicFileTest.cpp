@@ -87,6 +87,21 @@ TEST(AtomicFile, AProcessKilledWhileWritingLeavesTheOldFileWhole) {
     ASSERT_EQ(others.size(), 1u);
     EXPECT_EQ(others[0].rfind("table.csv.partial-", 0), 0u) << others[0];
     EXPECT_EQ(fileText(folder.file(others[0])), "new content, first half");
+
+    // The next write of the same file removes what the killed writer left, and leaves another
+    // host's temporary file (it may still be writing, on a shared folder) and a live writer's.
+    const std::string other_host = target + ".partial-otherhost-" + std::to_string(child);
+    // "table.csv.partial-<host>-": this host's, and the pid of a process that runs (the test's
+    // parent).
+    const std::string this_host = folder.file(others[0].substr(0, others[0].rfind('-') + 1));
+    const std::string live = this_host + std::to_string(getppid());
+    std::ofstream(other_host) << "another host's";
+    std::ofstream(live) << "a running writer's";
+    io::writeTextFileAtomically(target, "newer content\n");
+    EXPECT_EQ(fileText(target), "newer content\n");
+    EXPECT_FALSE(fs::exists(folder.file(others[0])));
+    EXPECT_TRUE(fs::exists(other_host));
+    EXPECT_TRUE(fs::exists(live)) << live;
 }
 
 TEST(AtomicFile, AFinishedWriteReplacesTheFileAndLeavesNoTemporary) {

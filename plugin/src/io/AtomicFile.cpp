@@ -1,16 +1,61 @@
 #include "musclesim/io/AtomicFile.h"
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <sys/types.h>
 #include <unistd.h>
 
 namespace musclesim::io {
 
+namespace {
+
+std::string hostName() {
+    char name[256] = {};
+    if (gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') {
+        return "host";
+    }
+    for (char* c = name; *c; ++c) {
+        *c = *c == '/' || *c == '-' ? '_' : *c; // one file-name part, split at its last '-'
+    }
+    return name;
+}
+
+} // namespace
+
+std::string partialPathFor(const std::string& path) {
+    return path + ".partial-" + hostName() + "-" + std::to_string(getpid());
+}
+
+void removeStalePartials(const std::string& path) {
+    const std::filesystem::path target(path);
+    const std::string prefix = target.filename().string() + ".partial-" + hostName() + "-";
+    std::error_code error;
+    const std::filesystem::path folder =
+        target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+    for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+        const std::string name = entry.path().filename().string();
+        if (name.compare(0, prefix.size(), prefix) != 0) {
+            continue;
+        }
+        const std::string pid_text = name.substr(prefix.size());
+        if (pid_text.empty() || pid_text.size() > 9 ||
+            pid_text.find_first_not_of("0123456789") != std::string::npos) {
+            continue;
+        }
+        const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+        if (pid != getpid() && kill(pid, 0) != 0 && errno == ESRCH) {
+            std::filesystem::remove(entry.path(), error);
+        }
+    }
+}
+
 void writeFileAtomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
-    // Same directory, so the rename is atomic; the pid keeps concurrent writers apart.
-    const std::string temporary = path + ".partial-" + std::to_string(getpid());
+    // Same directory, so the rename is atomic.
+    removeStalePartials(path);
+    const std::string temporary = partialPathFor(path);
     std::FILE* file = std::fopen(temporary.c_str(), "w");
     if (!file) {
         throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));

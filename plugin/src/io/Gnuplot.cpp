@@ -2,6 +2,7 @@
 
 #include "Gnuplot.h"
 
+#include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/Plot.h"
 
 #include <cerrno>
@@ -83,7 +84,8 @@ void runGnuplotInto(const std::string& path, const char* what,
     }
     // gnuplot draws into a temporary file beside the target, renamed when it succeeded, so a
     // reader never sees half a file (the same rule as io/AtomicFile.h).
-    const std::string partial = path + ".partial-" + std::to_string(getpid());
+    removeStalePartials(path);
+    const std::string partial = partialPathFor(path);
     // Its standard output goes nowhere: where it cannot open the output file, gnuplot writes
     // the image there instead (it would land in musclesim's own output).
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> pipe(popen("gnuplot > /dev/null", "w"),

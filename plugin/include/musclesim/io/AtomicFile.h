@@ -12,7 +12,17 @@ mid-write leaves at most the temporary file, never a truncated file under the fi
 
 namespace musclesim::io {
 
-/// Calls `write` with a stream on a temporary file beside `path`, then renames it to `path`.
+/// The temporary file beside `path` that this process writes it into:
+/// `<path>.partial-<host>-<pid>` (host and pid keep concurrent writers apart, also on a cluster's
+/// shared folder).
+std::string partialPathFor(const std::string& path);
+
+/// Removes the temporary files of `path` that processes of this host left when they were killed
+/// (their pid no longer runs); another host's are left alone, as they may still be writing.
+void removeStalePartials(const std::string& path);
+
+/// Calls `write` with a stream on a temporary file beside `path`, then renames it to `path`
+/// (first removing what killed writers of `path` left, removeStalePartials).
 /// Throws std::runtime_error naming `path` if the file cannot be written or renamed (the
 /// temporary file is removed).
 void writeFileAtomically(const std::string& path, const std::function<void(std::FILE*)>& write);
