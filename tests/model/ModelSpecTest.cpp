@@ -86,6 +86,17 @@ TEST(ModelSpecValidation, TheErrorCarriesTheElementsKindAndName) {
               std::make_pair(Kind::Model, std::string("bicep_curl")));
 }
 
+TEST(ModelSpecValidation, RefusesTwoReflexesOfAMuscleWithOneName) {
+    // Their outputs are named after them: two columns of one name.
+    EXPECT_EQ(errorOf([](ModelSpec& m) {
+                  const auto law = std::make_shared<ToyReflexLaw>(ToyReflexLaw::Parameters{});
+                  m.muscles[0].reflexes.push_back({"r", law, 0.0, 0.0});
+                  m.muscles[0].reflexes.push_back({"r", law, 0.0, 0.0});
+              }),
+              "muscle 'biceps': reflex 'r' is the name of another of its reflexes; each needs its "
+              "own (its outputs are named after it)");
+}
+
 TEST(ModelSpecValidation, RefusesAJointLoopNotConnectedToGround) {
     EXPECT_EQ(errorOf([](ModelSpec& m) {
                   m.joints[0].parent_body = "radius"; // humerus <- radius <- humerus

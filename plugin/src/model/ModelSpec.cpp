@@ -158,10 +158,15 @@ bool isPinCoordinate(const std::string& coordinate, const std::vector<PinJointSp
 /// has activation dynamics (with activation equal to the excitation, a reflex reading the
 /// muscle's own fiber would define the activation by itself).
 void validateReflexes(const MuscleSpec& m, const std::vector<PinJointSpec>& joints) {
+    std::set<std::string> names;
     for (const ReflexSpec& reflex : m.reflexes) {
         const auto failReflex = [&](const std::string& message) {
             fail(ModelElementKind::Muscle, m.name, "reflex '" + reflex.name + "'" + message);
         };
+        if (!names.insert(reflex.name).second) {
+            failReflex(" is the name of another of its reflexes; each needs its own (its outputs "
+                       "are named after it)");
+        }
         if (!reflex.law) {
             failReflex(" has no law");
         }
