@@ -117,17 +117,25 @@ template <class OwnIntegrator> IntegratorStatistics countsOf(const OwnIntegrator
     return s;
 }
 
+/// What musclesim's own integrators share of the run's settings: the tolerance, whether
+/// prescribed motion needs re-prescribing, the plain-code derivative and the largest step.
+template <class OwnIntegrator>
+void configureOwnIntegrator(OwnIntegrator& integrator, const SimulationOptions& options,
+                            const SystemTraits& traits) {
+    integrator.setAccuracy(calcRunTolerance(options));
+    integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
+    integrator.setExplicitDerivative(traits.derivative);
+    if (std::isfinite(options.max_step_s)) {
+        integrator.setMaximumStepSize(options.max_step_s);
+    }
+}
+
 class BogackiShampineStepper final : public Stepper {
 public:
     BogackiShampineStepper(const System& system, const SimulationOptions& options,
                            const SystemTraits& traits)
         : m_integrator(system) {
-        m_integrator.setAccuracy(calcRunTolerance(options));
-        m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
-        m_integrator.setExplicitDerivative(traits.derivative);
-        if (std::isfinite(options.max_step_s)) {
-            m_integrator.setMaximumStepSize(options.max_step_s);
-        }
+        configureOwnIntegrator(m_integrator, options, traits);
     }
     void advanceTo(double t_report_s,
                    const std::function<void(const State&)>& after_step) override {
@@ -147,17 +155,12 @@ private:
     BogackiShampineIntegrator m_integrator;
 };
 
-class StiffnessSwitchingStepper final : public Stepper {
+class BogackiShampineRosenbrockStepper final : public Stepper {
 public:
-    StiffnessSwitchingStepper(const System& system, const SimulationOptions& options,
-                              const SystemTraits& traits)
+    BogackiShampineRosenbrockStepper(const System& system, const SimulationOptions& options,
+                                     const SystemTraits& traits)
         : m_integrator(system) {
-        m_integrator.setAccuracy(calcRunTolerance(options));
-        m_integrator.setPrescribedMotionIsSteady(traits.motion_is_steady);
-        m_integrator.setExplicitDerivative(traits.derivative);
-        if (std::isfinite(options.max_step_s)) {
-            m_integrator.setMaximumStepSize(options.max_step_s);
-        }
+        configureOwnIntegrator(m_integrator, options, traits);
         m_integrator.setStateHasHistory(traits.state_has_history);
         m_integrator.setReportStage(traits.report_stage);
     }
@@ -186,7 +189,7 @@ std::unique_ptr<Stepper> makeStepper(const System& system, const SimulationOptio
         return std::make_unique<BogackiShampineStepper>(system, options, traits);
     }
     if (options.integrator == IntegratorKind::BogackiShampineRosenbrock) {
-        return std::make_unique<StiffnessSwitchingStepper>(system, options, traits);
+        return std::make_unique<BogackiShampineRosenbrockStepper>(system, options, traits);
     }
     return std::make_unique<SimbodyStepper>(options.integrator, system, options);
 }
