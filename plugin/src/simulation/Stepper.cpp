@@ -77,10 +77,15 @@ protected:
         m_integrator->setFinalTime(t_stop_s);
         // Simbody keeps some counts across initialize(); each segment reports its own.
         m_integrator->resetAllStatistics();
+        m_initialized = false;
         m_integrator->initialize(state);
+        m_initialized = true;
     }
     IntegratorStatistics getSegmentStatistics() const override {
         IntegratorStatistics s;
+        if (!m_initialized) {
+            return s; // its first evaluation failed: no counts to ask for (CPodes asserts)
+        }
         s.steps_taken = m_integrator->getNumStepsTaken();
         s.steps_attempted = m_integrator->getNumStepsAttempted();
         s.derivative_evaluations = m_integrator->getNumRealizations();
@@ -106,6 +111,7 @@ private:
         throw std::invalid_argument("not one of Simbody's integrators");
     }
     std::unique_ptr<Integrator> m_integrator;
+    bool m_initialized = false; ///< the last initialize() returned (did not throw)
 };
 
 /// The step and evaluation counts of one of musclesim's own integrators.
