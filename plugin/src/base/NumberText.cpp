@@ -19,11 +19,18 @@ std::string formatNumber(double value, int significant_digits) {
     return std::string(buffer.data(), result.ptr);
 }
 
-std::optional<double> parseNumber(std::string_view text) {
-    // from_chars takes no leading '+' (strtod and OpenSim's files do).
+namespace {
+/// `text` without the leading '+' that from_chars does not take (strtod and OpenSim's files do).
+std::string_view withoutPlusSign(std::string_view text) {
     if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') {
         text.remove_prefix(1);
     }
+    return text;
+}
+} // namespace
+
+std::optional<double> parseNumber(std::string_view text) {
+    text = withoutPlusSign(text);
     double value = 0.0;
     const char* end = text.data() + text.size();
     const auto result = std::from_chars(text.data(), end, value);
@@ -34,10 +41,7 @@ std::optional<double> parseNumber(std::string_view text) {
 }
 
 std::string whyNotANumber(std::string_view text) {
-    std::string_view digits = text;
-    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+') {
-        digits.remove_prefix(1);
-    }
+    const std::string_view digits = withoutPlusSign(text);
     double value = 0.0;
     const char* end = digits.data() + digits.size();
     const auto result = std::from_chars(digits.data(), end, value);
