@@ -34,10 +34,10 @@ struct IntegrationChoiceText {
     IntegratorKind integratorKind() const;
     std::optional<ActivationFormulation> activationFormulation() const;
     /// Sets both once the command line is parsed.
-    void applyTo(IntegratorKind& integrator,
-                 std::optional<ActivationFormulation>& activation_formulation) const {
-        integrator = integratorKind();
-        activation_formulation = activationFormulation();
+    void applyTo(IntegratorKind& chosen_integrator,
+                 std::optional<ActivationFormulation>& chosen_formulation) const {
+        chosen_integrator = integratorKind();
+        chosen_formulation = activationFormulation();
     }
 };
 

@@ -7,6 +7,7 @@
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/physics/Excitation.h"
 #include "musclesim/physics/functions/ClosedFormFunctions.h"
+#include "musclesim/physics/reflexes/ReflexLaw.h"
 #include "musclesim/simulation/Simulation.h"
 
 #include <gmock/gmock.h>
@@ -57,6 +58,25 @@ TEST(RunBudget, AModelFarStifferThanPhysiologicalStopsAtItsStepBudgetKeepingItsR
     EXPECT_THAT(result.failure_message, HasSubstr("more than 1e+05 steps, the budget"));
     EXPECT_GE(result.trajectory.getNumRows(), 1u); // the initial row at least is kept
     EXPECT_LE(result.statistics.steps_taken, kStepBudgetBase + kStepBudgetPerSecond * 0.001 + 1);
+}
+
+TEST(RunBudget, AStiffModelWithADelayedReflexStopsAtItsBudgetWithinOneDelay) {
+    // Each delay line keeps every step of the last delay and each copy of the State copies it:
+    // with 1e20 N the steps shrink until every step copies all the steps before it, and the run
+    // slowed without end (100,000 steps of 0.05 s, each copying up to 100,000 entries).
+    ArmParameters arm = studyArmParameters();
+    arm.max_isometric_force_N = 1e20;
+    ModelSpec spec = makeArmModel(arm);
+    spec.muscles[0].reflexes.push_back(
+        {"toy", std::make_shared<ToyReflexLaw>(ToyReflexLaw::Parameters{1.0}), 0.02});
+    SimulationOptions options;
+    options.integrator = IntegratorKind::BogackiShampineRosenbrock;
+    options.t_end_s = 0.05;
+    const SimulationResult result = simulate(BuiltModel(spec), options);
+    EXPECT_FALSE(result.completed);
+    EXPECT_THAT(result.failure_message,
+                HasSubstr("more than 2000 steps within one reflex delay (20 ms)"));
+    EXPECT_LE(result.statistics.steps_taken, kMaxStepsPerReflexDelay + 1);
 }
 
 /// Every value of every row is finite.

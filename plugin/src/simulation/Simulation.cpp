@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -227,27 +228,49 @@ void requireFiniteState(const State& state) {
 }
 
 /// Stops a run that takes more steps than its budget (kStepBudgetBase + kStepBudgetPerSecond per
-/// simulated second), naming the budget; called with every accepted state.
+/// simulated second, and at most kMaxStepsPerReflexDelay within a span of the shortest reflex
+/// delay: Simulation.h says why).
 class StepBudget {
 public:
-    explicit StepBudget(double duration_s)
-        : m_budget(kStepBudgetBase + kStepBudgetPerSecond * duration_s) {}
+    StepBudget(double duration_s, double shortest_delay_s)
+        : m_budget(kStepBudgetBase + kStepBudgetPerSecond * duration_s),
+          m_delay_s(shortest_delay_s) {}
 
     void operator()(const State& state) {
+        const double t_s = state.getTime();
         if (++m_steps > m_budget) {
             throw std::runtime_error(
                 "more than " + formatNumber(m_budget, 3) +
                 " steps, the budget of a run this long (" + formatNumber(kStepBudgetBase, 3) +
                 " + " + formatNumber(kStepBudgetPerSecond, 3) +
-                " per simulated second), by t = " + formatNumber(state.getTime()) +
-                " s: the model is far stiffer than a physiological one (check its forces and "
-                "masses) or the accuracy is too tight");
+                " per simulated second), by t = " + formatNumber(t_s) + " s: " + kStiffCauses);
+        }
+        // Spans of one delay, each from the first step past the previous span's end: the delay
+        // lines hold the steps of at most two such spans.
+        if (std::isfinite(m_delay_s)) {
+            if (t_s - m_span_start_s >= m_delay_s) {
+                m_span_start_s = t_s;
+                m_steps_in_span = 0;
+            }
+            if (++m_steps_in_span > kMaxStepsPerReflexDelay) {
+                throw std::runtime_error(
+                    "more than " + formatNumber(kMaxStepsPerReflexDelay, 6) +
+                    " steps within one reflex delay (" + formatNumber(m_delay_s * 1e3, 3) +
+                    " ms), the budget of a model with delayed reflexes, by t = " +
+                    formatNumber(t_s) + " s: " + kStiffCauses);
+            }
         }
     }
 
 private:
+    static constexpr const char* kStiffCauses =
+        "the model is far stiffer than a physiological one (check its forces and masses) or "
+        "the accuracy is too tight";
     double m_budget;
+    double m_delay_s;
     double m_steps = 0;
+    double m_span_start_s = -std::numeric_limits<double>::infinity();
+    double m_steps_in_span = 0;
 };
 
 /// The integration in segments between the times some excitation jumps. At a jump a segment
@@ -388,7 +411,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
         return sampler.sample(state);
     };
     ClampReporter reportClamps(model, result.warnings);
-    StepBudget budget(t_end - t0);
+    StepBudget budget(t_end - t0, model.getShortestReflexDelay());
     const std::function<void(const State&)> after_step = [&](const State& state) {
         requireFiniteState(state);
         reportClamps(state);

@@ -54,10 +54,14 @@ constexpr double kDefaultAccuracy = 1e-5;
 /// kMaxSampleRows rows (more is refused before the run starts, naming the rows it would have),
 /// and at most kStepBudgetBase + kStepBudgetPerSecond steps per simulated second (past it the
 /// run stops, keeping its rows: a model that needs more is stiffer than any physiological
-/// one, and the study's run takes about 1,500 steps in 10 s).
+/// one, and the study's run takes about 1,000 steps in 10 s: benchmarks/RESULTS.md). A model
+/// with delayed reflexes also takes at most kMaxStepsPerReflexDelay steps within any one span
+/// of its shortest delay: each delay line keeps every step of the last delay, and every copy
+/// of the State copies them, so more steps there would make each step slower without bound.
 constexpr std::size_t kMaxSampleRows = 10'000'000;
 constexpr double kStepBudgetBase = 100'000;
 constexpr double kStepBudgetPerSecond = 100'000;
+constexpr double kMaxStepsPerReflexDelay = 2'000;
 
 struct SimulationOptions {
     double t_end_s = 10.0;           ///< simulated time [s], > 0
