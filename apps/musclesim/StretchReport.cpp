@@ -146,21 +146,31 @@ io::Figure peakSpeedFigure(const ClinicalStretchResult& result, const std::strin
     return figure;
 }
 
+/// `value` with all its digits, or an empty field where there is none (no onset): the CSV
+/// convention for a missing value, which pandas and R read as NaN.
+std::string csvField(double value) {
+    if (std::isnan(value)) {
+        return "";
+    }
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    return text;
+}
+
 std::string formatSummaryCsv(const ClinicalStretchResult& result) {
     std::ostringstream out;
     out << "speed_degps,onset_time_s,onset_angle_deg,onset_in_constant_speed,"
            "peak_reflex_torque_Nm,peak_reflex_torque_angle_deg,plateau_reflex_torque_Nm,"
            "peak_resistance_Nm,peak_passive_resistance_Nm,completed\n";
-    char line[512];
     for (const StretchTrial& trial : result.trials) {
-        const double passive_peak = trial.peak_passive_resistance_Nm;
-        std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
-                      trial.speed_radps * kRadToDeg, trial.onset_time_s,
-                      trial.onset_angle_rad * kRadToDeg, trial.onset_in_constant_speed ? 1 : 0,
-                      trial.peak_reflex_torque_Nm, trial.peak_reflex_torque_angle_rad * kRadToDeg,
-                      trial.plateau_reflex_torque_Nm, trial.peak_resistance_Nm, passive_peak,
-                      trial.passive.completed && trial.reflex.completed ? 1 : 0);
-        out << line;
+        out << csvField(trial.speed_radps * kRadToDeg) << ',' << csvField(trial.onset_time_s) << ','
+            << csvField(trial.onset_angle_rad * kRadToDeg) << ','
+            << (trial.onset_in_constant_speed ? 1 : 0) << ','
+            << csvField(trial.peak_reflex_torque_Nm) << ','
+            << csvField(trial.peak_reflex_torque_angle_rad * kRadToDeg) << ','
+            << csvField(trial.plateau_reflex_torque_Nm) << ',' << csvField(trial.peak_resistance_Nm)
+            << ',' << csvField(trial.peak_passive_resistance_Nm) << ','
+            << (trial.passive.completed && trial.reflex.completed ? 1 : 0) << '\n';
     }
     return out.str();
 }

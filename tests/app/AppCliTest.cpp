@@ -871,6 +871,20 @@ TEST_F(AppCli, AStoSaysWhatProducedItAndItsCommandReproducesIt) {
     EXPECT_NE(io::readSto(path("q.sto")).getMetadata("musclesim_model_fnv1a64"), hash);
 }
 
+TEST_F(AppCli, AStretchWithoutOnsetLeavesItsOnsetFieldsEmptyNotNaN) {
+    // A threshold the reflex never reaches: no onset, which the summary wrote as "nan" with exit
+    // 0; an empty field is the CSV's missing value (pandas and R read it as NaN).
+    const std::string out = path("no_onset");
+    const Invocation r = run("stretch " + std::string(MUSCLESIM_MODELS_DIR) +
+                             "/study_arm.osim --speeds 90 --hold-before 0.05 --hold-after 0.05 " +
+                             "--reflex tsrt:threshold_deg=90,stretch=decreasing " +
+                             "--onset-threshold 1e3 --out-dir " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string summary = test::fileText(out + "/stretch_summary.csv");
+    EXPECT_THAT(summary, HasSubstr("\n90,,,0,")) << summary;
+    EXPECT_THAT(summary, Not(HasSubstr("nan"))) << summary;
+}
+
 TEST_F(AppCli, StretchTestsTheArmAndWritesTablesSummaryAndFigures) {
     const std::string models = MUSCLESIM_MODELS_DIR;
     const std::string out = path("stretch");
@@ -918,6 +932,10 @@ TEST_F(AppCli, StretchTestsTheArmAndWritesTablesSummaryAndFigures) {
         {"--onset-threshold 0", "it must be > 0"},
         {"--corner 0", "--corner: 0 is not allowed; it must be > 0 s"},
         {"--coordinate shoulder_coord_0", "coordinate 'shoulder_coord_0' is locked"},
+        // Runs beyond the row limit are refused before the first run, naming speed and holds
+        // (they were refused by the run itself, after the folder was made).
+        {"--speeds 1e-9", "the run at speed 1e-09 deg/s lasts 100000000001.54997 s"},
+        {"--hold-after 1e9", "hold_after 1e+09 s): simulation: 1000000007.2166667 s sampled"},
     };
     for (const auto& [options, message] : bad) {
         const Invocation b =
@@ -956,6 +974,10 @@ TEST_F(AppCli, PendulumDropsTheArmWithAndWithoutReflexes) {
         {"--release 30 --swing-threshold 0", "--swing-threshold: 0 is not allowed"},
         {"--release 30 --format xml", "--format xml: allowed: csv or sto"},
         {"--release ninety", "--release"},
+        // A run beyond the row limit is refused before the first run, naming the option (it
+        // was refused by the run itself, after the folder was made).
+        {"--release 30 --duration 1e9", "pendulum test: duration [s] = 1e+09: simulation: 1e+09 "
+                                        "s sampled every 0.005 s is 200000000001 rows"},
     };
     for (const auto& [options, message] : bad) {
         const Invocation b = run("pendulum " + posed + " " + options + " --out-dir " + out + "2");

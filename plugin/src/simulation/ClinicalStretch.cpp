@@ -49,6 +49,26 @@ void validateOptions(const ClinicalStretchOptions& options) {
     requireParameter(std::isfinite(options.onset_threshold) && options.onset_threshold > 0.0,
                      kComponent, "onset_threshold", options.onset_threshold,
                      "> 0 (a normalized excitation)");
+    // Each speed's runs within the run limits (rows), refused before the first run starts.
+    for (double speed : options.speeds_radps) {
+        RampAndHoldParameters ramp;
+        ramp.from_rad = options.from_rad;
+        ramp.to_rad = options.to_rad;
+        ramp.speed_radps = speed;
+        ramp.start_s = options.hold_before_s;
+        ramp.corner_s = options.corner_s;
+        SimulationOptions simulation = options.simulation;
+        simulation.t_end_s = RampAndHold(ramp).getMoveEnd() + options.hold_after_s;
+        try {
+            checkSimulationOptions(simulation);
+        } catch (const InvalidParameterError& e) {
+            throw InvalidParameterError(
+                std::string(kComponent) + ": the run at speed " + formatNumber(inDegrees(speed)) +
+                " deg/s lasts " + formatNumber(simulation.t_end_s) + " s (hold_before " +
+                formatNumber(options.hold_before_s) + " s, the move, hold_after " +
+                formatNumber(options.hold_after_s) + " s): " + e.what());
+        }
+    }
 }
 
 /// Linear interpolation of `values` (one per row of `times`) at `t_s` within the rows.

@@ -17,6 +17,14 @@ PinJointSpec& releasedJoint(ModelSpec& spec, const PendulumDropOptions& options)
                      options.release_rad * 180.0 / M_PI, "finite");
     requireParameter(std::isfinite(options.duration_s) && options.duration_s > 0.0, kComponent,
                      "duration [s]", options.duration_s, "> 0");
+    SimulationOptions simulation = options.simulation;
+    simulation.t_end_s = options.duration_s;
+    try {
+        checkSimulationOptions(simulation); // its rows within the run limit, before any run
+    } catch (const InvalidParameterError& e) {
+        throw InvalidParameterError(std::string(kComponent) + ": duration [s] = " +
+                                    formatNumber(options.duration_s) + ": " + e.what());
+    }
     requireParameter(
         std::isfinite(options.swing_threshold_rad) && options.swing_threshold_rad > 0.0, kComponent,
         "swing_threshold [deg]", options.swing_threshold_rad * 180.0 / M_PI, "> 0");
