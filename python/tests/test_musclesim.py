@@ -55,8 +55,11 @@ def test_accuracy_is_calibrated_per_integrator_as_in_the_app(tmp_path):
 
 
 @pytest.mark.parametrize("integrator, accuracy, message", [
-    ("auto", 2.0, "accuracy = 2 is out of range; allowed: 0 < accuracy < 1"),
-    ("auto", 0.0, "0 < accuracy < 1"),
+    ("auto", 2.0, "accuracy = 2 is out of range; allowed: 1e-10 to 0.001 \\(the settings the "
+                  "accuracy study calibrates\\)"),
+    ("auto", 0.0, "accuracy = 0 is out of range"),
+    ("auto", 0.1, "accuracy = 0.1 is out of range"),  # ended the arm on the far side, no warning
+    ("rk-merson", 1e-20, "accuracy = 1e-20 is out of range"),
     ("euler", 1e-5, "--integrator euler: allowed: auto, bs23-rosw"),
 ])
 def test_integrator_tolerance_refuses_what_the_app_refuses(integrator, accuracy, message):
@@ -140,6 +143,12 @@ def test_reflexes_and_clamp_as_in_the_app(tmp_path):
     (lambda m: m.simulate(integrator="euler"), "euler"),
     (lambda m: m.simulate(reflexes=["toy:gain=-1"]), "gain = -1 is out of range"),
     (lambda m: m.get("biceps.colour"), "has no property 'biceps.colour'"),
+    # The physical ranges, as the app and a model file meet them.
+    (lambda m: m.set("biceps.optimal_fiber_length", 1e-300),
+     "optimal_fiber_length = 1e-300 is out of range; allowed: 0.0001 m to 10 m"),
+    (lambda m: m.set("biceps.max_isometric_force", 1e30), "allowed: 0.001 N to 1e\\+06 N"),
+    (lambda m: m.set("/jointset/elbow/elbow_coord_0.default_value", 1e300),
+     "default_value = 1e\\+300 rad is out of range"),
 ])
 def test_bad_input_raises_the_apps_message(call, message):
     model = musclesim.Model(STUDY_ARM)

@@ -1,6 +1,7 @@
 // ModelSpec validation as a whole, and the builder's frames and inertias against OpenSim's
 // conventions.
 
+#include "musclesim/base/PhysicalRange.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/model/BuiltModel.h"
 
@@ -55,6 +56,52 @@ TEST(ModelSpecValidation, NamesTheElementAndField) {
               "tendon_slack_length > 0 m");
     // Zero inertia is allowed (OpenSim's README arm has point masses).
     EXPECT_EQ(errorOf([](ModelSpec& m) { m.bodies[0].inertia_kgm2 = {0, 0, 0, 0, 0, 0}; }),
+              "(no error)");
+}
+
+TEST(ModelSpecValidation, RefusesWhatNoAnimalHasWithTheRangeNamed) {
+    // Each value here ran: to a crash (a fiber of 1e-300 m), without end (1e30 N), or to
+    // garbage with success (an angle of 1e300 rad). The ranges: base/PhysicalRange.h.
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.muscles[0].parameters.optimal_fiber_length = 1e-300; }),
+              "muscle 'biceps': biceps: optimal_fiber_length = 1e-300 is out of range; allowed: "
+              "0.0001 m to 10 m (a muscle's or tendon's length)");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.muscles[0].parameters.max_isometric_force = 1e30; }),
+              "muscle 'biceps': biceps: max_isometric_force = 1e+30 is out of range; allowed: "
+              "0.001 N to 1e+06 N (a muscle's force)");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.muscles[0].parameters.tendon_slack_length = 20.0; }),
+              "muscle 'biceps': biceps: tendon_slack_length = 20 is out of range; allowed: "
+              "0.0001 m to 10 m (a muscle's or tendon's length)");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.joints[1].default_value_rad = 1e300; }),
+              "joint 'elbow': elbow_coord_0.default_value = 1e+300 rad is out of range; allowed: "
+              "-1000 rad to 1000 rad (an angle)");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.bodies[1].mass_kg = 1e-9; }),
+              "body 'radius': mass = 1e-09 kg is out of range; allowed: 1e-06 kg to 10000 kg (a "
+              "body's mass)");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.bodies[1].mass_center_m[1] = 1e3; }),
+              "body 'radius': mass_center = (0, 1000, 0) m is out of range; allowed: each "
+              "component -100 m to 100 m (a position)");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.gravity_mps2[1] = -1e9; }),
+              "model 'bicep_curl': gravity = (0, -1e+09, 0) m/s^2 is out of range; allowed: each "
+              "component -1000 m/s^2 to 1000 m/s^2 (gravity)");
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.muscles[0].path[0].location_m[0] = -500.0; }),
+              "muscle 'biceps': path point 'origin' location = (-500, 0.32, 0) m is out of "
+              "range; allowed: each component -100 m to 100 m (a position)");
+    const auto law = std::make_shared<ToyReflexLaw>(ToyReflexLaw::Parameters{});
+    EXPECT_EQ(errorOf([&](ModelSpec& m) {
+                  m.muscles[0].reflexes.push_back({"r", law, 0.0, 1e-300});
+              }),
+              "muscle 'biceps': reflex 'r': lag = 1e-300 s; allowed: 0 (none) or 0.0001 s to "
+              "1000 s (a time constant)");
+    EXPECT_EQ(errorOf([&](ModelSpec& m) {
+                  m.muscles[0].reflexes.push_back({"r", law, 1e4, 0.0});
+              }),
+              "muscle 'biceps': reflex 'r': delay = 10000 s; allowed: 0 (none) or 0.0001 s to "
+              "1000 s (a transmission delay)");
+    // Both ends of a range are in it.
+    EXPECT_EQ(errorOf([](ModelSpec& m) {
+                  m.muscles[0].parameters.max_isometric_force = kMuscleForceRange.max;
+                  m.bodies[1].mass_kg = kBodyMassRange.min;
+              }),
               "(no error)");
 }
 

@@ -4,6 +4,7 @@
 // at the first non-finite state or output, instead of writing inf and NaN with success.
 
 #include "musclesim/base/ParameterError.h"
+#include "musclesim/base/PhysicalRange.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/physics/Excitation.h"
 #include "musclesim/physics/functions/ClosedFormFunctions.h"
@@ -45,28 +46,34 @@ TEST(RunBudget, ATableLongerThanTheRowLimitIsRefusedBeforeTheRun) {
     EXPECT_THAT(refusalOf(options), HasSubstr("is 10000001 rows"));
 }
 
-TEST(RunBudget, AModelFarStifferThanPhysiologicalStopsAtItsStepBudgetKeepingItsRows) {
+/// The stiffest arm the physical ranges allow (base/PhysicalRange.h): the largest muscle force on
+/// the lightest forearm. It takes about 1.6 million steps a simulated second.
+ArmParameters stiffestArm() {
     ArmParameters arm = studyArmParameters();
-    arm.max_isometric_force_N = 1e30; // it ran without end
-    const BuiltModel model(makeArmModel(arm));
+    arm.max_isometric_force_N = kMuscleForceRange.max;
+    arm.radius_mass_kg = kBodyMassRange.min;
+    arm.radius_inertia_kgm2 = 1e-9;
+    return arm;
+}
+
+TEST(RunBudget, AModelFarStifferThanPhysiologicalStopsAtItsStepBudgetKeepingItsRows) {
+    const BuiltModel model(makeArmModel(stiffestArm()));
     SimulationOptions options;
     options.integrator = IntegratorKind::BogackiShampineRosenbrock;
-    options.t_end_s = 0.001;
-    options.output_interval_s = 1e-4;
+    options.t_end_s = 0.1;
+    options.output_interval_s = 1e-3;
     const SimulationResult result = simulate(model, options);
     EXPECT_FALSE(result.completed);
-    EXPECT_THAT(result.failure_message, HasSubstr("more than 1e+05 steps, the budget"));
+    EXPECT_THAT(result.failure_message, HasSubstr("more than 1.1e+05 steps, the budget"));
     EXPECT_GE(result.trajectory.getNumRows(), 1u); // the initial row at least is kept
-    EXPECT_LE(result.statistics.steps_taken, kStepBudgetBase + kStepBudgetPerSecond * 0.001 + 1);
+    EXPECT_LE(result.statistics.steps_taken, kStepBudgetBase + kStepBudgetPerSecond * 0.1 + 1);
 }
 
 TEST(RunBudget, AStiffModelWithADelayedReflexStopsAtItsBudgetWithinOneDelay) {
     // Each delay line keeps every step of the last delay and each copy of the State copies it:
-    // with 1e20 N the steps shrink until every step copies all the steps before it, and the run
-    // slowed without end (100,000 steps of 0.05 s, each copying up to 100,000 entries).
-    ArmParameters arm = studyArmParameters();
-    arm.max_isometric_force_N = 1e20;
-    ModelSpec spec = makeArmModel(arm);
+    // with tiny steps every step copied all the steps before it, and the run slowed without end
+    // (105,000 steps, each copying up to 105,000 entries).
+    ModelSpec spec = makeArmModel(stiffestArm());
     spec.muscles[0].reflexes.push_back(
         {"toy", std::make_shared<ToyReflexLaw>(ToyReflexLaw::Parameters{1.0}), 0.02});
     SimulationOptions options;

@@ -1,9 +1,11 @@
 #include "musclesim/model/ModelSpec.h"
 
 #include "musclesim/base/ParameterError.h"
+#include "musclesim/base/PhysicalRange.h"
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <set>
 
 namespace musclesim {
@@ -39,6 +41,36 @@ bool isFinite(const Vec3d& v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
+/// "" when each component of `v` is within `range`, else why not: "<what> = (x, y, z) <unit>
+/// is out of range; allowed: each component <range>".
+std::string outOfRange(const PhysicalRange& range, const std::string& what, const Vec3d& v) {
+    if (isWithin(range, v[0]) && isWithin(range, v[1]) && isWithin(range, v[2])) {
+        return "";
+    }
+    return what + " = (" + formatNumber(v[0]) + ", " + formatNumber(v[1]) + ", " +
+           formatNumber(v[2]) + ") " + range.unit + " is out of range; allowed: each component " +
+           describe(range);
+}
+
+/// The same for one number.
+std::string outOfRange(const PhysicalRange& range, const std::string& what, double value) {
+    if (isWithin(range, value)) {
+        return "";
+    }
+    return what + " = " + formatNumber(value) + " " + range.unit +
+           " is out of range; allowed: " + describe(range);
+}
+
+/// Fails with the first of `problems` that is not empty.
+template <typename Fail>
+void failOnFirst(const Fail& failElement, std::initializer_list<std::string> problems) {
+    for (const std::string& problem : problems) {
+        if (!problem.empty()) {
+            failElement(problem);
+        }
+    }
+}
+
 void validateBody(const BodySpec& b) {
     const auto failBody = [&](const std::string& message) {
         fail(ModelElementKind::Body, b.name, message);
@@ -71,6 +103,12 @@ void validateBody(const BodySpec& b) {
                  ") kg m^2 violate the triangle inequality (each must be at most the sum of the "
                  "other two)");
     }
+    for (int k = 0; k < 6; ++k) {
+        failOnFirst(failBody, {outOfRange(kInertiaRange, "inertia entry " + std::to_string(k + 1),
+                                          std::abs(I[k]))});
+    }
+    failOnFirst(failBody, {outOfRange(kBodyMassRange, "mass", b.mass_kg),
+                           outOfRange(kPositionRange, "mass_center", b.mass_center_m)});
 }
 
 /// Names non-empty, unique and not 'ground'; each body physical. Returns the bodies' names with
@@ -119,6 +157,15 @@ void validateJoint(const PinJointSpec& j, const std::set<std::string>& body_name
         !isFinite(j.child_frame.translation_m) || !isFinite(j.child_frame.orientation_rad)) {
         failJoint("offset frames must be finite");
     }
+    failOnFirst(
+        failJoint,
+        {outOfRange(kAngleRange, j.coordinate_name + ".default_value", j.default_value_rad),
+         outOfRange(kAngularSpeedRange, j.coordinate_name + ".default_speed_value",
+                    j.default_speed_radps),
+         outOfRange(kPositionRange, "parent_frame.translation", j.parent_frame.translation_m),
+         outOfRange(kAngleRange, "parent_frame.orientation", j.parent_frame.orientation_rad),
+         outOfRange(kPositionRange, "child_frame.translation", j.child_frame.translation_m),
+         outOfRange(kAngleRange, "child_frame.orientation", j.child_frame.orientation_rad)});
 }
 
 /// Every body is the child of exactly one joint, and the joints form a tree rooted at ground.
@@ -178,6 +225,15 @@ void validateReflexes(const MuscleSpec& m, const std::vector<PinJointSpec>& join
             failReflex(": lag = " + formatNumber(reflex.lag_s) +
                        " s; allowed: a finite time constant >= 0 s");
         }
+        // 0 means none; any other must be one a nerve or a filter can have.
+        if (reflex.delay_s != 0.0 && !isWithin(kDelayRange, reflex.delay_s)) {
+            failReflex(": delay = " + formatNumber(reflex.delay_s) + " s; allowed: 0 (none) or " +
+                       describe(kDelayRange));
+        }
+        if (reflex.lag_s != 0.0 && !isWithin(kTimeConstantRange, reflex.lag_s)) {
+            failReflex(": lag = " + formatNumber(reflex.lag_s) + " s; allowed: 0 (none) or " +
+                       describe(kTimeConstantRange));
+        }
         if (reflex.law->readsInput(ReflexInput::TendonForceRate) &&
             m.parameters.ignore_tendon_compliance) {
             failReflex(" reads the tendon force rate, which a rigid tendon does not have "
@@ -220,6 +276,9 @@ void validateMuscles(const std::vector<MuscleSpec>& muscles,
             if (!isFinite(point.location_m)) {
                 failMuscle("path point '" + point.name + "' location is not finite");
             }
+            failOnFirst(failMuscle,
+                        {outOfRange(kPositionRange, "path point '" + point.name + "' location",
+                                    point.location_m)});
         }
         try {
             MillardMuscle check(m.name, m.parameters); // validates and resolves the parameters
@@ -253,6 +312,8 @@ void ModelSpec::validate() const {
     if (!isFinite(gravity_mps2)) {
         fail(ModelElementKind::Model, name, "gravity is not finite");
     }
+    failOnFirst([&](const std::string& problem) { fail(ModelElementKind::Model, name, problem); },
+                {outOfRange(kGravityRange, "gravity", gravity_mps2)});
     validateJointTree(bodies, joints, body_names);
     validateMuscles(muscles, joints, body_names);
     validateCoordinateLimits(coordinate_limits, joints);

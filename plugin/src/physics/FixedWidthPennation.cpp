@@ -2,6 +2,7 @@
 
 #include "musclesim/base/NumericConstants.h"
 #include "musclesim/base/ParameterError.h"
+#include "musclesim/base/PhysicalRange.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -18,6 +19,7 @@ FixedWidthPennation::FixedWidthPennation(const char* muscle_name, double optimal
     : m_maximum_pennation_angle_rad(maximum_pennation_angle_rad) {
     requireParameter(optimal_fiber_length_m > 0.0, muscle_name, "optimal_fiber_length",
                      optimal_fiber_length_m, "optimal_fiber_length > 0 m");
+    requireWithin(kMuscleLengthRange, muscle_name, "optimal_fiber_length", optimal_fiber_length_m);
     requireParameter(pennation_angle_at_optimal_rad >= 0.0 &&
                          pennation_angle_at_optimal_rad <= kHalfPi - kSignificantReal,
                      muscle_name, "pennation_angle_at_optimal", pennation_angle_at_optimal_rad,
