@@ -68,7 +68,8 @@ def study(accuracies, calibrate):
         for name, value in settings.items():
             model.set(name, value)
         f_o = model.get("biceps.max_isometric_force")
-        exact, _, message = run(model, excitation, "rk-merson", EXACT_ACCURACY, True)
+        # Tighter than any calibrated setting: raw, which for Merson is the same tolerance.
+        exact, _, message = run(model, excitation, "rk-merson", EXACT_ACCURACY, False)
         if exact is None:
             print(f"{arm}: the exact run failed: {message}", file=sys.stderr)
             continue

@@ -40,7 +40,8 @@ CLI::Validator wholeNumberFromOne() {
                       "a whole number >= 1");
 }
 CLI::Validator accuracyRule() {
-    return numberRule([](double v) { return v > 0.0 && v < 1.0; }, "between 0 and 1 (exclusive)");
+    return numberRule([](double v) { return v >= kMinAccuracy && v <= kMaxAccuracy; },
+                      "from " + formatNumber(kMinAccuracy) + " to " + formatNumber(kMaxAccuracy));
 }
 
 IntegratorKind IntegrationChoiceText::integratorKind() const {
@@ -57,7 +58,8 @@ std::optional<ActivationFormulation> IntegrationChoiceText::activationFormulatio
 void addIntegrationOptions(CLI::App& command, double& accuracy, IntegrationChoiceText& choice) {
     command
         .add_option("--accuracy", accuracy,
-                    "Relative accuracy, in (0, 1), the same for every integrator: each is given "
+                    "Relative accuracy, from 1e-10 to 1e-3 (the settings the accuracy study "
+                    "calibrates), the same for every integrator: each is given "
                     "the tolerance at which it is at least as accurate as rk-merson (OpenSim's) at "
                     "this setting, in fiber force and joint angle (benchmarks/accuracy_study.md); "
                     "the default is OpenSim's forward-tool setting")

@@ -485,6 +485,10 @@ TEST(SimulationTrouble, BadOptionsAreRefusedWithTheirRange) {
     options = {};
     options.accuracy = 2.0;
     EXPECT_THROW(simulate(model, options), InvalidParameterError);
+    options.accuracy = 0.1; // beyond the calibrated settings
+    EXPECT_THROW(simulate(model, options), InvalidParameterError);
+    options.calibrate_accuracy = false; // a raw tolerance of 0.1 is the integrator's to take
+    EXPECT_NO_THROW(checkSimulationOptions(options));
 }
 
 TEST(SimulationTrouble, ARunFromALaterTimeSamplesFromThatTime) {

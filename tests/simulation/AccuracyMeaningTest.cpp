@@ -7,6 +7,7 @@
 #include "support/Convergence.h"
 #include "support/CsvTable.h"
 
+#include "musclesim/base/ParameterError.h"
 #include "musclesim/io/ExcitationText.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/simulation/AccuracyCalibration.h"
@@ -79,6 +80,9 @@ SimulationResult run(const BuiltModel& model, IntegratorKind integrator, double 
     options.t_end_s = kDuration_s;
     options.integrator = integrator;
     options.accuracy = accuracy;
+    // The exact solution is tighter than any calibrated setting; Merson's tolerance is the
+    // setting itself, so raw and calibrated are one run.
+    options.calibrate_accuracy = accuracy >= kMinAccuracy;
     SimulationResult result = simulate(model, options);
     EXPECT_TRUE(result.completed) << toString(integrator) << " at " << accuracy << ": "
                                   << result.failure_message;
@@ -175,7 +179,7 @@ TEST(AccuracyCalibration, MersonsToleranceIsTheSettingAndEveryOtherIsNoLooser) {
           IntegratorKind::RungeKutta3, IntegratorKind::CPodes, IntegratorKind::BogackiShampine,
           IntegratorKind::BogackiShampineRosenbrock}) {
         double previous = 0.0;
-        for (int k = 12; k >= 1; --k) { // loosening settings
+        for (int k = 10; k >= 3; --k) { // loosening settings, every one calibrated
             const double accuracy = std::pow(10.0, -k);
             const double tolerance = calcIntegratorTolerance(kind, accuracy);
             if (kind == IntegratorKind::RungeKuttaMerson) {
@@ -190,6 +194,19 @@ TEST(AccuracyCalibration, MersonsToleranceIsTheSettingAndEveryOtherIsNoLooser) {
             }
             previous = tolerance;
         }
+    }
+}
+
+TEST(AccuracyCalibration, OnlyTheSettingsTheStudyCalibratesAreTaken) {
+    // Looser than 1e-3 ended the arm on the far side of its joint with no warning; tighter than
+    // 1e-10 ran without end. Both ends are taken; an ulp beyond is refused.
+    EXPECT_NO_THROW(calcIntegratorTolerance(IntegratorKind::Automatic, kMinAccuracy));
+    EXPECT_NO_THROW(calcIntegratorTolerance(IntegratorKind::Automatic, kMaxAccuracy));
+    for (double accuracy : {std::nextafter(kMinAccuracy, 0.0), std::nextafter(kMaxAccuracy, 1.0),
+                            0.1, 1e-20, 0.0, std::nan("")}) {
+        EXPECT_THROW(calcIntegratorTolerance(IntegratorKind::Automatic, accuracy),
+                     InvalidParameterError)
+            << accuracy;
     }
 }
 

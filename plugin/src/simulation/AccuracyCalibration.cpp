@@ -38,9 +38,15 @@ IntegratorKind resolveIntegrator(IntegratorKind kind, double accuracy) {
                : IntegratorKind::RungeKuttaMerson;
 }
 
+void requireCalibratedAccuracy(double accuracy) {
+    requireParameter(accuracy >= kMinAccuracy && accuracy <= kMaxAccuracy, "simulation", "accuracy",
+                     accuracy,
+                     formatNumber(kMinAccuracy) + " to " + formatNumber(kMaxAccuracy) +
+                         " (the settings the accuracy study calibrates)");
+}
+
 double calcIntegratorTolerance(IntegratorKind kind, double accuracy) {
-    requireParameter(accuracy > 0.0 && accuracy < 1.0, "simulation", "accuracy", accuracy,
-                     "0 < accuracy < 1");
+    requireCalibratedAccuracy(accuracy);
     const ToleranceCalibration c = getToleranceCalibration(resolveIntegrator(kind, accuracy));
     return std::min(accuracy, std::max(c.floor, c.scale * std::pow(accuracy, c.exponent)));
 }

@@ -96,8 +96,12 @@ void validateOptions(const SimulationOptions& o) {
                      "t_end > 0 s");
     requireParameter(o.output_interval_s > 0.0 && std::isfinite(o.output_interval_s), kName,
                      "output_interval", o.output_interval_s, "output_interval > 0 s");
-    requireParameter(o.accuracy > 0.0 && o.accuracy < 1.0, kName, "accuracy", o.accuracy,
-                     "0 < accuracy < 1");
+    if (o.calibrate_accuracy) {
+        requireCalibratedAccuracy(o.accuracy);
+    } else {
+        requireParameter(o.accuracy > 0.0 && o.accuracy < 1.0, kName, "accuracy", o.accuracy,
+                         "0 < accuracy < 1 (a raw tolerance)");
+    }
     if (o.interpolate_outputs && o.integrator == IntegratorKind::BogackiShampine) {
         throw InvalidParameterError(std::string(kName) +
                                     ": interpolate_outputs is not available with bs23 (its "

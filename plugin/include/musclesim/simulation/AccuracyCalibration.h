@@ -34,8 +34,11 @@ struct ToleranceCalibration {
 /// resolved first).
 ToleranceCalibration getToleranceCalibration(IntegratorKind kind);
 
+/// Throws InvalidParameterError unless kMinAccuracy <= accuracy <= kMaxAccuracy (Simulation.h).
+void requireCalibratedAccuracy(double accuracy);
+
 /// The tolerance `kind` is given for the setting `accuracy`; Automatic is resolved. Throws
-/// InvalidParameterError unless 0 < accuracy < 1.
+/// as requireCalibratedAccuracy.
 double calcIntegratorTolerance(IntegratorKind kind, double accuracy);
 
 /// The tolerance a run's integrator is given: calibrated, or the setting itself when
@@ -44,9 +47,9 @@ double calcRunTolerance(const SimulationOptions& options);
 
 /// Automatic's choice: bs23-rosw down to this setting, rk-merson's fourth order below it. On
 /// study simulation 1, with its long settled stretch, bs23-rosw is the cheaper down to 1e-7 and
-/// about even at 1e-8 (benchmarks/RESULTS.md); on the moving arms of benchmarks/accuracy_study.md (4 s, mostly
-/// the step) the two cost about the same at 1e-7 and rk-merson is the cheaper from 1e-8 on.
-/// Hence 1e-7, where neither family of arms pays more than the other's method would cost.
+/// about even at 1e-8 (benchmarks/RESULTS.md); on the moving arms of benchmarks/accuracy_study.md
+/// (4 s, mostly the step) the two cost about the same at 1e-7 and rk-merson is the cheaper from
+/// 1e-8 on. Hence 1e-7, where neither family of arms pays more than the other's method would cost.
 constexpr double kAutomaticTightestLowOrderAccuracy = 1e-7;
 
 /// `kind` itself, or for Automatic bs23-rosw at accuracy >= kAutomaticTightestLowOrderAccuracy and

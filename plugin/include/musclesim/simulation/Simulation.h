@@ -49,6 +49,12 @@ IntegratorKind parseIntegratorKind(const std::string& name);
 /// own integrator instead.
 constexpr IntegratorKind kDefaultIntegrator = IntegratorKind::Automatic;
 constexpr double kDefaultAccuracy = 1e-5;
+/// The accuracy settings the accuracy study calibrates (benchmarks/accuracy_study.md), the only
+/// ones a calibrated run takes: looser ones have ended the arm on the wrong side of its joint
+/// with no warning, tighter ones ask for steps near the rounding of a double. A raw tolerance
+/// (calibrate_accuracy false) takes any in (0, 1).
+constexpr double kMinAccuracy = 1e-10;
+constexpr double kMaxAccuracy = 1e-3;
 
 /// A run's budgets, so no input makes it run without end or fill the memory: a table of at most
 /// kMaxSampleRows rows (more is refused before the run starts, naming the rows it would have),
