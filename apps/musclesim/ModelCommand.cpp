@@ -1,12 +1,13 @@
 #include "ModelCommand.h"
 
 #include "CommandLineOptions.h"
-#include <memory>
 
+#include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/ModelListing.h"
 #include "musclesim/io/OsimWriter.h"
 
 #include <cstdio>
+#include <memory>
 
 namespace musclesim::app {
 
@@ -20,6 +21,7 @@ int runModelCommand(const ModelCommandOptions& options) {
                    stdout);
         return 0;
     }
+    io::requireOutputFolder(*options.output_path, "--out");
     const io::WrittenModel written =
         io::writeOsimFile(options.model_path, settings, *options.output_path);
     for (const std::string& note : written.notes) {

@@ -201,9 +201,26 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
          "--set biceps.max_isometric_forse=1: unknown property <max_isometric_forse> in "
          "Millard2012EquilibriumMuscle 'biceps'"},
         {"run " + m + " --set biceps.max_isometric_force=strong", "is 'strong', not a number"},
+        // What no animal has, refused with the range, the same in every command (it crashed,
+        // ran without end, or wrote garbage with exit 0).
+        {"run " + m + " --set biceps.optimal_fiber_length=1e-300",
+         "optimal_fiber_length = 1e-300 is out of range; allowed: 0.0001 m to 10 m"},
+        {"stretch " + m + " --set biceps.max_isometric_force=1e30",
+         "max_isometric_force = 1e+30 is out of range; allowed: 0.001 N to 1e+06 N"},
+        {"sweep " + m + " --grid biceps.max_isometric_force=100:1e30:2",
+         "max_isometric_force = 1e+30 is out of range"},
+        {"run " + m + " --set /jointset/elbow/elbow_coord_0.default_value=1e300",
+         "default_value = 1e+300 rad is out of range; allowed: -1000 rad to 1000 rad"},
+        {"run " + m + " --reflex toy:lag_ms=1e-300",
+         "s; allowed: 0 (none) or 0.0001 s to 1000 s (a time constant)"},
         // A range error is bad input (exit 1, not CLI11's own code) and reads as a rule.
         {"run " + m + " --t-end -1", "--t-end: -1 is not allowed; it must be > 0 s"},
-        {"run " + m + " --accuracy 2", "--accuracy: 2 is not allowed; it must be between 0 and 1"},
+        {"run " + m + " --accuracy 2",
+         "--accuracy: 2 is not allowed; it must be from 1e-10 to 0.001"},
+        // Outside what the accuracy study calibrates: 0.1 ended the arm on the far side of the
+        // joint with exit 0, 1e-20 ran the study without end.
+        {"run " + m + " --accuracy 0.1", "--accuracy: 0.1 is not allowed; it must be from 1e-10"},
+        {"study --accuracy 1e-20", "--accuracy: 1e-20 is not allowed; it must be from 1e-10"},
         {"run " + m + " --no-such-option", "--no-such-option"},
         {"sweep " + m + " --threads 0",
          "--threads: 0 is not allowed; it must be a whole number >= 1"},
@@ -419,20 +436,14 @@ TEST_F(AppCli, StudyFillsTheResultsFolder) {
 }
 
 TEST_F(AppCli, AStudyWhoseRunStopsSaysSoAndExitsAsRunDoes) {
-    // A forearm of 1e-308 kg: the first accelerations overflow and no run can advance. (At
-    // 1e-300 kg they stay finite on the one-degree-of-freedom arm: it spins at 1e148 rad/s,
-    // valid and endless.)
-    std::string text = fileText(model());
-    for (const auto& [from, to] : {std::pair<std::string, std::string>{
-                                       "<mass>1.3200000000000001</mass>", "<mass>1e-308</mass>"},
-                                   {"<inertia>0.018700000000000001 0.018700000000000001 "
-                                    "0.018700000000000001 0 0 0</inertia>",
-                                    "<inertia>1e-308 1e-308 1e-308 0 0 0</inertia>"}}) {
-        const auto at = text.find(from);
-        ASSERT_NE(at, std::string::npos) << from;
-        text.replace(at, from.size(), to);
-    }
-    std::ofstream(path("feather.osim")) << text;
+    // The spastic arm (a 30 ms delayed reflex) made as stiff as the physical ranges allow: the
+    // largest muscle force on the lightest forearm. Each run stops at its step budget within one
+    // reflex delay, within a few thousand steps.
+    const Invocation made = run("model " + std::string(MUSCLESIM_MODELS_DIR) +
+                                "/spastic_arm.osim --set biceps.max_isometric_force=1e6 " +
+                                "--set radius.mass=1e-6 --set 'radius.inertia=1e-9 1e-9 1e-9 0 " +
+                                "0 0' --out " + path("feather.osim"));
+    ASSERT_EQ(made.exit_code, 0) << made.output;
     const Invocation r =
         run("study --model " + path("feather.osim") + " --out-dir " + path("results"));
     EXPECT_EQ(r.exit_code, 3) << r.output; // as `run` reports a stopped simulation

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -111,6 +112,29 @@ TEST(AtomicFile, AFinishedWriteReplacesTheFileAndLeavesNoTemporary) {
     io::writeTextFileAtomically(target, "new content\n");
     EXPECT_EQ(fileText(target), "new content\n");
     EXPECT_TRUE(othersIn(folder.getPath(), "table.csv").empty());
+}
+
+TEST(AtomicFile, WhatIsNotARegularFileIsNeverReplaced) {
+    // The rename replaced a device node given as the output with a regular file (as root, even
+    // /dev/null). A pipe and a folder stand for every kind of non-regular file here.
+    const test::TempFolder folder("atomic");
+    const std::string pipe = folder.file("pipe");
+    ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
+    fs::create_directory(folder.file("folder"));
+    for (const std::string& target : {pipe, folder.file("folder")}) {
+        try {
+            io::writeTextFileAtomically(target, "content\n");
+            FAIL() << target << " was replaced";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_EQ(std::string(e.what()),
+                      "cannot write " + target +
+                          ": not a regular file (a folder, a device or a pipe); an output "
+                          "replaces only a file: give a file name");
+        }
+    }
+    EXPECT_TRUE(fs::is_fifo(pipe));
+    EXPECT_TRUE(fs::is_directory(folder.file("folder")));
+    EXPECT_EQ(othersIn(folder.getPath(), "").size(), 2u); // no temporary left
 }
 
 TEST(AtomicFile, AMissingFolderIsRefusedBeforeAnythingRuns) {

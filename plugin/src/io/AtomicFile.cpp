@@ -52,7 +52,18 @@ void removeStalePartials(const std::string& path) {
     }
 }
 
+void requireReplaceableFile(const std::string& path, const std::string& option) {
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        throw std::invalid_argument(option + " " + path +
+                                    ": not a regular file (a folder, a device or a pipe); an "
+                                    "output replaces only a file: give a file name");
+    }
+}
+
 void writeFileAtomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
+    requireReplaceableFile(path, "cannot write");
     // Same directory, so the rename is atomic.
     removeStalePartials(path);
     const std::string temporary = partialPathFor(path);
@@ -71,6 +82,12 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
     if (std::fclose(file) != 0 || failed) {
         std::remove(temporary.c_str());
         throw std::runtime_error("error while writing " + path);
+    }
+    try {
+        requireReplaceableFile(path, "cannot write"); // it may have become one meanwhile
+    } catch (...) {
+        std::remove(temporary.c_str());
+        throw;
     }
     if (std::rename(temporary.c_str(), path.c_str()) != 0) {
         const std::string reason = std::strerror(errno);
@@ -92,12 +109,7 @@ void requireOutputFolder(const std::string& path, const std::string& option) {
         throw std::invalid_argument(option + " " + path + ": the folder " + folder.string() +
                                     " does not exist; create it first");
     }
-    const std::filesystem::file_status status = std::filesystem::status(path, error);
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-        throw std::invalid_argument(option + " " + path +
-                                    ": not a regular file (a folder, a device or a pipe); an "
-                                    "output replaces only a file: give a file name");
-    }
+    requireReplaceableFile(path, option);
 }
 
 namespace {

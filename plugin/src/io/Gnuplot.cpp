@@ -107,6 +107,12 @@ void runGnuplotInto(const std::string& path, const char* what,
                         (written ? "" : "it stopped reading its script; ") + "exit status " +
                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) + ")");
     }
+    try {
+        requireReplaceableFile(path, "cannot write");
+    } catch (const std::invalid_argument& e) {
+        std::remove(partial.c_str());
+        throw PlotError(e.what());
+    }
     if (std::rename(partial.c_str(), path.c_str()) != 0) {
         std::remove(partial.c_str());
         throw PlotError(std::string("cannot move the finished ") + what + " into place at " + path);

@@ -449,8 +449,12 @@ ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
     return detail::readModelElement(model, context);
 }
 
+std::string readOsimFileText(const std::string& path) {
+    return detail::readWholeFile(path, "model file");
+}
+
 ModelSpec readOsimFile(const std::string& path, const std::vector<PropertySetting>& settings) {
-    return parseOsimText(detail::readWholeFile(path, "model file"), path, settings);
+    return parseOsimText(readOsimFileText(path), path, settings);
 }
 
 } // namespace musclesim::io

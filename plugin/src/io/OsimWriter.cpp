@@ -83,8 +83,8 @@ WrittenModel writeOsimFile(const std::string& model_path,
         throw OsimError("--out " + out_path + ": that is the model file itself; write the " +
                         "changed model to another file so the original is kept");
     }
-    WrittenModel written = writeOsimText(detail::readWholeFile(model_path, "model file"),
-                                         model_path, settings, out_path);
+    WrittenModel written =
+        writeOsimText(readOsimFileText(model_path), model_path, settings, out_path);
     writeTextFileAtomically(out_path, written.text);
     return written;
 }

@@ -164,16 +164,6 @@ void checkEveryRunsOptions(const std::vector<SweepRun>& runs, const SimulationOp
 
 } // namespace
 
-std::string readSweepModelText(const std::string& model_path) {
-    std::ifstream file(model_path, std::ios::binary);
-    if (!file) {
-        throw std::invalid_argument(model_path + ": cannot open the model file");
-    }
-    std::ostringstream text;
-    text << file.rdbuf();
-    return text.str();
-}
-
 const char* toString(SaveMode mode) {
     return mode == SaveMode::Full ? "full" : "summary";
 }
@@ -201,7 +191,7 @@ std::string runTablePath(const std::string& output_directory, std::size_t number
 std::vector<std::string> readSweepMuscleNames(const std::string& model_path) {
     std::vector<std::string> names;
     for (const MuscleSpec& muscle :
-         io::parseOsimText(readSweepModelText(model_path), model_path).muscles) {
+         io::parseOsimText(io::readOsimFileText(model_path), model_path).muscles) {
         names.push_back(muscle.name);
     }
     return names;
@@ -212,7 +202,7 @@ void checkSweep(const std::vector<SweepRun>& runs, const SweepOptions& options) 
         throw std::invalid_argument("--threads " + std::to_string(options.threads) +
                                     " is not allowed; it must be >= 1");
     }
-    const std::string model_text = readSweepModelText(options.model_path);
+    const std::string model_text = io::readOsimFileText(options.model_path);
     // Refuse a bad model, or an excitation it cannot take (an unknown muscle, a controls file
     // missing or without a column a muscle needs), before starting.
     const ModelSpec probe = io::parseOsimText(model_text, options.model_path);
@@ -262,7 +252,7 @@ int sweepThreads(int requested, std::size_t num_runs) {
 
 std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const SweepOptions& options) {
     checkSweep(runs, options);
-    const std::string model_text = readSweepModelText(options.model_path);
+    const std::string model_text = io::readOsimFileText(options.model_path);
     std::filesystem::create_directories(options.output_directory);
 
     std::vector<SweepOutcome> outcomes(runs.size());

@@ -1,6 +1,7 @@
 #include "musclesim/sweep/SweepShard.h"
 
 #include "musclesim/io/AtomicFile.h"
+#include "musclesim/io/OsimReader.h"
 #include "musclesim/sweep/SweepIdentity.h"
 #include "musclesim/sweep/SweepSummary.h"
 
@@ -276,7 +277,7 @@ ShardReport runSweepShard(const SweepDefinition& sweep, const Shard& shard,
     const std::vector<std::string> muscles = readSweepMuscleNames(options.model_path);
     ShardReport report;
     report.runs_in_shard = runs.size();
-    report.sweep_hash = computeSweepHash(readSweepModelText(options.model_path), sweep, options);
+    report.sweep_hash = computeSweepHash(io::readOsimFileText(options.model_path), sweep, options);
 
     checkSweep(runs, options); // bad input is refused before anything is written
     const std::filesystem::path folder(options.output_directory);

@@ -21,10 +21,16 @@ std::string partialPathFor(const std::string& path);
 /// (their pid no longer runs); another host's are left alone, as they may still be writing.
 void removeStalePartials(const std::string& path);
 
+/// Throws std::invalid_argument "<option> <path>: not a regular file ..." if `path` exists and is
+/// not a regular file (a folder, a device, a pipe): an output replaces only a file. Every
+/// writer checks it at the last moment, before it renames its finished file over `path`.
+void requireReplaceableFile(const std::string& path, const std::string& option);
+
 /// Calls `write` with a stream on a temporary file beside `path`, then renames it to `path`
 /// (first removing what killed writers of `path` left, removeStalePartials).
 /// Throws std::runtime_error naming `path` if the file cannot be written or renamed (the
-/// temporary file is removed).
+/// temporary file is removed), and std::invalid_argument, writing nothing, if `path` is not a
+/// regular file (requireReplaceableFile).
 void writeFileAtomically(const std::string& path, const std::function<void(std::FILE*)>& write);
 
 /// Writes `text` to `path` the same way.

@@ -57,6 +57,10 @@ PropertySetting parsePropertySetting(const std::string& text);
 /// Reads the file at `path`, applying `settings` first. Throws OsimError.
 ModelSpec readOsimFile(const std::string& path, const std::vector<PropertySetting>& settings = {});
 
+/// The text of the model file at `path`, as readOsimFile reads it: throws OsimError for a
+/// folder, a device or a pipe, or a file it cannot open.
+std::string readOsimFileText(const std::string& path);
+
 /// The same from XML text; `source_name` stands for the file in messages.
 ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
                         const std::vector<PropertySetting>& settings = {});

@@ -60,9 +60,6 @@ struct SweepOptions {
     std::function<void(std::size_t done, std::size_t total, const SweepOutcome&)> progress;
 };
 
-/// The model file's bytes; throws std::invalid_argument naming it if it cannot be read.
-std::string readSweepModelText(const std::string& model_path);
-
 /// The muscles of the sweep's model, in order, as the summary names them.
 std::vector<std::string> readSweepMuscleNames(const std::string& model_path);
 
