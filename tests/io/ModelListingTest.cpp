@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <sstream>
 #include <string>
 #include <variant>
 
@@ -55,6 +56,44 @@ TEST(ModelListing, UnitsAreTheQuantitiesOwn) {
     for (const auto& [name, unit] : expected) {
         ASSERT_TRUE(unit_of.count(name)) << name << " is not listed";
         EXPECT_EQ(unit_of.at(name), unit) << name;
+    }
+}
+
+/// The listed numbers of `model`, by name.
+std::map<std::string, io::ListedValue> numbersOf(const ModelSpec& model) {
+    std::map<std::string, io::ListedValue> numbers;
+    for (const io::ListedProperty& p : io::listModelPropertyValues(model)) {
+        if (std::holds_alternative<double>(p.value) ||
+            std::holds_alternative<std::vector<double>>(p.value)) {
+            numbers[p.name] = p.value;
+        }
+    }
+    return numbers;
+}
+
+TEST(ModelListing, EveryListedNumberCanBeSetToItsListedValue) {
+    // The listing names what --set takes: a listed number --set refuses (model.gravity, a
+    // joint's parent_frame.translation were) is a listing a user cannot act on. Set to the
+    // value listed, each leaves every number as it was.
+    for (const std::string& file : test::everyModelFile()) {
+        const ModelSpec model = io::readOsimFile(file);
+        std::map<std::string, std::string> text_of;
+        std::istringstream lines(io::listModelProperties(model));
+        for (std::string line; std::getline(lines, line);) {
+            const auto equals = line.find(" = ");
+            const auto unit = line.find("  #");
+            text_of[line.substr(0, equals)] = line.substr(equals + 3, unit - equals - 3);
+        }
+        const auto numbers = numbersOf(model);
+        for (const auto& [name, value] : numbers) {
+            const std::string setting = name + "=" + text_of.at(name);
+            try {
+                const ModelSpec set = io::readOsimFile(file, {io::parsePropertySetting(setting)});
+                EXPECT_TRUE(numbersOf(set) == numbers) << file << ": " << setting;
+            } catch (const std::exception& e) {
+                ADD_FAILURE() << file << ": --set " << setting << " refused: " << e.what();
+            }
+        }
     }
 }
 

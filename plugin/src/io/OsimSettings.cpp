@@ -103,6 +103,9 @@ XMLElement* resolveComponent(XMLElement* model, const PropertySetting& s) {
         return scope;
     }
     findNamed(model, s.component, true, found);
+    if (found.empty() && s.component == "model") {
+        return model; // the Model's own properties, listed as model.PROPERTY (ModelListing)
+    }
     if (found.empty()) {
         throw OsimError("--set " + s.text + ": the model has no component named '" + s.component +
                         "'");
@@ -135,10 +138,35 @@ std::string inOpenSimsNumberForm(const std::string& value) {
 
 } // namespace
 
+/// A joint's `parent_frame` or `child_frame`, as the listing names them (ModelListing): the
+/// offset frame its socket names, among the joint's <frames>; nullptr if it has none such.
+XMLElement* jointFrame(XMLElement* joint, const std::string& which) {
+    const XMLElement* socket = joint->FirstChildElement(("socket_" + which).c_str());
+    XMLElement* frames = joint->FirstChildElement("frames");
+    if (!socket || !socket->GetText() || !frames) {
+        return nullptr;
+    }
+    const std::string name = socket->GetText();
+    for (XMLElement* f = frames->FirstChildElement(); f; f = f->NextSiblingElement()) {
+        if (f->Attribute("name") && name == f->Attribute("name")) {
+            return f;
+        }
+    }
+    return nullptr;
+}
+
 void applySetting(tinyxml2::XMLDocument& document, XMLElement* model, const PropertySetting& s,
                   OsimContext& context) {
     XMLElement* element = resolveComponent(model, s);
-    for (std::size_t k = 0; k < s.property_path.size(); ++k) {
+    std::size_t first = 0;
+    if (s.property_path.size() == 2 &&
+        (s.property_path[0] == "parent_frame" || s.property_path[0] == "child_frame")) {
+        if (XMLElement* frame = jointFrame(element, s.property_path[0])) {
+            element = frame; // JOINT.parent_frame.translation: the frame's own property
+            first = 1;
+        }
+    }
+    for (std::size_t k = first; k < s.property_path.size(); ++k) {
         const std::string& tag = s.property_path[k];
         if (isIgnorableTag(tag)) {
             throw OsimError("--set " + s.text + ": <" + tag +
