@@ -48,6 +48,7 @@ required_packages=(
     python3-pytest   # pytest: the module's tests
     python3-matplotlib # matplotlib: the Python examples' figures (python/examples/)
     python3-pandas   # pandas: Result.to_pandas, and its test
+    python3-hypothesis # hypothesis: the module's fuzz tests (python/tests/test_fuzz.py)
 )
 
 # Non-interactive sudo (-n): a set-up in CI or a script fails with a message rather than waiting

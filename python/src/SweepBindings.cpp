@@ -12,6 +12,8 @@
 #include "musclesim/sweep/SweepSummary.h"
 
 #include <pybind11/numpy.h>
+
+#include <limits>
 #include <pybind11/stl.h>
 
 #include <algorithm>
@@ -232,9 +234,22 @@ py::dict summaryArrays(const std::vector<sweep::SweepRun>& runs,
     return summary;
 }
 
+/// A Python int as a thread count: one beyond a C++ int is as many as the machine has (the
+/// sweep starts no more), not pybind11's cast error; below 1 the sweep refuses it by value.
+int threadCount(const py::int_& threads) {
+    int overflow = 0;
+    const long long value = PyLong_AsLongLongAndOverflow(threads.ptr(), &overflow);
+    if (overflow != 0 || value > std::numeric_limits<int>::max() ||
+        value < std::numeric_limits<int>::min()) {
+        return overflow < 0 || value < 0 ? std::numeric_limits<int>::min()
+                                         : std::numeric_limits<int>::max();
+    }
+    return static_cast<int>(value);
+}
+
 py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
                         const std::optional<py::list>& listed, double t_end,
-                        const std::optional<std::string>& excitation, int threads,
+                        const std::optional<std::string>& excitation, const py::int_& threads,
                         const std::string& integrator, double accuracy, double output_interval,
                         const std::optional<std::string>& out_dir,
                         const std::optional<std::string>& save,
@@ -265,8 +280,8 @@ py::dict runPythonSweep(const Model& model, const std::optional<py::dict>& grid,
     const sweep::SweepDefinition definition(std::move(rows), std::move(axes));
     const std::vector<sweep::SweepRun> runs = sweep::selectShard(definition, shard);
     const sweep::SweepOptions options =
-        sweepOptions(model, t_end, excitation, threads, integrator, accuracy, output_interval,
-                     out_dir, save, columns);
+        sweepOptions(model, t_end, excitation, threadCount(threads), integrator, accuracy,
+                     output_interval, out_dir, save, columns);
     const std::vector<std::string> muscles = sweep::readSweepMuscleNames(model.path());
     std::vector<sweep::SweepOutcome> outcomes;
     {

@@ -16,7 +16,8 @@ constexpr double kDegreesPerRadian = 180.0 / M_PI;
 /// An angle or speed in degrees for a message, rounded to 12 digits so that 120° given in radians
 /// reads 120, not 119.99999999999999.
 double inDegrees(double radians) {
-    return std::stod(formatNumber(radians * kDegreesPerRadian, 12));
+    const double degrees = radians * kDegreesPerRadian;
+    return parseNumber(formatNumber(degrees, 12)).value_or(degrees); // subnormal: as it is
 }
 
 void validateOptions(const ClinicalStretchOptions& options) {
