@@ -124,6 +124,7 @@ target_precompile_headers(musclesim_plugin PRIVATE <Simbody.h>)
 # the line of every element, which the reader's error messages need.
 add_library(musclesim_io
     src/io/AtomicFile.cpp
+    src/io/InputFile.cpp
     src/io/CsvWriter.cpp
     src/io/TableRowBuffer.cpp
     src/io/Sto.cpp

@@ -3,13 +3,17 @@
 // without listing them, shards that split the runs into contiguous slices covering each once,
 // and the identity that keeps a record from being resumed by another sweep.
 
-#include "musclesim/sweep/SweepPlan.h"
+#include "support/TempFolder.h"
+
 #include "musclesim/sweep/SweepIdentity.h"
+#include "musclesim/sweep/SweepPlan.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
+#include <sys/stat.h>
 #include <utility>
 #include <vector>
 
@@ -46,6 +50,20 @@ TEST(SweepGrid, RefusesWhatIsNotNameStartStopCount) {
             EXPECT_THAT(e.what(), HasSubstr(c.message_part)) << c.text;
             EXPECT_THAT(e.what(), HasSubstr(c.text)) << "the message names what was given";
         }
+    }
+}
+
+TEST(SweepRunsFile, APipeIsRefusedInsteadOfWaitedOn) {
+    // Opening a pipe to read blocks until a writer comes: the sweep waited without end.
+    const test::TempFolder folder("runs");
+    const std::string pipe = folder.file("runs.csv");
+    ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
+    try {
+        sweep::readSweepRunsFile(pipe);
+        FAIL() << "the pipe was read";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_EQ(std::string(e.what()), pipe + ": not a regular file (a device or a pipe), so "
+                                                "not the runs file (--runs)");
     }
 }
 

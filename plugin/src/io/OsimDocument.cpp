@@ -2,9 +2,7 @@
 
 #include "OsimDocument.h"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include "musclesim/io/InputFile.h"
 
 namespace musclesim::io::detail {
 
@@ -38,23 +36,11 @@ XMLElement* parseOpenSimDocument(tinyxml2::XMLDocument& document, const std::str
 }
 
 std::string readWholeFile(const std::string& path, const char* what) {
-    std::error_code error;
-    const std::filesystem::file_status status = std::filesystem::status(path, error);
-    if (std::filesystem::is_directory(status)) {
-        throw OsimError(path + ": a folder, not the " + std::string(what) +
-                        " (give the .osim file itself)");
+    try {
+        return readInputFile(path, what);
+    } catch (const InputFileError& e) {
+        throw OsimError(e.what());
     }
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-        throw OsimError(path + ": not a regular file (a device or a pipe), so not the " +
-                        std::string(what));
-    }
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        throw OsimError(path + ": cannot open the " + what);
-    }
-    std::ostringstream text;
-    text << file.rdbuf();
-    return text.str();
 }
 
 XMLElement* modelElementOf(XMLElement* root, const std::string& source_name) {

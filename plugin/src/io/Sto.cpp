@@ -3,6 +3,7 @@
 #include "TableRowBuffer.h"
 #include "musclesim/base/NumberText.h"
 #include "musclesim/io/AtomicFile.h"
+#include "musclesim/io/InputFile.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -63,9 +64,11 @@ std::string withoutCarriageReturn(std::string line) {
 } // namespace
 
 StoTable readSto(const std::string& path) {
-    std::ifstream file(path);
-    if (!file) {
-        throw StoError(path + ": cannot open");
+    std::istringstream file;
+    try {
+        file.str(readInputFile(path, "table"));
+    } catch (const InputFileError& e) {
+        throw StoError(e.what());
     }
     StoTable table;
     std::string line;

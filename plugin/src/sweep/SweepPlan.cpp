@@ -2,9 +2,9 @@
 
 #include "musclesim/base/NumberText.h"
 #include "musclesim/io/ExcitationText.h"
+#include "musclesim/io/InputFile.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -39,10 +39,7 @@ double parseFiniteNumber(const std::string& text, const std::string& where) {
 } // namespace
 
 std::vector<SweepRun> readSweepRunsFile(const std::string& path) {
-    std::ifstream file(path);
-    if (!file) {
-        throw std::invalid_argument("--runs " + path + ": cannot open the file");
-    }
+    std::istringstream file(io::readInputFile(path, "runs file (--runs)"));
     std::string line;
     if (!std::getline(file, line)) {
         throw std::invalid_argument(path + ":1: empty; expected a header of --set names, "
