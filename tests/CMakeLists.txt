@@ -149,6 +149,15 @@ if(Python3_Interpreter_FOUND)
         message(STATUS "musclesim: repository.checks_catch_planted_violations not registered "
                        "(no pytest for ${Python3_EXECUTABLE})")
     endif()
+    # The command-line fuzzer (fuzz/cli_fuzz.py) on 300 of its cases, the same each time; CI
+    # runs every case (.ci/run).
+    if(TARGET musclesim)
+        add_test(NAME app.cli_fuzz
+                 COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/fuzz/cli_fuzz.py
+                         --app $<TARGET_FILE:musclesim> --repo ${PROJECT_SOURCE_DIR}
+                         --cases 300 --seed 1 --jobs 1)
+        set_tests_properties(app.cli_fuzz PROPERTIES TIMEOUT 600)
+    endif()
 else()
     message(STATUS "musclesim: the repository checks need a Python 3 interpreter; not registered")
 endif()
