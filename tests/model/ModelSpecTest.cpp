@@ -5,6 +5,7 @@
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/model/BuiltModel.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,8 @@
 
 namespace musclesim {
 namespace {
+
+using ::testing::HasSubstr;
 
 std::string errorOf(const std::function<void(ModelSpec&)>& mutate) {
     ModelSpec spec = makeArmModel(studyArmParameters());
@@ -102,6 +105,26 @@ TEST(ModelSpecValidation, RefusesWhatNoAnimalHasWithTheRangeNamed) {
                   m.muscles[0].parameters.max_isometric_force = kMuscleForceRange.max;
                   m.bodies[1].mass_kg = kBodyMassRange.min;
               }),
+              "(no error)");
+}
+
+TEST(ModelSpecValidation, RefusesANameTheTablesCannotCarry) {
+    // A muscle named tri,ceps broke the CSV header, the sweep summary and the .sto.
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.muscles[0].name = "tri,ceps"; }),
+              "muscle 'tri,ceps': its name has ',', which the tables' headers cannot carry; "
+              "allowed: any character but , \" | / \\ * + and control characters (tab, newline)");
+    EXPECT_THAT(errorOf([](ModelSpec& m) { m.bodies[1].name = "radius\nulna"; }),
+                HasSubstr("body 'radius\nulna': its name has a control character (code 10),"));
+    EXPECT_THAT(errorOf([](ModelSpec& m) { m.joints[1].coordinate_name = "elbow|flexion"; }),
+                HasSubstr("joint 'elbow': its coordinate's name has '|', which"));
+    const auto law = std::make_shared<ToyReflexLaw>(ToyReflexLaw::Parameters{});
+    EXPECT_THAT(
+        errorOf([&](ModelSpec& m) {
+            m.muscles[0].reflexes.push_back({"a\tb", law});
+        }),
+        HasSubstr("muscle 'biceps': reflex 'a\tb': its name has a control character (code 9),"));
+    // Spaces, dots, dashes and letters of any script are names OpenSim takes; so does musclesim.
+    EXPECT_EQ(errorOf([](ModelSpec& m) { m.muscles[0].name = "biceps brachii-long.head_é"; }),
               "(no error)");
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <set>
+#include <string_view>
 
 namespace musclesim {
 
@@ -59,6 +60,27 @@ std::string outOfRange(const PhysicalRange& range, const std::string& what, doub
     }
     return what + " = " + formatNumber(value) + " " + range.unit +
            " is out of range; allowed: " + describe(range);
+}
+
+/// "" when `name` can be written in every format musclesim writes, else why not. A name becomes a
+/// column of a CSV header, of an .sto's tab-separated labels (OpenSim's /forceset/NAME|output),
+/// of a sweep's summary: a character that separates those, or that OpenSim refuses in a
+/// component's name, would break the file.
+std::string unwritableNameProblem(const std::string& what, const std::string& name) {
+    static constexpr const char* kSeparators = ",\"|/\\*+";
+    for (const char c : name) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte < 0x20 || byte == 0x7f ||
+            std::string_view(kSeparators).find(c) != std::string_view::npos) {
+            const std::string shown = byte < 0x20 || byte == 0x7f ? "a control character (code " +
+                                                                        std::to_string(byte) + ")"
+                                                                  : "'" + std::string(1, c) + "'";
+            return what + " has " + shown +
+                   ", which the tables' headers cannot carry; allowed: any character but , \" | / "
+                   "\\ * + and control characters (tab, newline)";
+        }
+    }
+    return "";
 }
 
 /// Fails with the first of `problems` that is not empty.
@@ -120,6 +142,8 @@ std::set<std::string> validateBodies(const std::vector<BodySpec>& bodies) {
             fail(ModelElementKind::Body, b.name,
                  "body names must be non-empty, unique and not 'ground'");
         }
+        failOnFirst([&](const std::string& p) { fail(ModelElementKind::Body, b.name, p); },
+                    {unwritableNameProblem("its name", b.name)});
         validateBody(b);
     }
     return body_names;
@@ -134,6 +158,8 @@ void validateJoint(const PinJointSpec& j, const std::set<std::string>& body_name
     if (j.name.empty() || !joint_names.insert(j.name).second) {
         failJoint("joint names must be non-empty and unique");
     }
+    failOnFirst(failJoint, {unwritableNameProblem("its name", j.name),
+                            unwritableNameProblem("its coordinate's name", j.coordinate_name)});
     if (!body_names.count(j.parent_body)) {
         failJoint("parent body '" + j.parent_body + "' does not exist");
     }
@@ -210,6 +236,7 @@ void validateReflexes(const MuscleSpec& m, const std::vector<PinJointSpec>& join
         const auto failReflex = [&](const std::string& message) {
             fail(ModelElementKind::Muscle, m.name, "reflex '" + reflex.name + "'" + message);
         };
+        failOnFirst(failReflex, {unwritableNameProblem(": its name", reflex.name)});
         if (!names.insert(reflex.name).second) {
             failReflex(" is the name of another of its reflexes; each needs its own (its outputs "
                        "are named after it)");
@@ -264,6 +291,7 @@ void validateMuscles(const std::vector<MuscleSpec>& muscles,
         if (m.name.empty() || !muscle_names.insert(m.name).second) {
             failMuscle("muscle names must be non-empty and unique");
         }
+        failOnFirst(failMuscle, {unwritableNameProblem("its name", m.name)});
         if (m.path.size() < 2) {
             failMuscle("its path has " + std::to_string(m.path.size()) +
                        " point(s); it needs at least an origin and an insertion");
@@ -292,6 +320,9 @@ void validateMuscles(const std::vector<MuscleSpec>& muscles,
 void validateCoordinateLimits(const std::vector<CoordinateLimitSpec>& limits,
                               const std::vector<PinJointSpec>& joints) {
     for (const CoordinateLimitSpec& limit : limits) {
+        failOnFirst(
+            [&](const std::string& p) { fail(ModelElementKind::CoordinateLimit, limit.name, p); },
+            {unwritableNameProblem("its name", limit.name)});
         if (!isPinCoordinate(limit.coordinate, joints)) {
             fail(ModelElementKind::CoordinateLimit, limit.name,
                  "its coordinate '" + limit.coordinate +
