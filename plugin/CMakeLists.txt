@@ -173,6 +173,7 @@ add_library(musclesim_sweep
     src/sweep/SweepMerge.cpp
     src/sweep/SweepPlan.cpp
     src/sweep/SweepRunner.cpp
+    src/sweep/ShardLock.cpp
     src/sweep/SweepShard.cpp
     src/sweep/SweepSummary.cpp
 )

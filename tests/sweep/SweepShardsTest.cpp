@@ -8,9 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace musclesim {
 namespace {
@@ -64,6 +67,33 @@ TEST_F(SweepShards, MergedShardsAreTheSingleProcessSummaryByteForByte) {
     r = runApp("sweep-merge " + path("a") + " " + path("b") + " --out-dir " + path("b"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(fileText(path("b/summary.csv")), single);
+}
+
+TEST_F(SweepShards, TwoSweepsCannotWriteOneShardOfAFolderAtOnce) {
+    // Two sweeps given one --out-dir both ended with success and left a mixed folder. Here this
+    // process holds shard 1/1's lock, as a running sweep does.
+    fs::create_directories(path("busy"));
+    const std::string lock = path("busy/.shard_1_of_1.lock");
+    const int fd = open(lock.c_str(), O_RDWR | O_CREAT, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);
+    const std::string holder = "host cluster-node-7 pid 4242\n";
+    ASSERT_EQ(write(fd, holder.data(), holder.size()), static_cast<ssize_t>(holder.size()));
+    Invocation r = runApp(sweep("--out-dir " + path("busy")));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "shard 1/1 in " + path("busy") +
+                                       " is being written by another sweep (host cluster-node-7 "
+                                       "pid 4242, lock " +
+                                       lock +
+                                       "); wait for it to end or give "
+                                       "another --out-dir"))
+        << r.output;
+    EXPECT_FALSE(fs::exists(path("busy/summary.csv")));
+    // Another shard is another lock: the shards of one sweep share a folder.
+    EXPECT_EQ(runApp(sweep("--shard 1/2 --out-dir " + path("busy"))).exit_code, 0);
+    close(fd); // the holder ends: the folder is free again
+    r = runApp(sweep("--out-dir " + path("busy")));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 TEST_F(SweepShards, MergeRefusesAMissingRunNamingTheShards) {

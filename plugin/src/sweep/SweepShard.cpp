@@ -1,5 +1,7 @@
 #include "musclesim/sweep/SweepShard.h"
 
+#include "ShardLock.h"
+
 #include "musclesim/io/AtomicFile.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/sweep/SweepIdentity.h"
@@ -283,6 +285,11 @@ ShardReport runSweepShard(const SweepDefinition& sweep, const Shard& shard,
     const std::filesystem::path folder(options.output_directory);
     std::filesystem::create_directories(folder);
     const ShardFiles names = shardFiles(shard);
+    const std::string tag =
+        "shard_" + std::to_string(shard.index) + "_of_" + std::to_string(shard.count);
+    const detail::ShardLock lock((folder / ("." + tag + ".lock")).string(),
+                                 "shard " + std::to_string(shard.index) + "/" +
+                                     std::to_string(shard.count) + " in " + folder.string());
     const std::string record_path = (folder / names.record).string();
     const std::string manifest_path = (folder / names.manifest).string();
     report.summary_path = (folder / names.summary).string();
