@@ -252,6 +252,11 @@ int sweepThreads(int requested, std::size_t num_runs) {
 
 std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const SweepOptions& options) {
     checkSweep(runs, options);
+    return runCheckedSweep(runs, options);
+}
+
+std::vector<SweepOutcome> runCheckedSweep(const std::vector<SweepRun>& runs,
+                                          const SweepOptions& options) {
     const std::string model_text = io::readOsimFileText(options.model_path);
     std::filesystem::create_directories(options.output_directory);
 

@@ -342,7 +342,7 @@ ShardReport runSweepShard(const SweepDefinition& sweep, const Shard& shard,
             lines.emplace(outcome.run_number, line);
             say(progress.update(done, total, outcome.completed));
         };
-        runSweep(to_run, run_options);
+        runCheckedSweep(to_run, run_options); // checked above, with the shard's runs
     }
     report.ran = to_run.size();
     report.failed = writeShardSummary(report.summary_path, header, lines);

@@ -79,4 +79,9 @@ int sweepThreads(int requested, std::size_t num_runs);
 /// (their outcomes reported through `progress`).
 std::vector<SweepOutcome> runSweep(const std::vector<SweepRun>& runs, const SweepOptions& options);
 
+/// runSweep without its check, for runs that checkSweep has passed with these options (or a
+/// superset of them: a shard checks all its runs once, then runs those its record lacks).
+std::vector<SweepOutcome> runCheckedSweep(const std::vector<SweepRun>& runs,
+                                          const SweepOptions& options);
+
 } // namespace musclesim::sweep
