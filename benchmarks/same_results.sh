@@ -53,10 +53,11 @@ compare() {
     "${BASELINE_APP}" "${@//OUT/${b}}" > /dev/null 2>&1 || true
     cases=$((cases + 1))
     # Figures and animations are left out (their bytes may embed tool versions), and so are the
-    # header lines that name the app or the output folder (the command that made a table).
+    # header lines that name the app or the output folder (the command that made a table) and a
+    # sweep shard's lock (it holds its process id).
     local file relative order found=0 same=1
     while IFS= read -r file; do
-        case "${file}" in *.png | *.gif) continue ;; esac
+        case "${file}" in *.png | *.gif | *.lock) continue ;; esac
         found=1
         relative="${file#"${a}"/}"
         # A shard's completion record lists runs in the order they finished, which the threads
