@@ -7,7 +7,7 @@ The bounds are wide enough for any vertebrate's limb and muscles, with room (a m
 are a few millimetres and its muscles' forces a fraction of a newton; a horse's tendons reach a
 metre and its muscles ten kilonewtons), and narrow enough that no product the equations form
 leaves a double's range or its precision: a fiber of 1e-300 m or a muscle of 1e30 N is no
-animal's, and made the integration fail or run without end.
+animal's, and the integration cannot follow it.
 */
 
 #include "musclesim/base/ParameterError.h"
