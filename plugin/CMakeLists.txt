@@ -47,6 +47,7 @@ add_library(musclesim_physics
     src/physics/curves/ForceVelocityInverseCurve.cpp
     src/physics/curves/FiberForceLengthCurve.cpp
     src/physics/curves/TendonForceLengthCurve.cpp
+    src/physics/thelen/ThelenForceLengthCurves.cpp
 )
 add_library(musclesim::physics ALIAS musclesim_physics)
 set_target_properties(musclesim_physics PROPERTIES
