@@ -48,6 +48,7 @@ add_library(musclesim_physics
     src/physics/curves/FiberForceLengthCurve.cpp
     src/physics/curves/TendonForceLengthCurve.cpp
     src/physics/thelen/ThelenForceLengthCurves.cpp
+    src/physics/thelen/ThelenForceVelocity.cpp
 )
 add_library(musclesim::physics ALIAS musclesim_physics)
 set_target_properties(musclesim_physics PROPERTIES

@@ -48,7 +48,7 @@ endfunction()
 foreach(test ActivationDynamicsTest ExcitationTest CurveReferenceTest CurveInvariantsTest
         CurveParameterValidationTest SegmentedQuinticBezierCurveTest MillardMuscleReferenceTest
         MillardMuscleTest EquilibriumGridTest FunctionsTest CoordinateLimitTest ReflexLawTest
-        RampAndHoldTest ThelenForceLengthCurvesTest)
+        RampAndHoldTest ThelenForceLengthCurvesTest ThelenForceVelocityTest)
     musclesim_add_physics_test(${test})
 endforeach()
 # Every public base and physics header compiles on its own against musclesim::physics alone.
