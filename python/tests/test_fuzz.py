@@ -73,9 +73,11 @@ def outcome(call):
 def test_setting_any_number_then_running_gives_finite_outputs_or_the_modules_error(prop, value):
     name, size = prop
     model = musclesim.Model(STUDY_ARM)
-    if outcome(lambda: model.set(name, value if size == 1 else [value] * size)) is None \
-            and model.get(name) != value:
-        return  # refused, and nothing changed
+    try:
+        model.set(name, value if size == 1 else [value] * size)
+    except ALLOWED as error:
+        assert str(error), "an error without a message"
+        return  # refused up front: nothing to run
     result = outcome(lambda: model.simulate(t_end=0.05))
     if result is not None:
         expect_finite(result)

@@ -96,15 +96,21 @@ bool everyValueFinite(const Trajectory& trajectory) {
     return true;
 }
 
-TEST(RunLimits, AnExcitationBeyondTheModelStopsAtTheFirstNonFiniteOutput) {
-    // A constant excitation of 1e308: the activation's derivative overflows at t = 0 (its column
-    // was inf in every row of a run that ended with success).
+/// The study arm driven by `excitation` for 0.05 s with bs23-rosw.
+SimulationResult runBrieflyWith(const std::shared_ptr<const ExcitationSource>& excitation) {
     ModelSpec spec = makeArmModel(studyArmParameters());
-    spec.setEveryExcitation(std::make_shared<const ConstantExcitation>(1e308));
+    spec.setEveryExcitation(excitation);
     SimulationOptions options;
     options.integrator = IntegratorKind::BogackiShampineRosenbrock;
     options.t_end_s = 0.05;
-    const SimulationResult result = simulate(BuiltModel(spec), options);
+    return simulate(BuiltModel(spec), options);
+}
+
+TEST(RunLimits, AnExcitationBeyondTheModelStopsAtTheFirstNonFiniteOutput) {
+    // A constant excitation of 1e308: the activation's derivative overflows at t = 0 (its column
+    // was inf in every row of a run that ended with success).
+    const SimulationResult result =
+        runBrieflyWith(std::make_shared<const ConstantExcitation>(1e308));
     EXPECT_FALSE(result.completed);
     EXPECT_EQ(result.stopped_at_s, 0.0);
     EXPECT_THAT(result.failure_message, HasSubstr("the output activation_derivative is inf"));
@@ -113,13 +119,8 @@ TEST(RunLimits, AnExcitationBeyondTheModelStopsAtTheFirstNonFiniteOutput) {
 
 TEST(RunLimits, AStateThatStopsBeingANumberStopsTheRunAtThatStep) {
     // A sine of amplitude and frequency 1e308: the fiber's state overflows within microseconds.
-    ModelSpec spec = makeArmModel(studyArmParameters());
-    spec.setEveryExcitation(
+    const SimulationResult result = runBrieflyWith(
         std::make_shared<const SineFunction>(SineFunction::Parameters{1e308, 1e308, 0.0, 0.0}));
-    SimulationOptions options;
-    options.integrator = IntegratorKind::BogackiShampineRosenbrock;
-    options.t_end_s = 0.05;
-    const SimulationResult result = simulate(BuiltModel(spec), options);
     EXPECT_FALSE(result.completed);
     EXPECT_LT(result.stopped_at_s, 0.01);
     EXPECT_THAT(result.failure_message, HasSubstr("of the system is inf"));

@@ -20,6 +20,18 @@ double inDegrees(double radians) {
     return parseNumber(formatNumber(degrees, 12)).value_or(degrees); // subnormal: as it is
 }
 
+/// The motor's ramp and hold at `speed_radps`: from, to, the first hold and the corners as the
+/// options give them.
+RampAndHoldParameters rampAt(const ClinicalStretchOptions& options, double speed_radps) {
+    RampAndHoldParameters ramp;
+    ramp.from_rad = options.from_rad;
+    ramp.to_rad = options.to_rad;
+    ramp.speed_radps = speed_radps;
+    ramp.start_s = options.hold_before_s;
+    ramp.corner_s = options.corner_s;
+    return ramp;
+}
+
 void validateOptions(const ClinicalStretchOptions& options) {
     if (options.speeds_radps.empty()) {
         throw InvalidParameterError(std::string(kComponent) + ": no stretch speed given");
@@ -52,14 +64,9 @@ void validateOptions(const ClinicalStretchOptions& options) {
                      "> 0 (a normalized excitation)");
     // Each speed's runs within the run limits (rows), refused before the first run starts.
     for (double speed : options.speeds_radps) {
-        RampAndHoldParameters ramp;
-        ramp.from_rad = options.from_rad;
-        ramp.to_rad = options.to_rad;
-        ramp.speed_radps = speed;
-        ramp.start_s = options.hold_before_s;
-        ramp.corner_s = options.corner_s;
         SimulationOptions simulation = options.simulation;
-        simulation.t_end_s = RampAndHold(ramp).getMoveEnd() + options.hold_after_s;
+        simulation.t_end_s =
+            RampAndHold(rampAt(options, speed)).getMoveEnd() + options.hold_after_s;
         try {
             checkSimulationOptions(simulation);
         } catch (const InvalidParameterError& e) {
@@ -266,12 +273,7 @@ ClinicalStretchResult runClinicalStretch(const ModelSpec& model,
     const std::size_t n = options.speeds_radps.size();
 
     for (std::size_t k = 0; k < n; ++k) {
-        RampAndHoldParameters ramp;
-        ramp.from_rad = options.from_rad;
-        ramp.to_rad = options.to_rad;
-        ramp.speed_radps = options.speeds_radps[k];
-        ramp.start_s = options.hold_before_s;
-        ramp.corner_s = options.corner_s;
+        const RampAndHoldParameters ramp = rampAt(options, options.speeds_radps[k]);
         const auto motion = std::make_shared<const RampAndHold>(ramp);
         stretched.prescribed_angle = motion;
 

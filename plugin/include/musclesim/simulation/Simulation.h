@@ -50,9 +50,10 @@ IntegratorKind parseIntegratorKind(const std::string& name);
 constexpr IntegratorKind kDefaultIntegrator = IntegratorKind::Automatic;
 constexpr double kDefaultAccuracy = 1e-5;
 /// The accuracy settings the accuracy study calibrates (benchmarks/accuracy_study.md), the only
-/// ones a calibrated run takes: looser ones have ended the arm on the wrong side of its joint
-/// with no warning, tighter ones ask for steps near the rounding of a double. A raw tolerance
-/// (calibrate_accuracy false) takes any in (0, 1).
+/// ones a calibrated run takes: outside them the calibration is an unmeasured extrapolation (a
+/// looser setting may give a qualitatively wrong run with nothing to warn of it, a tighter one
+/// asks for steps near the rounding of a double). A raw tolerance (calibrate_accuracy false)
+/// takes any in (0, 1).
 constexpr double kMinAccuracy = 1e-10;
 constexpr double kMaxAccuracy = 1e-3;
 
