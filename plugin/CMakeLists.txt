@@ -49,6 +49,7 @@ add_library(musclesim_physics
     src/physics/curves/TendonForceLengthCurve.cpp
     src/physics/thelen/ThelenForceLengthCurves.cpp
     src/physics/thelen/ThelenForceVelocity.cpp
+    src/physics/thelen/ThelenMuscle.cpp
 )
 add_library(musclesim::physics ALIAS musclesim_physics)
 set_target_properties(musclesim_physics PROPERTIES

@@ -48,7 +48,8 @@ endfunction()
 foreach(test ActivationDynamicsTest ExcitationTest CurveReferenceTest CurveInvariantsTest
         CurveParameterValidationTest SegmentedQuinticBezierCurveTest MillardMuscleReferenceTest
         MillardMuscleTest EquilibriumGridTest FunctionsTest CoordinateLimitTest ReflexLawTest
-        RampAndHoldTest ThelenForceLengthCurvesTest ThelenForceVelocityTest)
+        RampAndHoldTest ThelenForceLengthCurvesTest ThelenForceVelocityTest
+        ThelenMuscleTest ThelenMuscleReferenceTest)
     musclesim_add_physics_test(${test})
 endforeach()
 # Every public base and physics header compiles on its own against musclesim::physics alone.
@@ -66,6 +67,7 @@ add_library(musclesim_physics_headers_check OBJECT ${physics_header_sources})
 target_link_libraries(musclesim_physics_headers_check PRIVATE musclesim::physics)
 
 musclesim_add_test(simbody MuscleForceTest)
+musclesim_add_test(simbody ThelenMuscleForceTest)
 musclesim_add_test(simbody CoordinateLimitForceTest)
 musclesim_add_test(simbody DelayedSensorTest)
 musclesim_add_test(simbody PrescribedAngleMotionTest)

@@ -33,7 +33,7 @@ int main() {
     // Start flexed 90 degrees with the fiber in static equilibrium, then integrate 3 s.
     State state = system.realizeTopology();
     forearm.setAngle(state, Pi / 2);
-    system.realize(state, Stage::Position);
+    system.realize(state, Stage::Velocity);
     biceps.equilibrate(state);
 
     RungeKuttaMersonIntegrator integrator(system);

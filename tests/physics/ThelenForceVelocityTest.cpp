@@ -6,6 +6,7 @@
 
 #include "musclesim/physics/thelen/ThelenForceVelocity.h"
 #include "musclesim/base/ParameterError.h"
+#include "musclesim/physics/MuscleModel.h"
 
 #include <gtest/gtest.h>
 
@@ -106,6 +107,38 @@ TEST(ThelenForceVelocity, RefusesParametersInOpenSimsOrder) {
               "Thelen2003Muscle: fv_linear_extrap_threshold = 0.5 is out of range; allowed: "
               "fv_linear_extrap_threshold > 1/Flen = 0.5");
     EXPECT_EQ(messageOf({}), "(no error)");
+}
+
+} // namespace
+} // namespace musclesim
+
+namespace musclesim {
+namespace {
+
+TEST(ThelenForceVelocityInverse, RecoversTheMultiplierOfEveryVelocity) {
+    // The inverse's f_V must move the fiber at the velocity it was asked for, on the hyperbola
+    // and on both lines: to 1e-11, ten times the tolerance asked of it.
+    const ThelenForceVelocity relation(kArm26);
+    for (const double a : {0.01, 0.3, 1.0}) {
+        for (const double fal : {0.2, 1.0}) {
+            for (const double v : {-1.2, -0.9, -0.3, 0.0, 0.05, 0.3, 1.5}) {
+                const double fv = relation.calcForceVelocityMultiplier(a, fal, v, 1e-12, 100);
+                if (fv == 0.0) { // clipped: the velocity is faster than zero force gives
+                    EXPECT_LT(v, relation.calcNormalizedFiberVelocity(a, fal, 0.0));
+                    continue;
+                }
+                EXPECT_NEAR(relation.calcNormalizedFiberVelocity(a, fal, a * fal * fv), v, 1e-11)
+                    << a << " " << fal << " " << v;
+            }
+        }
+    }
+    // An isometric fiber is at f_V = 1 after one step, exactly.
+    EXPECT_EQ(relation.calcForceVelocityMultiplier(0.5, 0.8, 0.0, 1e-12, 100), 1.0);
+}
+
+TEST(ThelenForceVelocityInverse, ANewtonThatCannotConvergeIsReported) {
+    const ThelenForceVelocity relation(kArm26);
+    EXPECT_THROW(relation.calcForceVelocityMultiplier(1.0, 1.0, 0.3, 1e-12, 1), MuscleSolveError);
 }
 
 } // namespace

@@ -383,8 +383,9 @@ TEST(MuscleForceFormulations, UndampedAndRigidModelsSimulate) {
         spec.muscles[0].parameters.fiber_damping = 0.0;
         spec.muscles[0].parameters.ignore_tendon_compliance = rigid;
         const BuiltModel model(spec);
-        EXPECT_EQ(model.getMuscles()[0].getMuscle().getFormulation(),
-                  rigid ? MillardFormulation::RigidTendon : MillardFormulation::ElasticUndamped);
+        EXPECT_EQ(
+            dynamic_cast<const MillardMuscle&>(model.getMuscles()[0].getMuscle()).getFormulation(),
+            rigid ? MillardFormulation::RigidTendon : MillardFormulation::ElasticUndamped);
         SimulationOptions options;
         options.t_end_s = 2.0;
         const SimulationResult result = simulate(model, options);

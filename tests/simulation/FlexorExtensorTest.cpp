@@ -118,7 +118,7 @@ double staticMoment(const BuiltModel& model, double q, double a) {
     double moment = 0.0;
     for (const MuscleForce& muscle : model.getMuscles()) {
         const double length = muscle.getPath().calcLength(state);
-        const double tension = muscle.getMuscle().calcInitialEquilibrium(a, length).tendon_force_N;
+        const double tension = muscle.getMuscle().calcEquilibrium(a, length, 0.0).tendon_force_N;
         moment += muscle.calcMomentArm(state, model.getCoordinates()[1].body) * tension;
     }
     return moment;

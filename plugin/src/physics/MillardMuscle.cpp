@@ -64,6 +64,28 @@ double MillardMuscle::getDefaultFiberLengthState() const {
     return std::max(m_parameters.default_fiber_length, m_minimum_fiber_length_m);
 }
 
+double MillardMuscle::toActivationState(double activation) const {
+    return m_activation.clampActivation(activation);
+}
+
+double MillardMuscle::toFiberLengthState(double fiber_length_m) const {
+    return std::max(fiber_length_m, m_minimum_fiber_length_m);
+}
+
+std::unique_ptr<MuscleModel> MillardMuscle::clone() const {
+    return std::make_unique<MillardMuscle>(*this);
+}
+
+MuscleScales MillardMuscle::getScales() const {
+    return {m_parameters.optimal_fiber_length, m_parameters.max_contraction_velocity,
+            m_parameters.max_isometric_force};
+}
+
+EquilibriumResult MillardMuscle::calcEquilibrium(double activation, double path_length_m,
+                                                 double /*path_lengthening_speed_mps*/) const {
+    return calcInitialEquilibrium(activation, path_length_m);
+}
+
 MuscleOutputs MillardMuscle::calcOutputs(const MuscleInputs& inputs) const {
     MuscleOutputs outputs;
     calcOutputs(inputs, outputs);

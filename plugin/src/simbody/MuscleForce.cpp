@@ -64,12 +64,12 @@ private:
 /// The implementation behind MuscleForce (see MuscleForce.h).
 class MuscleForceImpl : public SimTK::Force::Custom::Implementation {
 public:
-    MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces, const MillardMuscle& muscle,
+    MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces, const MuscleModel& muscle,
                     const MusclePath& path, const ExcitationSource& excitation)
-        : m_subsystem(forces.getMySubsystemIndex()), m_muscle(muscle), m_path(path),
-          m_excitation(excitation.clone()) {}
+        : m_subsystem(forces.getMySubsystemIndex()), m_muscle_model(muscle.clone()),
+          m_muscle(*m_muscle_model), m_path(path), m_excitation(excitation.clone()) {}
 
-    const MillardMuscle& muscle() const { return m_muscle; }
+    const MuscleModel& muscle() const { return m_muscle; }
     const MusclePath& path() const { return m_path; }
     const ExcitationSource& excitation() const { return *m_excitation; }
     const std::vector<MuscleReflex>& reflexes() const { return m_reflexes; }
@@ -137,8 +137,7 @@ public:
     }
     void setActivationState(State& state, double activation) const {
         if (m_muscle.hasActivationState()) {
-            state.updZ(m_subsystem)[activationZ()] =
-                m_muscle.getActivationDynamics().clampActivation(activation);
+            state.updZ(m_subsystem)[activationZ()] = m_muscle.toActivationState(activation);
         }
     }
     double fiberLengthState(const State& state) const {
@@ -149,8 +148,7 @@ public:
     }
     void setFiberLengthState(State& state, double fiber_length_m) const {
         if (m_muscle.hasFiberLengthState()) {
-            state.updZ(m_subsystem)[fiberLengthZ()] =
-                std::max(fiber_length_m, m_muscle.getMinimumFiberLength());
+            state.updZ(m_subsystem)[fiberLengthZ()] = m_muscle.toFiberLengthState(fiber_length_m);
         }
     }
 
@@ -205,9 +203,7 @@ public:
         if (m_reflexes.empty()) {
             return;
         }
-        const MillardMuscleParameters& p = m_muscle.getParameters();
-        const MuscleScales scales{p.optimal_fiber_length, p.max_contraction_velocity,
-                                  p.max_isometric_force};
+        const MuscleScales scales = m_muscle.getScales();
         ReflexInputs in;
         in.mtu_length_m = s.path.length_m;
         in.mtu_lengthening_speed_mps = s.path.lengthening_speed_mps;
@@ -309,7 +305,8 @@ private:
     int fiberLengthZ() const { return m_first_z + fiberLengthOffset(); }
 
     SimTK::SubsystemIndex m_subsystem;
-    MillardMuscle m_muscle;
+    std::unique_ptr<const MuscleModel> m_muscle_model;
+    const MuscleModel& m_muscle; ///< *m_muscle_model
     MusclePath m_path;
     std::unique_ptr<ExcitationSource> m_excitation;
     std::vector<MuscleReflex> m_reflexes;
@@ -321,7 +318,7 @@ private:
     mutable SimTK::CacheEntryIndex m_solution_cache;
 };
 
-MuscleForce::MuscleForce(SimTK::GeneralForceSubsystem& forces, const MillardMuscle& muscle,
+MuscleForce::MuscleForce(SimTK::GeneralForceSubsystem& forces, const MuscleModel& muscle,
                          const MusclePath& path, const ExcitationSource& excitation)
     : SimTK::Force::Custom(forces, new MuscleForceImpl(forces, muscle, path, excitation)) {
     // The physics core reports what it resolved or suspects; joining a system is where it is
@@ -342,7 +339,7 @@ const MuscleForceImpl& MuscleForce::getMuscleImpl() const {
 const std::string& MuscleForce::getName() const {
     return getMuscleImpl().muscle().getName();
 }
-const MillardMuscle& MuscleForce::getMuscle() const {
+const MuscleModel& MuscleForce::getMuscle() const {
     return getMuscleImpl().muscle();
 }
 const MusclePath& MuscleForce::getPath() const {
@@ -452,16 +449,16 @@ void MuscleForce::calcStateDerivatives(const MuscleSolution& solution, double* z
     getMuscleImpl().writeDerivatives(solution, [&](int offset) -> double& { return zdot[offset]; });
 }
 bool MuscleForce::mayBeClamped(const State& state) const {
-    const MillardMuscle& muscle = getMuscleImpl().muscle();
+    const MuscleModel& muscle = getMuscleImpl().muscle();
     return !muscle.hasFiberLengthState() || getFiberLength(state) <= muscle.getMinimumFiberLength();
 }
 
 EquilibriumResult MuscleForce::equilibrate(State& state) const {
     const MuscleForceImpl& muscle_impl = getMuscleImpl();
     const double activation = muscle_impl.activationState(state);
-    const double path_length_m = muscle_impl.path().calcLength(state);
+    const PathKinematics path = muscle_impl.path().calcKinematics(state);
     const EquilibriumResult result =
-        muscle_impl.muscle().calcInitialEquilibrium(activation, path_length_m);
+        muscle_impl.muscle().calcEquilibrium(activation, path.length_m, path.lengthening_speed_mps);
     if (result.status != EquilibriumResult::Status::RigidTendon) {
         muscle_impl.setFiberLengthState(state, result.fiber_length_m);
     }

@@ -22,7 +22,7 @@ struct PhysicalRange {
     const char* quantity; ///< what kind of quantity, for the message: "a muscle's length"
     double min;
     double max;
-    const char* unit; ///< "m", "N", "s", ...
+    const char* unit; ///< "m", "N", "s", ...; "" for a dimensionless quantity
 };
 
 /// Muscle and tendon lengths (optimal fiber, tendon slack, fiber) [m].
@@ -48,6 +48,15 @@ inline constexpr PhysicalRange kAngleRange{"an angle", -1e3, 1e3, "rad"};
 inline constexpr PhysicalRange kAngularSpeedRange{"an angular speed", -1e4, 1e4, "rad/s"};
 /// Each component of gravity [m/s^2] (a hundred times the Earth's).
 inline constexpr PhysicalRange kGravityRange{"gravity", -1e3, 1e3, "m/s^2"};
+/// Thelen 2003's curve constants: strains at one normalized force (FmaxTendonStrain,
+/// FmaxMuscleStrain) and shape factors (KshapeActive, KshapePassive, Af) [dimensionless]. Above
+/// 100 the passive curve's exp(KshapePassive) leaves nothing of a double's precision.
+inline constexpr PhysicalRange kCurveConstantRange{"a curve's strain or shape constant", 1e-4,
+                                                   100.0, ""};
+/// Thelen's maximum normalized lengthening force Flen and the extrapolation threshold
+/// [normalized force].
+inline constexpr PhysicalRange kLengtheningForceRange{"a normalized lengthening force", 1e-4, 100.0,
+                                                      ""};
 
 inline bool isWithin(const PhysicalRange& range, double value) {
     return value >= range.min && value <= range.max; // false for NaN
@@ -55,8 +64,9 @@ inline bool isWithin(const PhysicalRange& range, double value) {
 
 /// "0.0001 m to 10 m (a muscle's or tendon's length)": the allowed part of a message.
 inline std::string describe(const PhysicalRange& range) {
-    return formatNumber(range.min, 6) + " " + range.unit + " to " + formatNumber(range.max, 6) +
-           " " + range.unit + " (" + range.quantity + ")";
+    const std::string unit = range.unit[0] == '\0' ? "" : std::string(" ") + range.unit;
+    return formatNumber(range.min, 6) + unit + " to " + formatNumber(range.max, 6) + unit + " (" +
+           range.quantity + ")";
 }
 
 /// Throws the standard InvalidParameterError unless `value` is within `range`.

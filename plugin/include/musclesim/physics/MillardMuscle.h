@@ -34,6 +34,7 @@ The evaluation path allocates nothing and does no string work except when it thr
 
 #include "musclesim/physics/ActivationDynamics.h"
 #include "musclesim/physics/FixedWidthPennation.h"
+#include "musclesim/physics/MuscleModel.h"
 #include "musclesim/physics/curves/ActiveForceLengthCurve.h"
 #include "musclesim/physics/curves/FiberForceLengthCurve.h"
 #include "musclesim/physics/curves/ForceVelocityInverseCurve.h"
@@ -80,100 +81,7 @@ struct MillardMuscleParameters {
 enum class MillardFormulation { ElasticDamped, ElasticUndamped, RigidTendon };
 const char* toString(MillardFormulation formulation);
 
-/// A value the configuration resolution changed (docs/PHYSICS.md §1.2).
-struct ConfigurationNote {
-    std::string property;          ///< e.g. "ActiveForceLengthCurve.minimum_value"
-    double given;                  ///< the value before resolution
-    double resolved;               ///< the value in use
-    std::string reason;            ///< why, in OpenSim's terms
-    bool overrides_explicit_value; ///< the property was in `explicitly_set`
-    std::string message;           ///< one line for the log, naming the muscle and the property
-};
-
-/// The muscle's inputs at one instant.
-struct MuscleInputs {
-    double activation;                 ///< activation state (or excitation if activation
-                                       ///< dynamics are ignored) [normalized], unclamped
-    double fiber_length_m;             ///< fiber-length state [m] (ignored for a rigid tendon)
-    double path_length_m;              ///< musculotendon length L [m]
-    double path_lengthening_speed_mps; ///< dL/dt [m/s]
-};
-
-/// Everything OpenSim reports for this muscle (docs/PHYSICS.md §8), after §5-§7.
-struct MuscleOutputs {
-    double activation;                       ///< ā, the clamped activation used [normalized]
-    double fiber_length_m;                   ///< l (>= the minimum fiber length)
-    double normalized_fiber_length;          ///< l / l_o
-    double pennation_angle_rad;              ///< φ
-    double cos_pennation_angle;              ///< cos φ
-    double fiber_length_along_tendon_m;      ///< l cos φ
-    double tendon_length_m;                  ///< l_T = L − l cos φ
-    double normalized_tendon_length;         ///< l_T / l_s
-    double tendon_strain;                    ///< l_T / l_s − 1
-    double active_force_length_multiplier;   ///< f_L(l̃)
-    double passive_force_multiplier;         ///< f_PE(l̃)
-    double force_velocity_multiplier;        ///< f_V (1 when clamped)
-    double fiber_velocity_mps;               ///< v (0 when clamped)
-    double normalized_fiber_velocity;        ///< ṽ = v / (l_o v_max)
-    double fiber_velocity_along_tendon_mps;  ///< v_AT
-    double tendon_velocity_mps;              ///< v_T
-    double normalized_tendon_velocity;       ///< v_T / l_s [1/s]
-    double pennation_angular_velocity_radps; ///< φ̇
-    double active_fiber_force_N;             ///< F_o ā f_L f_V
-    double passive_fiber_elastic_force_N;    ///< F_o f_PE
-    double passive_fiber_damping_force_N;    ///< F_o β ṽ (saturated for the rigid tendon)
-    double passive_fiber_force_N;            ///< elastic + damping
-    double fiber_force_N;                    ///< F_M = active + passive
-    double fiber_force_along_tendon_N;       ///< F_M cos φ
-    double tendon_force_multiplier;          ///< f_SE (elastic) or F_M cos φ / F_o (rigid)
-    double tendon_force_N;                   ///< T, the tension the muscle applies along its path
-    double fiber_stiffness_Npm;              ///< ∂F_M/∂l
-    double fiber_stiffness_along_tendon_Npm; ///< ∂(F_M cos φ)/∂(l cos φ)
-    double tendon_stiffness_Npm;             ///< ∂T/∂l_T (+inf for the rigid tendon, 0 clamped)
-    double muscle_stiffness_Npm;             ///< series stiffness of fiber and tendon
-    double fiber_active_power_W;             ///< −(F_act + F_d) v
-    double fiber_passive_power_W;            ///< −F_pe v
-    double tendon_power_W;                   ///< −T v_T
-    double muscle_power_W;                   ///< −T dL/dt
-    double fiber_length_derivative_mps;      ///< d(fiber-length state)/dt: v, 0 when clamped
-    double equilibrium_residual_N;           ///< F_M cos φ − T (0 to the solver tolerance unless
-                                             ///< clamped or rigid)
-    bool clamped;                            ///< fiber at its minimum length and not lengthening
-};
-
-/// Raised when the damped fiber-velocity Newton does not converge (docs/PHYSICS.md §5.2) or an
-/// input is outside where the model is defined. Inside an integrator trial step the step is
-/// rejected.
-class MuscleSolveError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-/// Outcome of the initial-equilibrium solve (docs/PHYSICS.md §7).
-struct EquilibriumResult {
-    enum class Status {
-        Converged,            ///< |residual| < tolerance
-        FiberAtMinimumLength, ///< did not converge, fiber at its lower bound: uses l_min (warning)
-        RigidTendon           ///< nothing to solve
-    };
-    Status status;
-    double fiber_length_m; ///< the fiber-length state to use
-    double tendon_force_N;
-    double residual_N; ///< F_M cos φ − T at the solution (static: f_V = 1, no damping)
-    int iterations;
-    /// OpenSim's Newton failed and musclesim's bracketing fallback found the answer (where
-    /// OpenSim would have thrown MuscleCannotEquilibrate).
-    bool bracketed;
-};
-
-/// Raised when the initial equilibrium does not converge and the fiber is not at its bound
-/// (OpenSim's MuscleCannotEquilibrate).
-class MuscleCannotEquilibrateError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-class MillardMuscle {
+class MillardMuscle final : public MuscleModel {
 public:
     /// A muscle with OpenSim's defaults.
     MillardMuscle();
@@ -181,15 +89,18 @@ public:
     /// Throws InvalidParameterError naming the parameter when one is out of range.
     MillardMuscle(std::string name, const MillardMuscleParameters& parameters);
 
-    const std::string& getName() const { return m_name; }
+    std::unique_ptr<MuscleModel> clone() const override;
+    const std::string& getName() const override { return m_name; }
+    const char* getTypeName() const override { return "Millard2012EquilibriumMuscle"; }
+    MuscleScales getScales() const override;
     /// The parameters as resolved (what OpenSim would write back into the model).
     const MillardMuscleParameters& getParameters() const { return m_parameters; }
     MillardFormulation getFormulation() const { return m_formulation; }
     /// What the configuration resolution changed; MuscleForce logs these once when the muscle
     /// joins a system (a warning when one overrides an explicitly set value, info otherwise).
-    const std::vector<ConfigurationNote>& getConfigurationNotes() const { return m_notes; }
+    const std::vector<ConfigurationNote>& getConfigurationNotes() const override { return m_notes; }
 
-    const ActivationDynamics& getActivationDynamics() const { return m_activation; }
+    const ActivationDynamics& getActivationDynamics() const override { return m_activation; }
     const FixedWidthPennation& getPennation() const { return m_pennation; }
     const ActiveForceLengthCurve& getActiveForceLengthCurve() const {
         return m_active_force_length;
@@ -203,18 +114,24 @@ public:
         return m_tendon_force_length;
     }
 
-    bool hasActivationState() const { return !m_parameters.ignore_activation_dynamics; }
-    bool hasFiberLengthState() const { return m_formulation != MillardFormulation::RigidTendon; }
+    bool hasActivationState() const override { return !m_parameters.ignore_activation_dynamics; }
+    bool hasFiberLengthState() const override {
+        return m_formulation != MillardFormulation::RigidTendon;
+    }
     /// l_min [m]: max(min_norm_active_fiber_length l_o, the pennation bound) (docs/PHYSICS.md §4).
-    double getMinimumFiberLength() const { return m_minimum_fiber_length_m; }
+    double getMinimumFiberLength() const override { return m_minimum_fiber_length_m; }
     /// The initial activation state: clamp(a_min, default_activation, 1).
-    double getDefaultActivationState() const;
+    double getDefaultActivationState() const override;
     /// The initial fiber-length state: max(default_fiber_length, l_min).
-    double getDefaultFiberLengthState() const;
+    double getDefaultFiberLengthState() const override;
+    /// clamp(a_min, activation, 1), as OpenSim's Millard muscle stores it.
+    double toActivationState(double activation) const override;
+    /// max(fiber_length, l_min), as OpenSim's Millard muscle stores it.
+    double toFiberLengthState(double fiber_length_m) const override;
 
     /// Solves the muscle at one instant (docs/PHYSICS.md §5). Throws MuscleSolveError if the
     /// fiber-velocity solve fails or the state is outside the model's domain.
-    void calcOutputs(const MuscleInputs& inputs, MuscleOutputs& outputs) const;
+    void calcOutputs(const MuscleInputs& inputs, MuscleOutputs& outputs) const override;
     MuscleOutputs calcOutputs(const MuscleInputs& inputs) const;
 
     /// The fiber length at which fiber and tendon are in static equilibrium (f_V = 1, no
@@ -227,9 +144,12 @@ public:
     /// non-finite inputs, and if the bracket closes without the residual vanishing (a jump in
     /// the residual rather than a root; the curves are continuous, so not expected).
     EquilibriumResult calcInitialEquilibrium(double activation, double path_length_m) const;
+    /// calcInitialEquilibrium: OpenSim's Millard equilibrium is static, whatever dL/dt is.
+    EquilibriumResult calcEquilibrium(double activation, double path_length_m,
+                                      double path_lengthening_speed_mps) const override;
 
     /// Elastic potential energy [J] stored in the fiber and tendon at this fiber and path length.
-    double calcPotentialEnergy(double fiber_length_m, double path_length_m) const;
+    double calcPotentialEnergy(double fiber_length_m, double path_length_m) const override;
 
 private:
     MillardMuscle(detail::ResolvedMillardConfiguration&& resolved, const std::string& name);

@@ -1,7 +1,8 @@
 #pragma once
 /** @file
-MuscleForce: a Millard 2012 equilibrium muscle with first-order activation dynamics as a Simbody
-force element (a SimTK::Force::Custom). It works in any MultibodySystem with any bodies.
+MuscleForce: a muscle model (physics/MuscleModel.h: the Millard 2012 equilibrium muscle or
+Thelen 2003's, each with first-order activation dynamics) as a Simbody force element (a
+SimTK::Force::Custom). It works in any MultibodySystem with any bodies.
 
 What it adds to the system:
 - continuous states (Simbody "z" variables of the GeneralForceSubsystem): the activation
@@ -34,8 +35,10 @@ Simbody's integrators treat as a failed trial step.
 */
 
 #include "musclesim/physics/Excitation.h"
-#include "musclesim/physics/MillardMuscle.h"
+#include "musclesim/physics/MillardMuscle.h" // the two muscle models, for the callers to choose
+#include "musclesim/physics/MuscleModel.h"
 #include "musclesim/physics/reflexes/ReflexLaw.h"
+#include "musclesim/physics/thelen/ThelenMuscle.h"
 #include "musclesim/simbody/MusclePath.h"
 
 #include <Simbody.h>
@@ -79,23 +82,25 @@ struct MuscleSolution {
 /// Handle to the force element (no data members, as Simbody handles require).
 class MuscleForce : public SimTK::Force::Custom {
 public:
-    /// Adds the muscle to `forces`. The excitation source is copied.
-    MuscleForce(SimTK::GeneralForceSubsystem& forces, const MillardMuscle& muscle,
+    /// Adds the muscle to `forces`. The muscle model and the excitation source are copied.
+    MuscleForce(SimTK::GeneralForceSubsystem& forces, const MuscleModel& muscle,
                 const MusclePath& path, const ExcitationSource& excitation);
     MuscleForce() = default;
 
     const std::string& getName() const;
-    const MillardMuscle& getMuscle() const;
+    const MuscleModel& getMuscle() const;
     const MusclePath& getPath() const;
     const ExcitationSource& getExcitationSource() const;
 
     /// The activation state [normalized] (the excitation if activation dynamics are ignored).
     double getActivation(const SimTK::State& state) const;
-    /// Stores clamp(a_min, activation, 1), as OpenSim does; no-op without an activation state.
+    /// Stores the activation as OpenSim's muscle of the model does (MuscleModel::
+    /// toActivationState); no-op without an activation state.
     void setActivation(SimTK::State& state, double activation) const;
     /// The fiber-length state [m] (for a rigid tendon, the fiber length from the path).
     double getFiberLength(const SimTK::State& state) const;
-    /// Stores max(fiber_length, l_min), as OpenSim does; no-op for a rigid tendon.
+    /// Stores the fiber length as OpenSim's muscle of the model does (MuscleModel::
+    /// toFiberLengthState); no-op for a rigid tendon.
     void setFiberLength(SimTK::State& state, double fiber_length_m) const;
 
     /// Adds a reflex: its output is added to the excitation source's, as OpenSim sums
@@ -141,9 +146,10 @@ public:
     double calcMomentArm(const SimTK::State& state, const SimTK::MobilizedBody& body,
                          int mobility = 0) const;
 
-    /// Solves the initial fiber equilibrium at the state's activation and path length and
-    /// stores it (OpenSim's equilibrateMuscles for this muscle, docs/PHYSICS.md §7). The state must
-    /// be realized to Stage::Position. Throws MuscleCannotEquilibrateError if it fails.
+    /// Solves the initial fiber equilibrium at the state's activation, path length and
+    /// lengthening speed and stores it (OpenSim's equilibrateMuscles for this muscle,
+    /// MuscleModel::calcEquilibrium). The state must be realized to Stage::Velocity. Throws
+    /// MuscleCannotEquilibrateError if it fails.
     EquilibriumResult equilibrate(SimTK::State& state) const;
 
     /// The muscle's equations without a State, for an evaluator that computes the system's

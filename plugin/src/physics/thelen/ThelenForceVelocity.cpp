@@ -1,8 +1,12 @@
 #include "musclesim/physics/thelen/ThelenForceVelocity.h"
 
+#include "musclesim/base/NumericConstants.h"
 #include "musclesim/base/ParameterError.h"
+#include "musclesim/physics/MuscleModel.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace musclesim {
 
@@ -66,6 +70,32 @@ double ThelenForceVelocity::calcDerivative(double a, double fal, double force) c
     const double at = onTheHyperbola(m_p, afl, force) ? force : lineStart(m_p, afl, force);
     const Denominator d = denominatorAt(m_p, afl, at);
     return c / d.b - (c * (at - afl) / (d.b * d.b)) * d.db;
+}
+
+double ThelenForceVelocity::calcForceVelocityMultiplier(double a, double fal,
+                                                        double normalized_fiber_velocity,
+                                                        double tolerance,
+                                                        int max_iterations) const {
+    // OpenSim's loop as it is: the force is updated once more after the last error is
+    // measured, and the multiplier is clipped at 0.
+    double error = 1.0;
+    double force = 1.0 * a * fal;
+    for (int iteration = 0; std::abs(error) >= tolerance && iteration < max_iterations;
+         ++iteration) {
+        error = calcNormalizedFiberVelocity(a, fal, force) - normalized_fiber_velocity;
+        const double slope = calcDerivative(a, fal, force);
+        if (std::abs(slope) > kSignificantReal) {
+            force = force - error / slope;
+        }
+    }
+    if (!(std::abs(error) < tolerance)) {
+        throw MuscleSolveError("Thelen2003Muscle: the force-velocity multiplier of normalized "
+                               "fiber velocity " +
+                               formatNumber(normalized_fiber_velocity) + " at activation " +
+                               formatNumber(a) + " did not converge in " +
+                               std::to_string(max_iterations) + " iterations");
+    }
+    return std::max(0.0, force / (a * fal));
 }
 
 } // namespace musclesim

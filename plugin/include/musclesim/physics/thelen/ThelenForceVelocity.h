@@ -31,6 +31,12 @@ public:
     double calcNormalizedFiberVelocity(double a, double fal, double force) const;
     /// d ṽ / d force at the same arguments.
     double calcDerivative(double a, double fal, double force) const;
+    /// The inverse: the force-velocity multiplier f_V >= 0 whose active force a fal f_V moves
+    /// the fiber at `normalized_fiber_velocity`, by OpenSim's Newton on the force (calcfvInv:
+    /// from f_V = 1, until |ṽ(force) − target| < `tolerance`, at most `max_iterations` steps).
+    /// Throws MuscleSolveError if it does not converge.
+    double calcForceVelocityMultiplier(double a, double fal, double normalized_fiber_velocity,
+                                       double tolerance, int max_iterations) const;
 
     const ThelenForceVelocityParameters& getParameters() const { return m_p; }
 
