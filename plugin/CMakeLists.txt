@@ -75,6 +75,7 @@ add_library(musclesim_plugin
     src/simbody/MusclePath.cpp
     src/simbody/PrescribedAngleMotion.cpp
     src/model/ModelSpec.cpp
+    src/model/MuscleSpec.cpp
     src/model/ArmModels.cpp
     src/model/BuiltModel.cpp
     src/model/PinTreeDynamics.cpp

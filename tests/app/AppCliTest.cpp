@@ -196,7 +196,8 @@ TEST_F(AppCli, ErrorsSayWhatIsWrong) {
          "musclesim: error: " + path("missing.osim") + ": cannot open the model file"},
         {"run " + path("bad.osim"), path("bad.osim") + ":1: malformed XML"},
         {"run " + path("weld.osim"),
-         path("weld.osim") + ":3: unsupported joint WeldJoint 'w' (musclesim reads PinJoint)"},
+         path("weld.osim") +
+             ":3: unsupported joint WeldJoint 'w' (musclesim reads PinJoint and CustomJoint)"},
         {"run " + m + " --set biceps.max_isometric_forse=1",
          "--set biceps.max_isometric_forse=1: unknown property <max_isometric_forse> in "
          "Millard2012EquilibriumMuscle 'biceps'"},

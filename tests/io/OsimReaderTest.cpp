@@ -203,16 +203,18 @@ TEST(OsimRefusals, MalformedXmlGivesTheLine) {
 TEST(OsimRefusals, UnsupportedElementsAreNamedWithTheirLine) {
     std::string text = studyOsimWith("<PinJoint name=\"elbow\">", "<WeldJoint name=\"elbow\">");
     text.replace(text.find("</PinJoint>", text.find("<WeldJoint")), 11, "</WeldJoint>");
-    EXPECT_EQ(errorOf(text),
-              "arm.osim:" + std::to_string(lineOf(text, "<WeldJoint")) +
-                  ": unsupported joint WeldJoint 'elbow' (musclesim reads PinJoint)");
+    EXPECT_EQ(
+        errorOf(text),
+        "arm.osim:" + std::to_string(lineOf(text, "<WeldJoint")) +
+            ": unsupported joint WeldJoint 'elbow' (musclesim reads PinJoint and CustomJoint)");
 
     text = studyOsimWith("<ForceSet name=\"forceset\">\n\t\t\t<objects>",
                          "<ForceSet name=\"forceset\">\n\t\t\t<objects><PathSpring "
                          "name=\"spring\"/>");
     EXPECT_EQ(errorOf(text), "arm.osim:" + std::to_string(lineOf(text, "<PathSpring")) +
                                  ": unsupported force PathSpring 'spring' (musclesim reads "
-                                 "Millard2012EquilibriumMuscle and CoordinateLimitForce)");
+                                 "Millard2012EquilibriumMuscle, Thelen2003Muscle and "
+                                 "CoordinateLimitForce)");
     // A CoordinateLimitForce is read, every property required.
     text = studyOsimWith("<ForceSet name=\"forceset\">\n\t\t\t<objects>",
                          "<ForceSet name=\"forceset\">\n\t\t\t<objects><CoordinateLimitForce "

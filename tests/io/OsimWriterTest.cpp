@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -75,6 +76,33 @@ TEST(OsimWriter, AFileOpenSimWroteComesBackByteForByte) {
         writeOsimFile(path, {}, out);
         EXPECT_EQ(fileText(out), fileText(path)) << path;
     }
+}
+
+TEST(OsimWriter, EmptyNameListsAreWrittenAsOpenSimWritesThem) {
+    // OpenSim writes a TransformAxis's empty coordinate list as `<coordinates></coordinates>`
+    // and an empty object as `<tag />`; arm26's CustomJoints have ten such lists. (The file is
+    // OpenSim's print with its wrap objects cut out, so only these lines are compared.)
+    const std::string path = std::string(MUSCLESIM_DATA_DIR) + "/arm26/arm26_nowrap.osim";
+    const test::TempFolder folder("writer_name_lists");
+    const std::string out = folder.file("written.osim");
+    writeOsimFile(path, {}, out);
+    const auto linesWith = [](const std::string& text, const std::string& tag) {
+        std::istringstream lines(text);
+        std::vector<std::string> found;
+        for (std::string line; std::getline(lines, line);) {
+            if (line.find(tag) != std::string::npos) {
+                found.push_back(line);
+            }
+        }
+        return found;
+    };
+    const auto original = linesWith(fileText(path), "<coordinates");
+    ASSERT_EQ(
+        std::count(original.begin(), original.end(), "\t\t\t\t\t\t\t<coordinates></coordinates>"),
+        10);
+    EXPECT_EQ(linesWith(fileText(out), "<coordinates"), original);
+    EXPECT_EQ(linesWith(fileText(out), "<prescribed_function"),
+              linesWith(fileText(path), "<prescribed_function"));
 }
 
 TEST(OsimWriter, ReadWriteReadGivesTheSameModelForEveryModelFile) {

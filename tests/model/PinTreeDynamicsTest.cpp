@@ -109,10 +109,17 @@ double largestDifference(const BuiltModel& model, int samples, unsigned seed) {
 // gravity moment about the wrong point) is of order 1 at these speeds.
 constexpr double kRounding = 1e-13;
 
-void expectSameAsSimbody(const std::string& what, const BuiltModel& model) {
+// OpenSim's arm26: six muscles with stiff tendons, stretched up to 30 % in the sampled states
+// (1e4 N each), whose torques about the shoulder cancel to a few N m: the rounding of those
+// terms is 1.4e-12 of the acceleration left (measured). 1e-11 is ~7x that; a wrong term is
+// still of order 1.
+constexpr double kRoundingOfCancellingTorques = 1e-11;
+
+void expectSameAsSimbody(const std::string& what, const BuiltModel& model,
+                         double bound = kRounding) {
     const double largest = largestDifference(model, 40, 7u);
     std::cout << "[ measured ] " << what << ": largest relative difference " << largest << "\n";
-    EXPECT_LT(largest, kRounding) << what;
+    EXPECT_LT(largest, bound) << what;
 }
 
 TEST(PinTreeDynamics, TheStudyArmsDerivativeIsSimbodys) {
@@ -215,7 +222,8 @@ TEST(PinTreeDynamics, EveryModelFileRunsAlikeThroughBothEngines) {
             EXPECT_TRUE(hasDelayedReflex(spec)) << file << ": refused without a documented reason";
             continue;
         }
-        expectSameAsSimbody(file, model);
+        const bool arm26 = file.find("/arm26/") != std::string::npos;
+        expectSameAsSimbody(file, model, arm26 ? kRoundingOfCancellingTorques : kRounding);
         ++compared;
     }
     EXPECT_GE(compared, static_cast<int>(files.size()) - 1) << "only spastic_arm.osim is delayed";

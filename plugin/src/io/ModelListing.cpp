@@ -75,17 +75,24 @@ void listJoint(Lines& lines, const PinJointSpec& j) {
 
 void listMuscle(Lines& lines, const MuscleSpec& muscle) {
     const std::string m = muscle.name;
-    const MillardMuscleParameters& p = muscle.parameters;
-    lines.addRows(m + ".", detail::millardMuscleProperties(), p);
-    lines.add(m + ".activation_formulation", std::string(toString(p.activation.formulation)));
-    for (const std::string& curve : detail::millardCurveTypes()) {
-        lines.addRows(m + "." + curve + ".", detail::millardCurveProperties(curve), p);
+    lines.add(m + ".type", std::string(toString(muscle.type)));
+    if (muscle.type == MuscleType::Thelen2003Muscle) {
+        lines.addRows(m + ".", detail::thelenMuscleProperties(), muscle.thelen);
+        lines.add(m + ".activation_formulation",
+                  std::string(toString(muscle.thelen.activation.formulation)));
+    } else {
+        const MillardMuscleParameters& p = muscle.parameters;
+        lines.addRows(m + ".", detail::millardMuscleProperties(), p);
+        lines.add(m + ".activation_formulation", std::string(toString(p.activation.formulation)));
+        for (const std::string& curve : detail::millardCurveTypes()) {
+            lines.addRows(m + "." + curve + ".", detail::millardCurveProperties(curve), p);
+        }
+        std::string given;
+        for (const std::string& property : p.explicitly_set) {
+            given += (given.empty() ? "" : " ") + property;
+        }
+        lines.add(m + ".given_in_file", given.empty() ? std::string("(none)") : given);
     }
-    std::string given;
-    for (const std::string& property : p.explicitly_set) {
-        given += (given.empty() ? "" : " ") + property;
-    }
-    lines.add(m + ".given_in_file", given.empty() ? std::string("(none)") : given);
     for (const PathPointSpec& point : muscle.path) {
         std::string location;
         for (double x : point.location_m) {

@@ -27,7 +27,8 @@ ModelSpec readModelElement(const tinyxml2::XMLElement* model, const OsimContext&
 
 /// `document` in OpenSim's layout: the XML declaration, one element per line indented by tabs,
 /// a comment on its own line, an element holding only text on one line (the text verbatim),
-/// an empty element as `<tag />`, and a final newline. A file OpenSim wrote prints back to
+/// an empty element as `<tag />` (an empty list of names as `<tag></tag>`), and a final
+/// newline. A file OpenSim wrote prints back to
 /// the same bytes.
 std::string printOpenSimDocument(const tinyxml2::XMLDocument& document);
 

@@ -48,6 +48,17 @@ bool isBlank(const char* text) {
 
 void printNode(const XMLNode* node, int depth, std::string& out);
 
+/// OpenSim writes an empty list of names (a TransformAxis's coordinates, a controller's
+/// actuators) as an empty text, `<tag></tag>`, and an empty object as `<tag />`; tinyxml2 reads
+/// both as an element without children.
+bool isEmptyNameList(const tinyxml2::XMLElement* element) {
+    const std::string name = element->Name();
+    const tinyxml2::XMLElement* parent =
+        element->Parent() ? element->Parent()->ToElement() : nullptr;
+    return name == "socket_actuators" ||
+           (name == "coordinates" && parent && std::string(parent->Name()) == "TransformAxis");
+}
+
 void printElement(const tinyxml2::XMLElement* element, int depth, std::string& out) {
     out.append(depth, '\t');
     out += '<';
@@ -61,7 +72,13 @@ void printElement(const tinyxml2::XMLElement* element, int depth, std::string& o
     }
     const XMLNode* first = element->FirstChild();
     if (!first) {
-        out += " />\n";
+        if (isEmptyNameList(element)) {
+            out += "></";
+            out += element->Name();
+            out += ">\n";
+        } else {
+            out += " />\n";
+        }
         return;
     }
     if (first->ToText() && !first->NextSibling()) {

@@ -127,6 +127,43 @@ const std::vector<MuscleRow>& millardMuscleProperties() {
     return kRows;
 }
 
+const std::vector<ThelenRow>& thelenMuscleProperties() {
+    using Thelen = ThelenMuscleParameters;
+    using ThelenFV = ThelenForceVelocityParameters;
+    static const std::vector<ThelenRow> kRows = {
+        {"appliesForce", nullptr}, // must be true: a disabled muscle is refused
+        {"min_control", &member<&Thelen::min_control>, "1"},
+        {"max_control", &member<&Thelen::max_control>, "1"},
+        {"GeometryPath", nullptr},
+        {"optimal_force", nullptr}, // a PathActuator property the muscle does not use
+        {"max_isometric_force", &member<&Thelen::max_isometric_force>, "N"},
+        {"optimal_fiber_length", &member<&Thelen::optimal_fiber_length>, "m"},
+        {"tendon_slack_length", &member<&Thelen::tendon_slack_length>, "m"},
+        {"pennation_angle_at_optimal", &member<&Thelen::pennation_angle_at_optimal>, "rad"},
+        {"max_contraction_velocity", &member<&Thelen::max_contraction_velocity>, "l_opt/s"},
+        {"ignore_tendon_compliance", nullptr},   // must be false: OpenSim has no other form
+        {"ignore_activation_dynamics", nullptr}, // must be false, likewise
+        {"default_activation", &member<&Thelen::default_activation>, "1"},
+        {"default_fiber_length", &member<&Thelen::default_fiber_length>, "m"},
+        {"FmaxTendonStrain", &member<&Thelen::FmaxTendonStrain>, "l_s"},
+        {"FmaxMuscleStrain", &member<&Thelen::FmaxMuscleStrain>, "l_opt"},
+        {"KshapeActive", &member<&Thelen::KshapeActive>, "1"},
+        {"KshapePassive", &member<&Thelen::KshapePassive>, "1"},
+        {"Af", &nested<&Thelen::force_velocity, &ThelenFV::Af, Thelen>, "1"},
+        {"Flen", &nested<&Thelen::force_velocity, &ThelenFV::Flen, Thelen>, "F_max"},
+        {"fv_linear_extrap_threshold",
+         &nested<&Thelen::force_velocity, &ThelenFV::fv_linear_extrap_threshold, Thelen>, "1"},
+        {"maximum_pennation_angle", &member<&Thelen::maximum_pennation_angle>, "rad"},
+        {"activation_time_constant",
+         &nested<&Thelen::activation, &Activation::activation_time_constant_s, Thelen>, "s"},
+        {"deactivation_time_constant",
+         &nested<&Thelen::activation, &Activation::deactivation_time_constant_s, Thelen>, "s"},
+        {"minimum_activation",
+         &nested<&Thelen::activation, &Activation::minimum_activation, Thelen>, "1"},
+    };
+    return kRows;
+}
+
 const std::vector<std::string>& millardCurveTypes() {
     static const std::vector<std::string> kTypes = {"ActiveForceLengthCurve", "ForceVelocityCurve",
                                                     "FiberForceLengthCurve",
@@ -170,6 +207,7 @@ const std::vector<std::string>* propertyOrderOf(const std::string& type) {
               "interpolation_method"}},
         };
         order["Millard2012EquilibriumMuscle"] = namesOf(millardMuscleProperties());
+        order["Thelen2003Muscle"] = namesOf(thelenMuscleProperties());
         for (const std::string& curve : millardCurveTypes()) {
             order[curve] = namesOf(millardCurveProperties(curve));
         }

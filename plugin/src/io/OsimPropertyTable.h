@@ -1,10 +1,10 @@
 #pragma once
 // The properties musclesim reads of the OpenSim element types that carry its numbers
-// (Millard2012EquilibriumMuscle, its four curves, CoordinateLimitForce), one row each, in the order
-// OpenSim 4.5.2 declares them and Object::print writes them, with where each value lives in the
-// model description; and OpenSim's property order of every other type a `--set` may add to. The
-// reader, the model listing and the written document's property order all come from these
-// tables, so each property is named once. Internal to the io library.
+// (Millard2012EquilibriumMuscle, its four curves, Thelen2003Muscle, CoordinateLimitForce), one row
+// each, in the order OpenSim 4.5.2 declares them and Object::print writes them, with where each
+// value lives in the model description; and OpenSim's property order of every other type a `--set`
+// may add to. The reader, the model listing and the written document's property order all come from
+// these tables, so each property is named once. Internal to the io library.
 
 #include "musclesim/model/ModelSpec.h"
 
@@ -32,9 +32,12 @@ template <class Target> struct PropertyRow {
 
 using MuscleRow = PropertyRow<MillardMuscleParameters>;
 using LimitRow = PropertyRow<CoordinateLimitParameters>;
+using ThelenRow = PropertyRow<ThelenMuscleParameters>;
 
 /// Millard2012EquilibriumMuscle's properties, base classes' first.
 const std::vector<MuscleRow>& millardMuscleProperties();
+/// Thelen2003Muscle's properties, base classes' first.
+const std::vector<ThelenRow>& thelenMuscleProperties();
 /// The muscle's curve objects, in OpenSim's order: "ActiveForceLengthCurve", ...
 const std::vector<std::string>& millardCurveTypes();
 /// One curve's properties (`curve_type` one of millardCurveTypes()); their values land in the

@@ -9,8 +9,10 @@
 
 #include "musclesim/base/ParameterError.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
+#include <sstream>
 #include <type_traits>
 #include <variant>
 
@@ -53,6 +55,123 @@ BodySpec readBody(ElementReader r) {
     r.ignore("components");
     r.finish();
     return body;
+}
+
+/// One of a SpatialTransform's six TransformAxis elements, as read.
+struct TransformAxisRead {
+    const XMLElement* element = nullptr;
+    std::vector<std::string> coordinates;
+    Vec3d axis{1.0, 0.0, 0.0};
+    /// "LinearFunction" with its coefficients, or "Constant" with its value in `coefficients`.
+    std::string function = "Constant";
+    std::vector<double> coefficients{0.0};
+};
+
+TransformAxisRead readTransformAxis(ElementReader r, const Vec3d& default_axis) {
+    TransformAxisRead t;
+    t.element = r.element();
+    std::istringstream names(r.text("coordinates").value_or(""));
+    for (std::string name; names >> name;) {
+        t.coordinates.push_back(name);
+    }
+    t.axis = r.vec3("axis", default_axis);
+    for (const char* type : {"LinearFunction", "Constant"}) {
+        if (const XMLElement* f = r.child(type)) {
+            ElementReader function(f, r.context());
+            t.function = type;
+            t.coefficients = t.function == "Constant"
+                                 ? std::vector<double>{function.number("value", 0.0)}
+                                 : function.numberList("coefficients");
+            function.finish();
+        }
+    }
+    if (const XMLElement* f = r.element()->FirstChildElement("function")) {
+        // An explicit empty <function/>: OpenSim makes it the identity of a single coordinate.
+        r.accept(f);
+        if (f->FirstChildElement()) {
+            r.fail(f->FirstChildElement(), "unsupported function " +
+                                               describe(f->FirstChildElement()) + " in " +
+                                               describe(r.element()));
+        }
+        t.function = t.coordinates.size() == 1 ? "LinearFunction" : "Constant";
+        t.coefficients =
+            t.coordinates.size() == 1 ? std::vector<double>{1.0, 0.0} : std::vector<double>{0.0};
+    }
+    r.finish();
+    return t;
+}
+
+double crossNorm(const Vec3d& a, const Vec3d& b) {
+    const double x = a[1] * b[2] - a[2] * b[1];
+    const double y = a[2] * b[0] - a[0] * b[2];
+    const double z = a[0] * b[1] - a[1] * b[0];
+    return std::sqrt(x * x + y * y + z * z);
+}
+
+/// A CustomJoint's SpatialTransform, which musclesim reads when it is a pin: one rotation that is
+/// its coordinate itself (LinearFunction 1 q + 0), every other axis Constant 0. Returns that
+/// rotation's axis; refuses every other form with what it found.
+Vec3d readPinSpatialTransform(ElementReader r, const std::string& joint,
+                              const std::string& coordinate) {
+    static const char* const kAxes[] = {"rotation1",    "rotation2",    "rotation3",
+                                        "translation1", "translation2", "translation3"};
+    static const Vec3d kDefaultAxes[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1},
+                                         {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    TransformAxisRead axes[6];
+    for (const XMLElement* e = r.element()->FirstChildElement("TransformAxis"); e;
+         e = e->NextSiblingElement("TransformAxis")) {
+        r.accept(e);
+        const std::string name = e->Attribute("name") ? e->Attribute("name") : "";
+        int k = 0;
+        while (k < 6 && name != kAxes[k]) {
+            ++k;
+        }
+        if (k == 6) {
+            r.fail(e, describe(e) + " in " + describe(r.element()) +
+                          " is not one of rotation1-3, translation1-3");
+        }
+        axes[k] = readTransformAxis(ElementReader(e, r.context()), kDefaultAxes[k]);
+    }
+    r.finish();
+    const std::string pin_rule =
+        "; musclesim reads a CustomJoint that is a pin: one rotation axis whose function is its "
+        "coordinate itself (LinearFunction with coefficients 1 0), every other axis Constant 0 "
+        "with no coordinates";
+    int rotation = -1;
+    for (int k = 0; k < 6; ++k) {
+        const TransformAxisRead& t = axes[k];
+        const XMLElement* at = t.element ? t.element : r.element();
+        const bool is_identity = t.function == "LinearFunction" && t.coefficients.size() == 2 &&
+                                 t.coefficients[0] == 1.0 && t.coefficients[1] == 0.0;
+        if (!t.coordinates.empty()) {
+            if (k >= 3 || rotation >= 0 || t.coordinates.size() != 1 ||
+                t.coordinates[0] != coordinate || !is_identity) {
+                r.fail(at, "CustomJoint '" + joint + "': " + kAxes[k] + " is a " + t.function +
+                               " of '" + (t.coordinates.empty() ? "" : t.coordinates[0]) + "'" +
+                               (t.coordinates.size() > 1 ? " and more" : "") + pin_rule);
+            }
+            rotation = k;
+        } else if (t.function != "Constant" || t.coefficients.at(0) != 0.0) {
+            r.fail(at, "CustomJoint '" + joint + "': " + kAxes[k] + " is " + t.function + " " +
+                           formatNumber(t.coefficients.at(0)) + pin_rule);
+        }
+    }
+    if (rotation < 0) {
+        r.fail(r.element(), "CustomJoint '" + joint + "' moves no coordinate" + pin_rule);
+    }
+    // OpenSim's own check of each triple: no two axes parallel.
+    for (int base : {0, 3}) {
+        for (int i = base; i < base + 3; ++i) {
+            for (int j = i + 1; j < base + 3; ++j) {
+                if (crossNorm(axes[i].axis, axes[j].axis) < 1e-5) {
+                    r.fail(axes[j].element ? axes[j].element : r.element(),
+                           "CustomJoint '" + joint + "': " + kAxes[i] + " and " + kAxes[j] +
+                               " are parallel (OpenSim refuses such a SpatialTransform)");
+                }
+            }
+        }
+    }
+    return axes[rotation].axis;
 }
 
 PinJointSpec readPinJoint(ElementReader r, const std::map<std::string, const XMLElement*>& bodies) {
@@ -128,7 +247,16 @@ PinJointSpec readPinJoint(ElementReader r, const std::map<std::string, const XML
     c.ignore("clamped");
     c.ignore("is_free_to_satisfy_constraints");
     c.ignore("motion_type");
+    c.ignore("prescribed_function");
     c.finish();
+    if (std::string(r.element()->Name()) == "CustomJoint") {
+        const XMLElement* transform = r.child("SpatialTransform");
+        if (!transform) {
+            r.fail(r.element(), describe(r.element()) + " has no <SpatialTransform>");
+        }
+        joint.axis = readPinSpatialTransform(ElementReader(transform, r.context()), joint.name,
+                                             joint.coordinate_name);
+    }
     r.finish();
     return joint;
 }
@@ -242,6 +370,37 @@ MuscleSpec readMuscle(ElementReader r, const std::map<std::string, const XMLElem
     return m;
 }
 
+/// OpenSim's Thelen2003Muscle: its properties, and the two flags OpenSim's class cannot honour.
+MuscleSpec readThelenMuscle(ElementReader r,
+                            const std::map<std::string, const XMLElement*>& bodies) {
+    MuscleSpec m;
+    m.name = r.name();
+    m.type = MuscleType::Thelen2003Muscle;
+    if (!r.flag("appliesForce", true)) {
+        r.fail(r.element()->FirstChildElement("appliesForce"),
+               describe(r.element()) + " has appliesForce false; a disabled muscle is not "
+                                       "supported (remove it from the model instead)");
+    }
+    for (const char* flag : {"ignore_tendon_compliance", "ignore_activation_dynamics"}) {
+        if (r.flag(flag, false)) {
+            r.fail(r.element()->FirstChildElement(flag),
+                   describe(r.element()) + " has " + flag +
+                       " true; OpenSim's Thelen2003Muscle has only its elastic tendon and "
+                       "activation dynamics (OpenSim refuses it too)");
+        }
+    }
+    std::vector<std::string> given;
+    readRows(r, detail::thelenMuscleProperties(), m.thelen, "", given);
+    r.ignore("optimal_force"); // a PathActuator property the muscle does not use
+    const XMLElement* path = r.child("GeometryPath");
+    if (!path) {
+        r.fail(r.element(), describe(r.element()) + " has no <GeometryPath>");
+    }
+    m.path = readPath(ElementReader(path, r.context()), bodies);
+    r.finish();
+    return m;
+}
+
 /// A set that may hold only what does not change the dynamics: reporters (which only record).
 void requireNoDynamicsIn(ElementReader r, const std::vector<const XMLElement*>& members) {
     for (const XMLElement* e : members) {
@@ -288,10 +447,16 @@ void readBodySet(const XMLElement* set, const OsimContext& context, ModelSpec& m
 
 void readJointSet(const XMLElement* set, const OsimContext& context, const ElementsByName& bodies,
                   ModelSpec& model) {
-    readSetOf(set, context, "PinJoint", "joint", " (musclesim reads PinJoint)",
-              [&](const XMLElement* e) {
-                  model.joints.push_back(readPinJoint(ElementReader(e, context), bodies));
-              });
+    ElementReader set_reader(set, context);
+    for (const XMLElement* e : listObjects(set_reader)) {
+        const std::string type = e->Name();
+        if (type != "PinJoint" && type != "CustomJoint") {
+            set_reader.fail(e, "unsupported joint " + describe(e) +
+                                   " (musclesim reads PinJoint and CustomJoint)");
+        }
+        model.joints.push_back(readPinJoint(ElementReader(e, context), bodies));
+    }
+    set_reader.finish();
 }
 
 /// OpenSim's CoordinateLimitForce. OpenSim's defaults for its properties are not in musclesim's
@@ -334,12 +499,15 @@ void readForceSet(const XMLElement* set, const OsimContext& context, const Eleme
         if (type == "Millard2012EquilibriumMuscle") {
             model.muscles.push_back(readMuscle(ElementReader(e, context), bodies));
             muscles[model.muscles.back().name] = e;
+        } else if (type == "Thelen2003Muscle") {
+            model.muscles.push_back(readThelenMuscle(ElementReader(e, context), bodies));
+            muscles[model.muscles.back().name] = e;
         } else if (type == "CoordinateLimitForce") {
             model.coordinate_limits.push_back(readCoordinateLimit(ElementReader(e, context)));
         } else {
             set_reader.fail(e, "unsupported force " + describe(e) +
-                                   " (musclesim reads Millard2012EquilibriumMuscle and "
-                                   "CoordinateLimitForce)");
+                                   " (musclesim reads Millard2012EquilibriumMuscle, "
+                                   "Thelen2003Muscle and CoordinateLimitForce)");
         }
     }
     set_reader.finish();

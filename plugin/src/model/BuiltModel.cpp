@@ -24,6 +24,16 @@ Transform toTransform(const OffsetFrameSpec& frame) {
     return Transform(R, toVec3(frame.translation_m));
 }
 
+/// A rotation taking z to the joint's axis: appended to both joint frames, it makes Simbody's
+/// pin (about z) turn about the axis, R_FM = R(q, axis) as OpenSim's function-based mobilizer
+/// of one rotation computes it (to rounding). The identity for OpenSim's PinJoint.
+Rotation axisFrame(const Vec3d& axis) {
+    if (axis[0] == 0.0 && axis[1] == 0.0 && axis[2] > 0.0) {
+        return Rotation();
+    }
+    return Rotation(UnitVec3(toVec3(axis)), ZAxis);
+}
+
 /// Simbody wants the inertia about the body origin; OpenSim gives it about the mass center.
 MassProperties toMassProperties(const BodySpec& body) {
     const auto& I = body.inertia_kgm2;
@@ -91,16 +101,17 @@ void BuiltModel::addJoint(const PinJointSpec& joint) {
     const Body::Rigid rigid(toMassProperties(*body));
     const bool welded = joint.locked && !isReadByAForce(m_spec, joint.coordinate_name);
     const bool prescribed = joint.prescribed_angle != nullptr;
+    const Transform to_axis(axisFrame(joint.axis));
+    const Transform parent_frame = toTransform(joint.parent_frame) * to_axis;
+    const Transform child_frame = toTransform(joint.child_frame) * to_axis;
     MobilizedBody mobilized;
     if (welded) {
         // The pin's X_FM at the locked angle, folded into the weld's parent frame.
-        mobilized = MobilizedBody::Weld(m_bodies.at(joint.parent_body),
-                                        toTransform(joint.parent_frame) *
-                                            Transform(Rotation(joint.default_value_rad, ZAxis)),
-                                        rigid, toTransform(joint.child_frame));
+        mobilized = MobilizedBody::Weld(
+            m_bodies.at(joint.parent_body),
+            parent_frame * Transform(Rotation(joint.default_value_rad, ZAxis)), rigid, child_frame);
     } else {
-        MobilizedBody::Pin pin(m_bodies.at(joint.parent_body), toTransform(joint.parent_frame),
-                               rigid, toTransform(joint.child_frame));
+        MobilizedBody::Pin pin(m_bodies.at(joint.parent_body), parent_frame, rigid, child_frame);
         pin.setDefaultAngle(joint.default_value_rad);
         if (joint.locked) {
             Motion::Steady(pin, 0.0);
@@ -124,15 +135,13 @@ void BuiltModel::addMuscle(const MuscleSpec& spec) {
     const ConstantExcitation zero(0.0);
     const ExcitationSource& excitation =
         spec.excitation ? *spec.excitation : static_cast<const ExcitationSource&>(zero);
-    MuscleForce& muscle =
-        m_muscles.emplace_back(m_forces, MillardMuscle(spec.name, spec.parameters),
-                               MusclePath(spec.name + "/path", points), excitation);
+    MuscleForce& muscle = m_muscles.emplace_back(
+        m_forces, *spec.makeModel(), MusclePath(spec.name + "/path", points), excitation);
     addReflexes(muscle, spec);
-    const MillardMuscleParameters& p = spec.parameters;
     if (spec.excitation_clamp == ExcitationClamp::ZeroToOne) {
         muscle.setExcitationBounds(0.0, 1.0);
     } else if (spec.excitation_clamp == ExcitationClamp::ControlRange) {
-        muscle.setExcitationBounds(p.min_control, p.max_control);
+        muscle.setExcitationBounds(spec.minControl(), spec.maxControl());
     }
 }
 

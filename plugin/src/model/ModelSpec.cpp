@@ -192,6 +192,14 @@ void validateJoint(const PinJointSpec& j, const std::set<std::string>& body_name
          outOfRange(kAngleRange, "parent_frame.orientation", j.parent_frame.orientation_rad),
          outOfRange(kPositionRange, "child_frame.translation", j.child_frame.translation_m),
          outOfRange(kAngleRange, "child_frame.orientation", j.child_frame.orientation_rad)});
+    // The axis is normalized where the pin is built; it needs a direction to normalize.
+    const double axis_norm =
+        std::sqrt(j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] + j.axis[2] * j.axis[2]);
+    if (!isFinite(j.axis) || !(axis_norm >= 1e-6 && axis_norm <= 1e6)) {
+        failJoint("its rotation axis (" + formatNumber(j.axis[0]) + " " + formatNumber(j.axis[1]) +
+                  " " + formatNumber(j.axis[2]) +
+                  ") has no direction; allowed: a finite axis of length 1e-6 to 1e6");
+    }
 }
 
 /// Every body is the child of exactly one joint, and the joints form a tree rooted at ground.
@@ -261,8 +269,7 @@ void validateReflexes(const MuscleSpec& m, const std::vector<PinJointSpec>& join
             failReflex(": lag = " + formatNumber(reflex.lag_s) + " s; allowed: 0 (none) or " +
                        describe(kTimeConstantRange));
         }
-        if (reflex.law->readsInput(ReflexInput::TendonForceRate) &&
-            m.parameters.ignore_tendon_compliance) {
+        if (reflex.law->readsInput(ReflexInput::TendonForceRate) && m.hasRigidTendon()) {
             failReflex(" reads the tendon force rate, which a rigid tendon does not have "
                        "(ignore_tendon_compliance is true)");
         }
@@ -271,7 +278,7 @@ void validateReflexes(const MuscleSpec& m, const std::vector<PinJointSpec>& join
             failReflex(" reads coordinate '" + coordinate +
                        "', which is not the coordinate of any pin joint");
         }
-        if (m.parameters.ignore_activation_dynamics) {
+        if (m.ignoresActivationDynamics()) {
             failReflex(" needs activation dynamics; with ignore_activation_dynamics the "
                        "activation is the excitation the reflex would change");
         }
@@ -309,7 +316,7 @@ void validateMuscles(const std::vector<MuscleSpec>& muscles,
                                     point.location_m)});
         }
         try {
-            MillardMuscle check(m.name, m.parameters); // validates and resolves the parameters
+            m.makeModel(); // validates (and for the Millard muscle resolves) the parameters
         } catch (const InvalidParameterError& e) {
             failMuscle(e.what());
         }
@@ -388,15 +395,15 @@ void ModelSpec::setEveryExcitationClamp(ExcitationClamp clamp) {
 
 void ModelSpec::setEveryActivationFormulation(ActivationFormulation formulation) {
     for (MuscleSpec& muscle : muscles) {
-        muscle.parameters.activation.formulation = formulation;
+        muscle.activation().formulation = formulation;
     }
 }
 
 void ModelSpec::relaxEveryMuscle() {
     setEveryExcitation(std::make_shared<const ConstantExcitation>(0.0));
     for (MuscleSpec& muscle : muscles) {
-        MillardMuscleParameters& p = muscle.parameters;
-        p.default_activation = ActivationDynamics(p.activation).calcSteadyStateActivation(0.0);
+        muscle.defaultActivation() =
+            ActivationDynamics(muscle.activation()).calcSteadyStateActivation(0.0);
     }
 }
 

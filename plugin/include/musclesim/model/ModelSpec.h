@@ -2,11 +2,12 @@
 /** @file
 ModelSpec: one in-memory description of the class of model musclesim builds (and the .osim reader
 accepts): rigid bodies joined to ground or to each other by pin joints with offset frames, and
-Millard muscles along straight-segment paths, each driven by one excitation source.
+Millard or Thelen muscles along straight-segment paths, each driven by one excitation source.
 
 Conventions (OpenSim's): a body's mass center and inertia are given in its own frame, the inertia
-about the mass center; a pin joint rotates its child about the common z axis of two offset frames,
-one fixed on the parent and one on the child, each given by a translation and a body-fixed X-Y-Z
+about the mass center; a pin joint rotates its child about a common axis of two offset frames (z for
+OpenSim's PinJoint, any for a CustomJoint of one rotation), one fixed on the parent and one on the
+child, each given by a translation and a body-fixed X-Y-Z
 rotation sequence; the joint coordinate is the rotation angle [rad]. Ground is named "ground".
 
 validate() checks the description as a whole (names unique and resolvable, a tree rooted at
@@ -16,8 +17,10 @@ ground, parameters in range) and throws InvalidModelError naming the element and
 #include "musclesim/physics/CoordinateLimit.h"
 #include "musclesim/physics/Excitation.h"
 #include "musclesim/physics/MillardMuscle.h"
+#include "musclesim/physics/MuscleModel.h"
 #include "musclesim/physics/motions/PrescribedAngle.h"
 #include "musclesim/physics/reflexes/ReflexLaw.h"
+#include "musclesim/physics/thelen/ThelenMuscle.h"
 
 #include <array>
 #include <memory>
@@ -75,6 +78,9 @@ struct PinJointSpec {
     OffsetFrameSpec parent_frame;     ///< the joint frame on the parent
     std::string child_body;           ///< the body this joint moves
     OffsetFrameSpec child_frame;      ///< the joint frame on the child
+    /// The rotation axis, the same in both joint frames, as given (not necessarily unit):
+    /// (0, 0, 1) for OpenSim's PinJoint, a CustomJoint's rotation axis otherwise.
+    Vec3d axis{0.0, 0.0, 1.0};
     std::string coordinate_name;      ///< e.g. "elbow_coord_0"
     double default_value_rad = 0.0;   ///< initial angle
     double default_speed_radps = 0.0; ///< initial angular speed
@@ -115,13 +121,31 @@ enum class ExcitationClamp {
 const char* toString(ExcitationClamp clamp);
 ExcitationClamp parseExcitationClamp(const std::string& name);
 
+/// The muscle models a description may name, by OpenSim's class names.
+enum class MuscleType { Millard2012EquilibriumMuscle, Thelen2003Muscle };
+const char* toString(MuscleType type);
+
 struct MuscleSpec {
     std::string name; ///< e.g. "biceps"
-    MillardMuscleParameters parameters;
+    MuscleType type = MuscleType::Millard2012EquilibriumMuscle;
+    MillardMuscleParameters
+        parameters;                ///< the Millard muscle's (type Millard2012EquilibriumMuscle)
+    ThelenMuscleParameters thelen; ///< the Thelen muscle's (type Thelen2003Muscle)
     std::vector<PathPointSpec> path;                    ///< origin, via points, insertion
     std::shared_ptr<const ExcitationSource> excitation; ///< null: constant 0 (OpenSim's default)
     std::vector<ReflexSpec> reflexes; ///< added to the excitation (none: the excitation alone)
     ExcitationClamp excitation_clamp = ExcitationClamp::None;
+
+    /// The muscle model this describes; throws InvalidParameterError as its constructor does.
+    std::unique_ptr<MuscleModel> makeModel() const;
+    /// The parameters of the chosen type that every muscle has.
+    ActivationParameters& activation();
+    const ActivationParameters& activation() const;
+    double& defaultActivation();
+    double minControl() const;
+    double maxControl() const;
+    bool hasRigidTendon() const;
+    bool ignoresActivationDynamics() const;
 };
 
 /// OpenSim's CoordinateLimitForce on one pin coordinate (physics/CoordinateLimit.h).
