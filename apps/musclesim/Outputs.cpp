@@ -30,13 +30,21 @@ io::Figure makeRunFigure(const Trajectory& trajectory, const std::string& title)
         return panel;
     };
     figure.panels.push_back(musclePanel("excitation", "excitation"));
-    const std::string joint = findFirstJointName(trajectory);
-    if (!joint.empty()) {
-        std::vector<double> degrees = trajectory.getColumn(joint + "_angle");
-        for (double& v : degrees) {
-            v *= 180.0 / M_PI;
+    const std::vector<std::string> joints = findJointNames(trajectory);
+    if (joints.size() > 1) { // with several joints, several muscles: their activations apart
+        figure.panels.push_back(musclePanel("activation", "activation"));
+    }
+    if (!joints.empty()) {
+        io::PlotPanel angles{joints.size() == 1 ? joints[0] + " angle [deg]" : "joint angle [deg]",
+                             {}};
+        for (const std::string& joint : joints) {
+            std::vector<double> degrees = trajectory.getColumn(joint + "_angle");
+            for (double& v : degrees) {
+                v *= 180.0 / M_PI;
+            }
+            angles.series.push_back({joint + " angle", t, degrees});
         }
-        figure.panels.push_back({joint + " angle [deg]", {{joint + " angle", t, degrees}}});
+        figure.panels.push_back(angles);
     }
     figure.panels.push_back(musclePanel("fiber_force", "fiber force [N]"));
     return figure;

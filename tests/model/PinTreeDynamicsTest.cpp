@@ -222,7 +222,7 @@ TEST(PinTreeDynamics, EveryModelFileRunsAlikeThroughBothEngines) {
             EXPECT_TRUE(hasDelayedReflex(spec)) << file << ": refused without a documented reason";
             continue;
         }
-        const bool arm26 = file.find("/arm26/") != std::string::npos;
+        const bool arm26 = std::filesystem::path(file).filename().string().rfind("arm26", 0) == 0;
         expectSameAsSimbody(file, model, arm26 ? kRoundingOfCancellingTorques : kRounding);
         ++compared;
     }

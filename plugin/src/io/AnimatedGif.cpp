@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace musclesim::io {
 
@@ -58,8 +60,14 @@ Range rangeOf(const Animation& animation) {
 }
 
 void appendFrame(const SceneFrame& frame, std::string& s) {
-    s +=
-        "set label 1 " + detail::gnuplotQuoted(frame.caption) + " at graph 0.03, 0.95 left front\n";
+    // A caption line per label, top down (a gnuplot string in single quotes has no line break):
+    // labels 11 onwards, the legend being label 2.
+    std::istringstream lines(frame.caption);
+    int k = 0;
+    for (std::string line; std::getline(lines, line); ++k) {
+        s += "set label " + std::to_string(11 + k) + " " + detail::gnuplotQuoted(line) +
+             " at graph 0.03, " + std::to_string(0.95 - 0.055 * k) + " left front\n";
+    }
     s += "plot '-' with lines linewidth 12 linecolor rgb '#a0a0a0'";
     if (!frame.muscles.empty()) {
         s += ", '-' using 1:2:3 with lines linewidth 4 linecolor rgb variable";

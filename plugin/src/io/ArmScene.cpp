@@ -71,8 +71,8 @@ std::string captionOf(double time_s, const BuiltModel& model, const SimTK::State
     for (const BuiltCoordinate& c : model.getCoordinates()) {
         if (!c.locked) {
             const double degrees = c.body.getOneQ(state, 0) * 180.0 / SimTK::Pi;
-            caption += "   " + c.joint_name + " " + formatNumber(std::round(degrees * 10) / 10, 6) +
-                       " deg";
+            caption +=
+                "\n" + c.joint_name + " " + formatNumber(std::round(degrees * 10) / 10, 6) + " deg";
         }
     }
     return caption;

@@ -240,10 +240,11 @@ SimTK::Stage getSampleStage(const BuiltModel& model) {
     return SimTK::Stage::Velocity; // the muscles are solved by sampleRow (realizeOutputs)
 }
 
-std::string findFirstJointName(const Trajectory& trajectory) {
+std::vector<std::string> findJointNames(const Trajectory& trajectory) {
     const auto& names = trajectory.getColumnNames();
     const auto& labels = trajectory.getOpenSimLabels();
     const std::string kSuffix = "_angle";
+    std::vector<std::string> joints;
     for (std::size_t c = 0; c < names.size(); ++c) {
         const std::string& label = labels[c];
         const bool coordinate = label.rfind("/jointset/", 0) == 0 && label.size() > 6 &&
@@ -251,10 +252,15 @@ std::string findFirstJointName(const Trajectory& trajectory) {
         const std::string& name = names[c];
         if (coordinate && name.size() > kSuffix.size() &&
             name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0) {
-            return name.substr(0, name.size() - kSuffix.size());
+            joints.push_back(name.substr(0, name.size() - kSuffix.size()));
         }
     }
-    return "";
+    return joints;
+}
+
+std::string findFirstJointName(const Trajectory& trajectory) {
+    const std::vector<std::string> joints = findJointNames(trajectory);
+    return joints.empty() ? "" : joints.front();
 }
 
 std::vector<std::string> findMuscleColumns(const Trajectory& trajectory,

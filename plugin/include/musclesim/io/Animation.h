@@ -39,7 +39,7 @@ struct SceneFrame {
     std::vector<SceneBody> bodies;
     std::vector<ScenePoint> joints;
     std::vector<SceneMuscle> muscles;
-    std::string caption; ///< e.g. "t = 1.20 s   elbow 95.3°"
+    std::string caption; ///< a line each: "t = 1.2 s", "elbow 95.3 deg", ...
 };
 
 struct Animation {

@@ -68,6 +68,8 @@ SimTK::Stage getSampleStage(const BuiltModel& model);
 /// label `/jointset/<joint>/<coordinate>/value`, so no muscle output ending in "_angle" is
 /// taken for a joint; "" if the trajectory has no coordinate column.
 std::string findFirstJointName(const Trajectory& trajectory);
+/// Every joint with a coordinate column, in column (model) order.
+std::vector<std::string> findJointNames(const Trajectory& trajectory);
 
 /// The columns of one muscle output (a short name such as "fiber_force"), one per muscle in
 /// model order: {"fiber_force"} with one muscle, {"biceps.fiber_force", "triceps.fiber_force"}
