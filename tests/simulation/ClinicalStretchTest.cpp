@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace musclesim {
@@ -207,6 +208,29 @@ void expectRefused(const ModelSpec& spec, const ClinicalStretchOptions& options,
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
     }
+}
+
+TEST(ClinicalStretch, OnATwoJointArmTheOtherJointIsHeld) {
+    // OpenSim's arm26: stretching the elbow flexors, the examiner holds the shoulder still
+    // (free, the stretch's reaction would swing the upper arm).
+    const ModelSpec arm26 =
+        io::readOsimFile(std::string(MUSCLESIM_MODELS_DIR) + "/arm26_nowrap_steps.osim");
+    ClinicalStretchOptions options = fastOptions({120});
+    options.coordinate = "r_elbow_flex";
+    options.from_rad = 120.0 * kDeg;
+    options.to_rad = 30.0 * kDeg;
+    const ClinicalStretchResult result = runClinicalStretch(arm26, options);
+    ASSERT_TRUE(result.completed());
+    const Trajectory& run = result.trials.at(0).passive.trajectory;
+    const auto& names = run.getColumnNames();
+    if (std::find(names.begin(), names.end(), "r_shoulder_angle") != names.end()) {
+        for (double q : run.getColumn("r_shoulder_angle")) {
+            ASSERT_EQ(q, 0.0); // its default value, exactly
+        }
+    }
+    const auto elbow = run.getColumn("r_elbow_angle");
+    EXPECT_NEAR(elbow.front(), 120.0 * kDeg, 1e-9);
+    EXPECT_NEAR(elbow.back(), 30.0 * kDeg, 1e-9);
 }
 
 TEST(ClinicalStretch, RefusesBadInputByName) {

@@ -407,6 +407,18 @@ void ModelSpec::relaxEveryMuscle() {
     }
 }
 
+std::vector<std::string> ModelSpec::holdEveryJointBut(const PinJointSpec& moved) {
+    std::vector<std::string> held;
+    for (PinJointSpec& joint : joints) {
+        if (&joint != &moved && !joint.locked && !joint.prescribed_angle) {
+            joint.locked = true;
+            joint.default_speed_radps = 0.0;
+            held.push_back(joint.coordinate_name);
+        }
+    }
+    return held;
+}
+
 PinJointSpec& ModelSpec::findUnlockedJoint(const std::string& coordinate,
                                            const std::string& context) {
     PinJointSpec* found = nullptr;

@@ -254,6 +254,7 @@ ClinicalStretchResult runClinicalStretch(const ModelSpec& model,
     validateOptions(options);
     ModelSpec base = model;
     PinJointSpec& stretched = base.findUnlockedJoint(options.coordinate, kComponent);
+    base.holdEveryJointBut(stretched); // the examiner holds the rest of the limb
     if (!options.keep_gravity) {
         base.gravity_mps2 = {0.0, 0.0, 0.0};
     }

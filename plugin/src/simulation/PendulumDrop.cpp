@@ -29,6 +29,7 @@ PinJointSpec& releasedJoint(ModelSpec& spec, const PendulumDropOptions& options)
         std::isfinite(options.swing_threshold_rad) && options.swing_threshold_rad > 0.0, kComponent,
         "swing_threshold [deg]", options.swing_threshold_rad * 180.0 / M_PI, "> 0");
     PinJointSpec& released = spec.findUnlockedJoint(options.coordinate, kComponent);
+    spec.holdEveryJointBut(released); // the examiner holds the rest of the limb
     if (spec.gravity_mps2 == Vec3d{0.0, 0.0, 0.0}) {
         throw InvalidModelError(std::string(kComponent) + ": model '" + spec.name +
                                 "' has no gravity; a released limb would not swing");

@@ -177,6 +177,10 @@ struct ModelSpec {
     /// The joint of `coordinate`, or with "" the model's only unlocked one; throws
     /// InvalidModelError beginning with `context` if there is none, several, or it is locked.
     PinJointSpec& findUnlockedJoint(const std::string& coordinate, const std::string& context);
+    /// Locks every joint but `moved` that is neither locked nor prescribed, at its default value
+    /// (a clinician holds the rest of the limb still while testing one joint); returns their
+    /// coordinates' names.
+    std::vector<std::string> holdEveryJointBut(const PinJointSpec& moved);
     /// Gives every muscle this activation formulation (what `--activation-formulation` does).
     void setEveryActivationFormulation(ActivationFormulation formulation);
 };
