@@ -16,6 +16,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -259,6 +260,33 @@ void BM_StudySim1_SplitBiceps(benchmark::State& state) {
     state.counters["final_angle_rad"] = result.trajectory.getColumn("elbow_angle").back();
 }
 
+/// OpenSim's arm26 (two joints, six Thelen muscles on multi-point paths, two joint limits) and
+/// the study arm (one joint, one Millard muscle), 10 s each with the same integrator and
+/// accuracy, timed alternately in one process: `cost_ratio` is arm26's time over the study
+/// arm's, measured in this one run. Argument: the integrator (IntegratorKind).
+void BM_Arm26OverStudyArm(benchmark::State& state) {
+    const BuiltModel arm26(
+        io::readOsimFile(std::string(MUSCLESIM_MODELS_DIR) + "/arm26_nowrap_steps.osim"));
+    const BuiltModel study(io::readOsimFile(std::string(MUSCLESIM_MODELS_DIR) + "/study_arm.osim"));
+    SimulationOptions options;
+    options.integrator = static_cast<IntegratorKind>(state.range(0));
+    options.accuracy = kDefaultAccuracy;
+    double arm26_s = 0.0, study_s = 0.0;
+    SimulationResult arm26_result, study_result;
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        arm26_result = simulate(arm26, options);
+        const auto t1 = std::chrono::steady_clock::now();
+        study_result = simulate(study, options);
+        const auto t2 = std::chrono::steady_clock::now();
+        arm26_s += std::chrono::duration<double>(t1 - t0).count();
+        study_s += std::chrono::duration<double>(t2 - t1).count();
+    }
+    state.counters["cost_ratio"] = arm26_s / study_s;
+    state.counters["arm26_evaluations"] = arm26_result.statistics.derivative_evaluations;
+    state.counters["study_evaluations"] = study_result.statistics.derivative_evaluations;
+}
+
 void BM_StudySim1_EquationsFloor(benchmark::State& state) {
     const double accuracy = std::pow(10.0, -static_cast<double>(state.range(0)));
     const bench::ArmEquations arm(studyArmParameters());
@@ -299,6 +327,8 @@ BENCHMARK(BM_StudySim1_FromOsim)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StudySim1_FromOsim)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StudySim1_SplitBiceps)->Arg(1)->Arg(2)->Arg(6)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StudySim1_EquationsFloor)->Arg(3)->Arg(5)->Arg(7)->Unit(benchmark::kMillisecond);
+// rk-merson (OpenSim's), bs23-rosw and auto (the app's default) at the default accuracy.
+BENCHMARK(BM_Arm26OverStudyArm)->Arg(0)->Arg(5)->Arg(6)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
