@@ -142,6 +142,7 @@ add_library(musclesim_io
     src/io/OsimControllers.cpp
     src/io/ControlsFile.cpp
     src/io/OsimReader.cpp
+    src/io/OsimUpgrade.cpp
     src/io/OsimDocument.cpp
     src/io/OsimDocumentPrinter.cpp
     src/io/OsimWriter.cpp

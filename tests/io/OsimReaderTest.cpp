@@ -277,9 +277,11 @@ TEST(OsimRefusals, NotAModelAndOldVersions) {
     EXPECT_EQ(
         errorOf("<?xml version=\"1.0\"?>\n<Scene/>"),
         "arm.osim:2: not an OpenSim model: the root element is <Scene>, not <OpenSimDocument>");
-    EXPECT_EQ(errorOf("<OpenSimDocument Version=\"30000\"><Model/></OpenSimDocument>"),
-              "arm.osim:1: written by OpenSim 3.x or older (Version=\"30000\"); musclesim reads "
-              "the OpenSim 4 format: open and save the model in OpenSim 4");
+    // 2.x and 3.x documents are upgraded (OsimUpgradeTest); older ones are refused.
+    EXPECT_EQ(errorOf("<OpenSimDocument Version=\"10500\"><Model/></OpenSimDocument>"),
+              "arm.osim:1: written by OpenSim 1.x (Version=\"10500\"); musclesim upgrades "
+              "OpenSim 2.x and 3.x documents (Version 20000 and newer): open and save the model "
+              "in OpenSim 4");
     try {
         io::readOsimFile("/nonexistent/arm.osim");
         FAIL();

@@ -2,7 +2,10 @@
 
 #include "OsimDocument.h"
 
+#include "OsimUpgrade.h"
+
 #include "musclesim/io/InputFile.h"
+#include "musclesim/support/Log.h"
 
 namespace musclesim::io::detail {
 
@@ -25,7 +28,12 @@ XMLElement* parseOpenSimDocument(tinyxml2::XMLDocument& document, const std::str
                         (root ? root->Name() : "") + ">, not <OpenSimDocument>");
     }
     const int version = root->IntAttribute("Version", 0);
-    if (version < 40000) {
+    if (version < 40000 && root->FirstChildElement("Model")) {
+        for (const std::string& note :
+             upgradeOpenSim3Model(root, root->FirstChildElement("Model"), version, source_name)) {
+            logMessage(LogLevel::Info, note);
+        }
+    } else if (version < 40000) {
         throw OsimError(source_name + ":" + std::to_string(root->GetLineNum()) +
                         ": written by OpenSim 3.x or older (Version=\"" +
                         (root->Attribute("Version") ? root->Attribute("Version") : "") +

@@ -118,6 +118,9 @@ Vec3d readPinSpatialTransform(ElementReader r, const std::string& joint,
     static const Vec3d kDefaultAxes[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1},
                                          {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     TransformAxisRead axes[6];
+    for (int k = 0; k < 6; ++k) { // an axis the file leaves out is OpenSim's default
+        axes[k].axis = kDefaultAxes[k];
+    }
     for (const XMLElement* e = r.element()->FirstChildElement("TransformAxis"); e;
          e = e->NextSiblingElement("TransformAxis")) {
         r.accept(e);
