@@ -217,8 +217,30 @@ def make_cases(app, rng, model_path):
     return cases
 
 
-def prepare(app, case_dir, repo, command):
-    shutil.copy(os.path.join(repo, "models", "study_arm.osim"), os.path.join(case_dir, "model.osim"))
+# Models a case may run on, by the name its "what" starts with: the study arm (one Millard
+# muscle), and OpenSim's arm26 (six Thelen muscles, two CustomJoints), whose every listed property
+# is set to hostile numbers in short runs.
+MODELS = {"study_arm": "study_arm.osim", "arm26": "arm26_nowrap_steps.osim"}
+ARM26_PREFIX = "arm26: "
+
+
+def model_of(what):
+    return MODELS["arm26" if what.startswith(ARM26_PREFIX) else "study_arm"]
+
+
+def arm26_cases(app, rng, repo):
+    """`run` of arm26 with each listed property set to three hostile numbers."""
+    base = ["run", "model.osim", "--t-end", "0.02", "--out", "out.csv"]
+    cases = []
+    for name, _ in properties(app, os.path.join(repo, "models", MODELS["arm26"])):
+        for number in rng.sample(HOSTILE_NUMBERS, 3):
+            cases.append(("run", with_option(base, "--set", f"{name}={number}"),
+                          f"{ARM26_PREFIX}--set {name}"))
+    return cases
+
+
+def prepare(app, case_dir, repo, command, model_file="study_arm.osim"):
+    shutil.copy(os.path.join(repo, "models", model_file), os.path.join(case_dir, "model.osim"))
     with open(os.path.join(case_dir, "runs.csv"), "w") as f:
         f.write(RUNS_FILE)
     os.mkfifo(os.path.join(case_dir, "pipe"))
@@ -275,13 +297,13 @@ def judge(rc, stderr, case_dir, model_digest):
     return None
 
 
-def run_case(app, repo, case, model_digest):
+def run_case(app, repo, case, model_digests):
     command, args, what = case
     case_dir = tempfile.mkdtemp(prefix="cli_fuzz_")
     try:
-        prepare(app, case_dir, repo, command)
+        prepare(app, case_dir, repo, command, model_of(what))
         rc, _, stderr, seconds = run_app(app, args, case_dir)
-        return case, rc, judge(rc, stderr, case_dir, model_digest), seconds
+        return case, rc, judge(rc, stderr, case_dir, model_digests[model_of(what)]), seconds
     finally:
         shutil.rmtree(case_dir, ignore_errors=True)
 
@@ -297,7 +319,7 @@ def main():
     app, repo = os.path.abspath(args.app), os.path.abspath(args.repo)
     rng = random.Random(args.seed)
     model = os.path.join(repo, "models", "study_arm.osim")
-    cases = make_cases(app, rng, model)
+    cases = make_cases(app, rng, model) + arm26_cases(app, rng, repo)
     bases = [c for c in cases if c[2] == "the base command line"]
     others = [c for c in cases if c[2] != "the base command line"]
     rng.shuffle(others)
@@ -305,10 +327,10 @@ def main():
         others = others[: max(0, args.cases - len(bases))]
     chosen = bases + others
     print(f"cli_fuzz: {len(chosen)} of {len(cases)} cases, seed {args.seed}", flush=True)
-    model_digest = digest(model)
+    model_digests = {f: digest(os.path.join(repo, "models", f)) for f in MODELS.values()}
     failures, exits, start = [], {}, time.monotonic()
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = [pool.submit(run_case, app, repo, case, model_digest) for case in chosen]
+        futures = [pool.submit(run_case, app, repo, case, model_digests) for case in chosen]
         for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
             (command, case_args, what), rc, problem, seconds = future.result()
             exits[rc] = exits.get(rc, 0) + 1

@@ -126,7 +126,7 @@ add_subdirectory(package)
 # The demo runs and says what it made; no subcommand is an error. (`run` and `study` are covered
 # by AppCliTest.)
 add_test(NAME app.demo COMMAND musclesim demo --out-dir ${CMAKE_CURRENT_BINARY_DIR}/app_demo)
-set_tests_properties(app.demo PROPERTIES PASS_REGULAR_EXPRESSION "Wrote .*demo_curves.csv")
+set_tests_properties(app.demo PROPERTIES PASS_REGULAR_EXPRESSION "Wrote .*demo_curves.csv and .*demo_thelen_curves.csv")
 add_test(NAME app.no_subcommand COMMAND musclesim)
 set_tests_properties(app.no_subcommand PROPERTIES WILL_FAIL TRUE)
 

@@ -9,6 +9,7 @@
 #include "musclesim/physics/curves/FiberForceLengthCurve.h"
 #include "musclesim/physics/curves/ForceVelocityInverseCurve.h"
 #include "musclesim/physics/curves/TendonForceLengthCurve.h"
+#include "musclesim/physics/thelen/ThelenMuscle.h"
 
 #include <cmath>
 #include <cstdio>
@@ -144,17 +145,56 @@ void curveDemo(const std::filesystem::path& directory) {
     io::writeTextFileAtomically((directory / "demo_curves.csv").string(), out.str());
 }
 
+void thelenDemo(const std::filesystem::path& directory) {
+    // OpenSim 4.5.2's Thelen2003Muscle defaults (docs/PHYSICS.md §12-14).
+    const ThelenMuscleParameters p;
+    const ThelenActiveForceLengthCurve active(p.KshapeActive);
+    const ThelenFiberForceLengthCurve passive(p.FmaxMuscleStrain, p.KshapePassive);
+    const ThelenTendonForceLengthCurve tendon(p.FmaxTendonStrain);
+    const ThelenForceVelocity velocity(p.force_velocity);
+
+    std::printf("Thelen 2003 curves (OpenSim 4.5.2's Thelen2003Muscle defaults)\n");
+    std::printf("  %-46s %10s %12s\n", "curve at x", "value", "slope");
+    const auto row = [](const char* label, const auto& curve, double x) {
+        std::printf("  %-46s %10.6f %12.6f\n", label, curve.calcValue(x), curve.calcDerivative(x));
+    };
+    row("active force-length at l/l_o = 0.8", active, 0.8);
+    row("active force-length at l/l_o = 1.2", active, 1.2);
+    row("passive fiber force-length at l/l_o = 1.3", passive, 1.3);
+    row("tendon force-length at l_T/l_s = 1.02", tendon, 1.02);
+    row("tendon force-length at l_T/l_s = 1.04", tendon, 1.04);
+    std::printf("  %-46s %10.6f\n", "fiber velocity / v_max at a = 1, f_V = 0.5",
+                velocity.calcNormalizedFiberVelocity(1.0, 1.0, 0.5));
+    std::printf("  %-46s %10.6f\n\n", "fiber velocity / v_max at a = 1, f_V = 1.2",
+                velocity.calcNormalizedFiberVelocity(1.0, 1.0, 1.2));
+
+    std::ostringstream out;
+    out << "x,active_force_length,fiber_force_length,tendon_force_length,"
+           "normalized_fiber_velocity_at_full_activation\n";
+    char line[256];
+    for (int i = 0; i <= 2000; ++i) {
+        const double x = -1.0 + 3.0 * i / 2000.0; // lengths, and the active force a f_L f_V
+        std::snprintf(line, sizeof line, "%.4f,%.12g,%.12g,%.12g,%.12g\n", x, active.calcValue(x),
+                      passive.calcValue(x), tendon.calcValue(x),
+                      velocity.calcNormalizedFiberVelocity(1.0, 1.0, x));
+        out << line;
+    }
+    io::writeTextFileAtomically((directory / "demo_thelen_curves.csv").string(), out.str());
+}
+
 } // namespace
 
 int runDemo(const DemoOptions& options) {
     const std::filesystem::path directory(options.output_directory);
     std::filesystem::create_directories(directory);
-    std::printf("musclesim demo: OpenSim 4.5.2's first-order activation dynamics and the Millard "
-                "2012 curves\n\n");
+    std::printf("musclesim demo: OpenSim 4.5.2's first-order activation dynamics, the Millard "
+                "2012 curves and Thelen 2003's\n\n");
     activationDemo(directory);
     curveDemo(directory);
-    std::printf("Wrote %s and %s\n", (directory / "demo_activation.csv").c_str(),
-                (directory / "demo_curves.csv").c_str());
+    thelenDemo(directory);
+    std::printf("Wrote %s, %s and %s\n", (directory / "demo_activation.csv").c_str(),
+                (directory / "demo_curves.csv").c_str(),
+                (directory / "demo_thelen_curves.csv").c_str());
     return 0;
 }
 
@@ -164,7 +204,7 @@ CommandAction addDemoOptions(CLI::App& command) {
     auto options = std::make_shared<DemoOptions>();
     command
         .add_option("--out-dir", options->output_directory,
-                    "Folder for demo_activation.csv and demo_curves.csv")
+                    "Folder for demo_activation.csv, demo_curves.csv and demo_thelen_curves.csv")
         ->capture_default_str();
     return [options] { return runDemo(*options); };
 }
@@ -172,6 +212,7 @@ CommandAction addDemoOptions(CLI::App& command) {
 } // namespace
 
 const Command kDemoCommand{
-    "demo", "Print and tabulate activation step responses and the Millard curves", addDemoOptions};
+    "demo", "Print and tabulate activation step responses, the Millard curves and Thelen 2003's",
+    addDemoOptions};
 
 } // namespace musclesim::app
