@@ -69,6 +69,7 @@ target_link_libraries(musclesim_physics_headers_check PRIVATE musclesim::physics
 musclesim_add_test(simbody MuscleForceTest)
 musclesim_add_test(simbody ThelenMuscleForceTest)
 musclesim_add_test(simbody Arm26MomentArmsTest)
+musclesim_add_test(simbody ConditionalPathPointTest)
 musclesim_add_test(simbody CoordinateLimitForceTest)
 musclesim_add_test(simbody DelayedSensorTest)
 musclesim_add_test(simbody PrescribedAngleMotionTest)

@@ -191,6 +191,21 @@ TEST(OsimUpgrade, AControlRangeThatIsNotTheDefaultIsKept) {
     EXPECT_EQ(parseOsimText(changed, "arm.osim").muscles.at(0).thelen.min_control, 0.02);
 }
 
+TEST(OsimUpgrade, AMuscleViaPointIsReadAsTheConditionalPathPointItBecame) {
+    std::string text = threeXDocument("30000", " 0 0 0", "", "PathPoint");
+    const std::string insertion = "<PathPoint name=\"insertion\">";
+    text.insert(text.find(insertion),
+                "<MuscleViaPoint name=\"via\"><location> 0.05 0.1 0</location><body>ground</body>"
+                "<coordinate>elbow_flex</coordinate><range> 0.5 1.5</range></MuscleViaPoint>\n");
+    const ModelSpec model = parseOsimText(text, "arm.osim");
+    const PathPointSpec& via = model.muscles.at(0).path.at(1);
+    EXPECT_EQ(via.name, "via");
+    EXPECT_EQ(via.body, "ground");
+    EXPECT_EQ(via.condition_coordinate, "elbow_flex");
+    EXPECT_EQ(via.range_min_rad, 0.5);
+    EXPECT_EQ(via.range_max_rad, 1.5);
+}
+
 std::string errorOf(const std::string& text) {
     try {
         parseOsimText(text, "arm.osim");
@@ -205,9 +220,9 @@ TEST(OsimUpgrade, WhatIsNotUpgradedIsRefusedWithItsLine) {
               "arm.osim:2: written by OpenSim 1.x (Version=\"10500\"); musclesim upgrades "
               "OpenSim 2.x and 3.x documents (Version 20000 and newer): open and save the model "
               "in OpenSim 4");
-    const std::string via = errorOf(threeXDocument("30000", " 0 0 0", "", "MuscleViaPoint"));
-    EXPECT_NE(via.find("arm.osim:"), std::string::npos) << via;
-    EXPECT_NE(via.find("a ConditionalPathPoint is not upgraded"), std::string::npos) << via;
+    const std::string moving = errorOf(threeXDocument("30000", " 0 0 0", "", "MovingMusclePoint"));
+    EXPECT_NE(moving.find("arm.osim:"), std::string::npos) << moving;
+    EXPECT_NE(moving.find("a MovingPathPoint is not upgraded"), std::string::npos) << moving;
 }
 
 } // namespace

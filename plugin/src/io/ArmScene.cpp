@@ -137,6 +137,9 @@ Animation makeArmAnimation(const BuiltModel& model, const Trajectory& trajectory
         for (std::size_t m = 0; m < spec.muscles.size(); ++m) {
             SceneMuscle muscle{spec.muscles[m].name, {}, 0.0};
             for (const PathPoint& point : model.getMuscles()[m].getPath().getPoints()) {
+                if (!point.isActive(state)) {
+                    continue; // a conditional point off the path in this pose
+                }
                 muscle.path.push_back(inGround(state, point.body, point.p_BP));
             }
             muscle.activation =

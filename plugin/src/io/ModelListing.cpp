@@ -98,6 +98,11 @@ void listMuscle(Lines& lines, const MuscleSpec& muscle) {
         for (double x : point.location_m) {
             location += " " + formatNumber(x);
         }
+        if (!point.condition_coordinate.empty()) { // a ConditionalPathPoint
+            location += " (on the path while " + point.condition_coordinate + " is in [" +
+                        formatNumber(point.range_min_rad) + ", " +
+                        formatNumber(point.range_max_rad) + "] rad)";
+        }
         lines.add(m + ".path." + point.name, point.body + location);
     }
     lines.add(m + ".excitation",

@@ -318,10 +318,10 @@ std::vector<PathPointSpec> readPath(ElementReader r,
     }
     ElementReader set_reader(set, r.context());
     for (const XMLElement* e : listObjects(set_reader)) {
-        if (std::string(e->Name()) != "PathPoint") {
+        const std::string type = e->Name();
+        if (type != "PathPoint" && type != "ConditionalPathPoint") {
             r.fail(e, "unsupported path point " + describe(e) +
-                          " (musclesim reads fixed PathPoints; conditional and moving points "
-                          "change the path's geometry)");
+                          " (musclesim reads PathPoints and ConditionalPathPoints)");
         }
         ElementReader point(e, r.context());
         PathPointSpec spec;
@@ -333,6 +333,17 @@ std::vector<PathPointSpec> readPath(ElementReader r,
                               "' is not ground or a body of the model");
         }
         spec.location_m = point.vec3("location", {0, 0, 0});
+        if (type == "ConditionalPathPoint") {
+            const std::string coordinate = point.text("socket_coordinate").value_or("");
+            if (coordinate.empty()) {
+                point.fail(e, describe(e) + " names no socket_coordinate (OpenSim never puts such "
+                                            "a point on the path: remove it)");
+            }
+            spec.condition_coordinate = lastPathComponent(coordinate);
+            const auto range = point.numbers("range", 2, {0.0, 0.0});
+            spec.range_min_rad = range[0];
+            spec.range_max_rad = range[1];
+        }
         point.finish();
         points.push_back(spec);
     }

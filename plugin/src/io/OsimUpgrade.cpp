@@ -241,13 +241,15 @@ private:
         if (type == "TransformAxis") {
             unwrapFunction(e);
         }
-        if (type == "PathPoint" && m_version < 30505) {
+        if ((type == "PathPoint" || type == "ConditionalPathPoint") && m_version < 30505) {
             bodyToFrameSocket(e);
         }
-        if (type == "ConditionalPathPoint" || type == "MovingPathPoint") {
-            fail(e, "a " + type +
-                        " is not upgraded (musclesim reads fixed PathPoints; conditional and "
-                        "moving points change the path's geometry)");
+        if (type == "ConditionalPathPoint" && m_version < 30505) {
+            coordinateToSocket(e);
+        }
+        if (type == "MovingPathPoint") {
+            fail(e, "a MovingPathPoint is not upgraded (musclesim reads PathPoints and "
+                    "ConditionalPathPoints)");
         }
         if (type == "GeometryPath" && !e->Attribute("name")) {
             e->SetAttribute("name", "path");
@@ -324,6 +326,21 @@ private:
         point->InsertFirstChild(
             newElement("socket_parent_frame", name == "ground" ? "/ground" : "/bodyset/" + name));
         point->DeleteChild(body);
+    }
+
+    /// A conditional point's coordinate name becomes its coordinate socket (OpenSim writes the
+    /// joint's path; the reader needs the name).
+    void coordinateToSocket(XMLElement* point) {
+        XMLElement* coordinate = point->FirstChildElement("coordinate");
+        if (!coordinate) {
+            coordinate = point->FirstChildElement("coordinates"); // 2.0's spelling
+        }
+        if (!coordinate) {
+            return;
+        }
+        point->InsertAfterChild(coordinate,
+                                newElement("socket_coordinate", trimmed(textOf(coordinate))));
+        point->DeleteChild(coordinate);
     }
 
     void upgradeMuscle(XMLElement* muscle) {

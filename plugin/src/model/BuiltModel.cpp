@@ -42,11 +42,17 @@ MassProperties toMassProperties(const BodySpec& body) {
     return MassProperties(body.mass_kg, com, about_com.shiftFromMassCenter(com, body.mass_kg));
 }
 
-/// Whether a reflex or a coordinate limit reads `coordinate` (it then needs the pin's q and u).
+/// Whether a reflex, a conditional path point or a coordinate limit reads `coordinate` (it then
+/// needs the pin's q and u).
 bool isReadByAForce(const ModelSpec& spec, const std::string& coordinate) {
     for (const MuscleSpec& muscle : spec.muscles) {
         for (const ReflexSpec& reflex : muscle.reflexes) {
             if (reflex.law->getCoordinate() == coordinate) {
+                return true;
+            }
+        }
+        for (const PathPointSpec& point : muscle.path) {
+            if (point.condition_coordinate == coordinate) {
                 return true;
             }
         }
@@ -130,7 +136,17 @@ void BuiltModel::addJoint(const PinJointSpec& joint) {
 void BuiltModel::addMuscle(const MuscleSpec& spec) {
     std::vector<PathPoint> points;
     for (const PathPointSpec& point : spec.path) {
-        points.push_back({point.name, m_bodies.at(point.body), toVec3(point.location_m)});
+        PathPoint built{point.name, m_bodies.at(point.body), toVec3(point.location_m)};
+        if (!point.condition_coordinate.empty()) {
+            for (const BuiltCoordinate& c : m_coordinates) {
+                if (c.coordinate_name == point.condition_coordinate) {
+                    built.condition_pin = c.body;
+                }
+            }
+            built.range_min_rad = point.range_min_rad;
+            built.range_max_rad = point.range_max_rad;
+        }
+        points.push_back(built);
     }
     const ConstantExcitation zero(0.0);
     const ExcitationSource& excitation =

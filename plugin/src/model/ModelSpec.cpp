@@ -299,9 +299,17 @@ void validateMuscles(const std::vector<MuscleSpec>& muscles,
             failMuscle("muscle names must be non-empty and unique");
         }
         failOnFirst(failMuscle, {unwritableNameProblem("its name", m.name)});
+        const auto fixed = std::count_if(m.path.begin(), m.path.end(), [](const PathPointSpec& p) {
+            return p.condition_coordinate.empty();
+        });
         if (m.path.size() < 2) {
             failMuscle("its path has " + std::to_string(m.path.size()) +
                        " point(s); it needs at least an origin and an insertion");
+        }
+        if (fixed < 2) {
+            failMuscle("its path has " + std::to_string(fixed) +
+                       " point(s) that are not conditional; it needs at least an origin and an "
+                       "insertion that are always on it");
         }
         for (const PathPointSpec& point : m.path) {
             if (!body_names.count(point.body)) {
@@ -314,6 +322,22 @@ void validateMuscles(const std::vector<MuscleSpec>& muscles,
             failOnFirst(failMuscle,
                         {outOfRange(kPositionRange, "path point '" + point.name + "' location",
                                     point.location_m)});
+            if (!point.condition_coordinate.empty()) {
+                if (!isPinCoordinate(point.condition_coordinate, joints)) {
+                    failMuscle("conditional path point '" + point.name + "' reads coordinate '" +
+                               point.condition_coordinate +
+                               "', which is not the coordinate of any pin joint");
+                }
+                failOnFirst(failMuscle,
+                            {outOfRange(kAngleRange, "path point '" + point.name + "' range",
+                                        Vec3d{point.range_min_rad, point.range_max_rad, 0.0})});
+                if (!(point.range_min_rad <= point.range_max_rad)) {
+                    failMuscle("conditional path point '" + point.name + "' has range " +
+                               formatNumber(point.range_min_rad) + " to " +
+                               formatNumber(point.range_max_rad) +
+                               " rad; allowed: a minimum at most its maximum");
+                }
+            }
         }
         try {
             m.makeModel(); // validates (and for the Millard muscle resolves) the parameters

@@ -128,6 +128,9 @@ std::unique_ptr<PinTreeDynamics> PinTreeDynamics::make(const BuiltModel& model) 
                       {},
                       force.makeSolution()};
         for (const PathPoint& point : force.getPath().getPoints()) {
+            if (!point.condition_pin.isEmptyHandle()) {
+                return nullptr; // a conditional point: the path changes with the state
+            }
             muscle.points.push_back({point.body.getMobilizedBodyIndex() - 1, point.p_BP});
         }
         for (int k = 0; k < force.getNumReflexes(); ++k) {

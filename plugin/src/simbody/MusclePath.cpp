@@ -7,18 +7,50 @@ namespace musclesim {
 using SimTK::State;
 using SimTK::Vec3;
 
+namespace {
+/// OpenSim's ConditionalPathPoint widens its range by this much either side [rad].
+constexpr double kRangeWidening_rad = 1e-5;
+
+/// The index of the first point from `i` on that is on the path, or points.size().
+std::size_t nextActive(const std::vector<PathPoint>& points, const State& state, std::size_t i) {
+    while (i < points.size() && !points[i].isActive(state)) {
+        ++i;
+    }
+    return i;
+}
+} // namespace
+
+bool PathPoint::isActive(const State& state) const {
+    if (condition_pin.isEmptyHandle()) {
+        return true;
+    }
+    const double q = condition_pin.getOneQ(state, 0);
+    return q >= range_min_rad - kRangeWidening_rad && q <= range_max_rad + kRangeWidening_rad;
+}
+
 MusclePath::MusclePath(std::string name, std::vector<PathPoint> points)
     : m_name(std::move(name)), m_points(std::move(points)) {
+    std::size_t fixed = 0;
+    for (const PathPoint& point : m_points) {
+        fixed += point.condition_pin.isEmptyHandle() ? 1 : 0;
+    }
     if (m_points.size() < 2) {
         throw std::invalid_argument("path '" + m_name + "' has " + std::to_string(m_points.size()) +
                                     " point(s); a path needs at least an origin and an insertion");
+    }
+    if (fixed < 2) {
+        throw std::invalid_argument("path '" + m_name + "' has " + std::to_string(fixed) +
+                                    " point(s) that are not conditional; a path needs at least "
+                                    "an origin and an insertion that are always on it");
     }
 }
 
 double MusclePath::calcLength(const State& state) const {
     double length_m = 0.0;
-    Vec3 previous_G = m_points[0].body.findStationLocationInGround(state, m_points[0].p_BP);
-    for (std::size_t i = 1; i < m_points.size(); ++i) {
+    std::size_t i = nextActive(m_points, state, 0);
+    Vec3 previous_G = m_points[i].body.findStationLocationInGround(state, m_points[i].p_BP);
+    for (i = nextActive(m_points, state, i + 1); i < m_points.size();
+         i = nextActive(m_points, state, i + 1)) {
         const Vec3 next_G = m_points[i].body.findStationLocationInGround(state, m_points[i].p_BP);
         length_m += (next_G - previous_G).norm();
         previous_G = next_G;
@@ -29,9 +61,11 @@ double MusclePath::calcLength(const State& state) const {
 PathKinematics MusclePath::calcKinematics(const State& state) const {
     PathKinematics k{0.0, 0.0};
     Vec3 previous_p_G, previous_v_G;
-    m_points[0].body.findStationLocationAndVelocityInGround(state, m_points[0].p_BP, previous_p_G,
+    std::size_t i = nextActive(m_points, state, 0);
+    m_points[i].body.findStationLocationAndVelocityInGround(state, m_points[i].p_BP, previous_p_G,
                                                             previous_v_G);
-    for (std::size_t i = 1; i < m_points.size(); ++i) {
+    for (i = nextActive(m_points, state, i + 1); i < m_points.size();
+         i = nextActive(m_points, state, i + 1)) {
         Vec3 p_G, v_G;
         m_points[i].body.findStationLocationAndVelocityInGround(state, m_points[i].p_BP, p_G, v_G);
         const Vec3 segment = p_G - previous_p_G;
@@ -51,9 +85,12 @@ namespace {
 /// pulls point a toward b (one that has a length and joins two bodies; docs/PHYSICS.md §6).
 template <class Visit>
 void forEachPull(const std::vector<PathPoint>& points, const State& state, Visit&& visit) {
-    Vec3 previous_G = points[0].body.findStationLocationInGround(state, points[0].p_BP);
-    for (std::size_t i = 1; i < points.size(); ++i) {
-        const PathPoint& a = points[i - 1];
+    std::size_t previous = nextActive(points, state, 0);
+    Vec3 previous_G =
+        points[previous].body.findStationLocationInGround(state, points[previous].p_BP);
+    for (std::size_t i = nextActive(points, state, previous + 1); i < points.size();
+         previous = i, i = nextActive(points, state, i + 1)) {
+        const PathPoint& a = points[previous];
         const PathPoint& b = points[i];
         const Vec3 next_G = b.body.findStationLocationInGround(state, b.p_BP);
         const Vec3 segment = next_G - previous_G;

@@ -94,6 +94,11 @@ struct PathPointSpec {
     std::string name;          ///< e.g. "origin"
     std::string body;          ///< "ground" or a body name
     Vec3d location_m{0, 0, 0}; ///< in that body's frame
+    /// Not empty: OpenSim's ConditionalPathPoint, on the path only while this pin coordinate
+    /// is within [range_min_rad, range_max_rad] (widened by 1e-5 rad, as OpenSim does).
+    std::string condition_coordinate;
+    double range_min_rad = 0.0;
+    double range_max_rad = 0.0;
 };
 
 /// A reflex adding to a muscle's excitation (physics/reflexes/ReflexLaw.h), as OpenSim adds a

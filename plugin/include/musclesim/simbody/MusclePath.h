@@ -1,7 +1,9 @@
 #pragma once
 /** @file
 A muscle's path: straight segments through points fixed on bodies (origin, optional via points,
-insertion), as OpenSim's GeometryPath with plain PathPoints.
+insertion), as OpenSim's GeometryPath with PathPoints and ConditionalPathPoints: a conditional
+point is on the path only while its coordinate is in its range, and the segments join the points
+on the path at the state.
 
 Frame notation: p_BP is point P's location in body B's frame [m]; quantities "in G" are expressed
 in Ground. The path length L is the sum of segment lengths; its lengthening speed dL/dt the sum of
@@ -17,11 +19,20 @@ with e_i the unit vector from point i to point i+1 (docs/PHYSICS.md §6).
 
 namespace musclesim {
 
-/// A point fixed on a body.
+/// A point fixed on a body; optionally on the path only while a pin's angle is in a range
+/// (OpenSim's ConditionalPathPoint).
 struct PathPoint {
     std::string name;          ///< e.g. "origin", "insertion"
     SimTK::MobilizedBody body; ///< the body it moves with
     SimTK::Vec3 p_BP;          ///< its location in the body frame [m]
+    /// Not empty: the pin whose angle q decides whether the point is on the path, which it is
+    /// while range_min − 1e-5 <= q <= range_max + 1e-5 [rad] (OpenSim's isActive).
+    SimTK::MobilizedBody condition_pin{};
+    double range_min_rad = 0.0;
+    double range_max_rad = 0.0;
+
+    /// Whether the point is on the path at this state (Stage::Position).
+    bool isActive(const SimTK::State& state) const;
 };
 
 /// Length [m] and lengthening speed [m/s] of a path at one state.
@@ -32,7 +43,8 @@ struct PathKinematics {
 
 class MusclePath {
 public:
-    /// At least two points; throws std::invalid_argument naming the path otherwise.
+    /// At least two points, two of them always on the path; throws std::invalid_argument naming
+    /// the path otherwise.
     MusclePath(std::string name, std::vector<PathPoint> points);
 
     const std::string& getName() const { return m_name; }
