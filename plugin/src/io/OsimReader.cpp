@@ -358,16 +358,31 @@ std::vector<PathPointSpec> readPath(ElementReader r,
     return points;
 }
 
-MuscleSpec readMuscle(ElementReader r, const std::map<std::string, const XMLElement*>& bodies) {
-    MuscleSpec m;
-    m.name = r.name();
-    MillardMuscleParameters& p = m.parameters;
-    auto& explicit_set = p.explicitly_set;
+/// A muscle must apply its force: a disabled one is refused.
+void requireApplied(ElementReader& r) {
     if (!r.flag("appliesForce", true)) {
         r.fail(r.element()->FirstChildElement("appliesForce"),
                describe(r.element()) + " has appliesForce false; a disabled muscle is not "
                                        "supported (remove it from the model instead)");
     }
+}
+
+/// A muscle's <GeometryPath>, which it must have.
+std::vector<PathPointSpec> readMusclePath(ElementReader& r,
+                                          const std::map<std::string, const XMLElement*>& bodies) {
+    const XMLElement* path = r.child("GeometryPath");
+    if (!path) {
+        r.fail(r.element(), describe(r.element()) + " has no <GeometryPath>");
+    }
+    return readPath(ElementReader(path, r.context()), bodies);
+}
+
+MuscleSpec readMuscle(ElementReader r, const std::map<std::string, const XMLElement*>& bodies) {
+    MuscleSpec m;
+    m.name = r.name();
+    MillardMuscleParameters& p = m.parameters;
+    auto& explicit_set = p.explicitly_set;
+    requireApplied(r);
     readRows(r, millardMuscleProperties(), p, "", explicit_set);
     r.ignore("optimal_force"); // a PathActuator property the muscle does not use
     for (const std::string& curve : millardCurveTypes()) {
@@ -375,11 +390,7 @@ MuscleSpec readMuscle(ElementReader r, const std::map<std::string, const XMLElem
             readCurve(ElementReader(e, r.context()), p, explicit_set);
         }
     }
-    const XMLElement* path = r.child("GeometryPath");
-    if (!path) {
-        r.fail(r.element(), describe(r.element()) + " has no <GeometryPath>");
-    }
-    m.path = readPath(ElementReader(path, r.context()), bodies);
+    m.path = readMusclePath(r, bodies);
     r.finish();
     return m;
 }
@@ -390,11 +401,7 @@ MuscleSpec readThelenMuscle(ElementReader r,
     MuscleSpec m;
     m.name = r.name();
     m.type = MuscleType::Thelen2003Muscle;
-    if (!r.flag("appliesForce", true)) {
-        r.fail(r.element()->FirstChildElement("appliesForce"),
-               describe(r.element()) + " has appliesForce false; a disabled muscle is not "
-                                       "supported (remove it from the model instead)");
-    }
+    requireApplied(r);
     for (const char* flag : {"ignore_tendon_compliance", "ignore_activation_dynamics"}) {
         if (r.flag(flag, false)) {
             r.fail(r.element()->FirstChildElement(flag),
@@ -406,11 +413,7 @@ MuscleSpec readThelenMuscle(ElementReader r,
     std::vector<std::string> given;
     readRows(r, detail::thelenMuscleProperties(), m.thelen, "", given);
     r.ignore("optimal_force"); // a PathActuator property the muscle does not use
-    const XMLElement* path = r.child("GeometryPath");
-    if (!path) {
-        r.fail(r.element(), describe(r.element()) + " has no <GeometryPath>");
-    }
-    m.path = readPath(ElementReader(path, r.context()), bodies);
+    m.path = readMusclePath(r, bodies);
     r.finish();
     return m;
 }

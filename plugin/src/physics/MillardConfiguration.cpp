@@ -1,4 +1,5 @@
 #include "MillardConfiguration.h"
+#include "MuscleRanges.h"
 
 #include "musclesim/base/NumericConstants.h"
 #include "musclesim/base/ParameterError.h"
@@ -59,11 +60,8 @@ void validateBaseProperties(const char* name, const MillardMuscleParameters& p) 
                      "max_contraction_velocity > 0 optimal fiber lengths per second");
     requireParameter(p.max_control >= p.min_control, name, "max_control", p.max_control,
                      "max_control >= min_control = " + formatNumber(p.min_control));
-    requireWithin(kMuscleForceRange, name, "max_isometric_force", p.max_isometric_force);
-    requireWithin(kMuscleLengthRange, name, "tendon_slack_length", p.tendon_slack_length);
-    requireWithin(kContractionVelocityRange, name, "max_contraction_velocity",
-                  p.max_contraction_velocity);
-    requireWithin(kMuscleLengthRange, name, "default_fiber_length", p.default_fiber_length);
+    detail::requireMuscleQuantitiesWithinRanges(name, p.max_isometric_force, p.tendon_slack_length,
+                                                p.max_contraction_velocity, p.default_fiber_length);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "musclesim/physics/thelen/ThelenMuscle.h"
 
+#include "../MuscleRanges.h"
 #include "musclesim/base/NumericConstants.h"
 #include "musclesim/base/ParameterError.h"
 #include "musclesim/base/PhysicalRange.h"
@@ -43,11 +44,8 @@ const ThelenMuscleParameters& validated(const std::string& muscle,
     requireParameter(p.max_control >= p.min_control, name, "max_control", p.max_control,
                      "max_control >= min_control = " + formatNumber(p.min_control));
     // Beyond OpenSim's checks: values no muscle has, where the equations leave a double's range.
-    requireWithin(kMuscleForceRange, name, "max_isometric_force", p.max_isometric_force);
-    requireWithin(kMuscleLengthRange, name, "tendon_slack_length", p.tendon_slack_length);
-    requireWithin(kContractionVelocityRange, name, "max_contraction_velocity",
-                  p.max_contraction_velocity);
-    requireWithin(kMuscleLengthRange, name, "default_fiber_length", p.default_fiber_length);
+    detail::requireMuscleQuantitiesWithinRanges(name, p.max_isometric_force, p.tendon_slack_length,
+                                                p.max_contraction_velocity, p.default_fiber_length);
     requireWithin(kCurveConstantRange, name, "FmaxTendonStrain", p.FmaxTendonStrain);
     requireWithin(kCurveConstantRange, name, "FmaxMuscleStrain", p.FmaxMuscleStrain);
     requireWithin(kCurveConstantRange, name, "KshapeActive", p.KshapeActive);
