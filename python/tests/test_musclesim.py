@@ -433,3 +433,25 @@ def test_to_pandas_holds_every_column():
     assert isinstance(frame, pandas.DataFrame)
     assert list(frame.columns) == result.columns
     np.testing.assert_array_equal(frame["fiber_force"].to_numpy(), result["fiber_force"])
+
+
+def test_arm26_runs_as_the_app_runs_it_and_takes_thelen_properties(tmp_path):
+    # OpenSim's arm26 (six Thelen muscles, two CustomJoints): the run equals the app's to the bit,
+    # with a Thelen property set by its OpenSim name.
+    arm26 = os.path.join(MODELS, "arm26_nowrap_steps.osim")
+    model = musclesim.Model(arm26)
+    assert model.get("BIClong.KshapeActive") == 0.5
+    model.set("BIClong.KshapeActive", 0.45)
+    result = model.simulate(t_end=1)
+    out = tmp_path / "arm26.csv"
+    subprocess.run([APP, "run", arm26, "--t-end", "1", "--set", "BIClong.KshapeActive=0.45",
+                    "--out", str(out)], check=True, capture_output=True)
+    header = out.read_text().splitlines()[0].split(",")
+    rows = np.loadtxt(out, delimiter=",", skiprows=1)
+    assert result.columns == header
+    assert "r_shoulder_angle" in header and "BRA.tendon_force" in header
+    for k, name in enumerate(header):
+        np.testing.assert_array_equal(result[name], rows[:, k], err_msg=name)
+    with pytest.raises(musclesim.InputError, match="Flen"):
+        model.set("BIClong.Flen", 1.0)
+        model.simulate(t_end=0.1)
