@@ -27,9 +27,13 @@ struct ThelenArm {
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter{system};
     SimTK::GeneralForceSubsystem forces{system};
+    // 1.5 kg, its mass center 0.18 m below the elbow, 0.02 kg m^2 about it (Simbody takes the
+    // inertia about the body origin).
     SimTK::MobilizedBody::Pin forearm{
         matter.updGround(), SimTK::Transform(),
-        SimTK::Body::Rigid(SimTK::MassProperties(1.5, Vec3(0, -0.18, 0), SimTK::Inertia(0.02))),
+        SimTK::Body::Rigid(SimTK::MassProperties(
+            1.5, Vec3(0, -0.18, 0),
+            SimTK::Inertia(0.02).shiftFromMassCenter(Vec3(0, -0.18, 0), 1.5))),
         SimTK::Transform()};
     MuscleForce biceps{forces, test::arm26Muscle("BIClong"),
                        MusclePath("BIClong/path", {{"origin", matter.Ground(), Vec3(0, 0.4, 0)},
