@@ -144,16 +144,6 @@ std::string threeXDocument(const std::string& version, const std::string& locati
 )";
 }
 
-std::string listingLine(const ModelSpec& model, const std::string& name) {
-    std::istringstream lines(listModelProperties(model));
-    for (std::string line; std::getline(lines, line);) {
-        if (line.rfind(name + " = ", 0) == 0) {
-            return line.substr(name.size() + 3);
-        }
-    }
-    return "(absent)";
-}
-
 TEST(OsimUpgrade, EachRuleAsOpenSimAppliesIt) {
     std::vector<std::string> log;
     const LogSink previous =
