@@ -4,6 +4,7 @@
 // compared at every row kept in data/arm26/arm26_nowrap_steps.csv (every 10 ms).
 
 #include "support/CsvTable.h"
+#include "support/WorstDifference.h"
 
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/model/BuiltModel.h"
@@ -64,14 +65,9 @@ TEST(Arm26Reference, MatchesOpenSimOverThreeSecondsAtAccuracy1e9) {
     for (const Compared& c : compared()) {
         const auto ours = result.trajectory.getColumn(c.ours);
         const auto theirs = reference.getColumn(c.theirs);
-        double worst = 0.0;
-        std::size_t worst_row = 0;
-        for (std::size_t i = 0; i < ours.size(); ++i) {
-            if (std::abs(ours[i] - theirs[i]) > worst) {
-                worst = std::abs(ours[i] - theirs[i]);
-                worst_row = i;
-            }
-        }
+        const test::WorstDifference d = test::worstDifference(ours, theirs);
+        const double worst = d.value;
+        const std::size_t worst_row = d.row;
         EXPECT_LE(worst, c.bound) << c.ours << " worst at t = " << times[worst_row];
         std::cout << "[ measured ] arm26 " << c.ours << ": max |error| " << worst
                   << " at t = " << times[worst_row] << " s\n";

@@ -5,6 +5,7 @@
 // and data/simulations_t2/ (every 10 ms).
 
 #include "support/CsvTable.h"
+#include "support/WorstDifference.h"
 
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/model/ArmModels.h"
@@ -136,14 +137,9 @@ TEST_P(ArmSimulationReference, MatchesOpenSimOverTenSecondsAtAccuracy1e9) {
         }
         const auto ours = result.trajectory.getColumn(t.column);
         const auto theirs = reference.getColumn(t.column);
-        double worst = 0.0;
-        std::size_t worst_row = 0;
-        for (std::size_t i = 0; i < ours.size(); ++i) {
-            if (std::abs(ours[i] - theirs[i]) > worst) {
-                worst = std::abs(ours[i] - theirs[i]);
-                worst_row = i;
-            }
-        }
+        const test::WorstDifference d = test::worstDifference(ours, theirs);
+        const double worst = d.value;
+        const std::size_t worst_row = d.row;
         EXPECT_LE(worst, t.reached) << t.column << " worst at t = " << times[worst_row];
         std::cout << "[ measured ] " << c.file << " " << t.column << ": max |error| " << worst
                   << " at t = " << times[worst_row] << " s\n";

@@ -217,13 +217,8 @@ void ThelenMuscle::calcOutputs(const MuscleInputs& in, MuscleOutputs& out) const
     double fv = afalfv / (a * fal);
     double dlceN = m_force_velocity.calcNormalizedFiberVelocity(a, fal, afalfv);
     double dl = dlceN * p.max_contraction_velocity * ofl;
-    double dphi = 0.0;
-    if (m_pennation.isPennated()) {
-        if (!(l > 0.0)) {
-            throw MuscleSolveError(m_name + ": the pennated fiber has no length");
-        }
-        dphi = -(dl / l) * std::tan(phi);
-    }
+    // A pennated fiber is never shorter than l_min > 0 (the pennation's bound): l > 0 here.
+    double dphi = m_pennation.isPennated() ? -(dl / l) * std::tan(phi) : 0.0;
     double dlAT = dl * cos_phi - l * sin_phi * dphi;
     double dtl = dL - dl * cos_phi + l * sin_phi * dphi;
     // OpenSim tests the raw state, not the clamped length, and only a shortening fiber.

@@ -93,8 +93,7 @@ public:
     /// `fiber_length_m`, raw; the evaluation uses max(l_min, l).
     double toFiberLengthState(double fiber_length_m) const override { return fiber_length_m; }
 
-    /// The evaluation chain of docs/PHYSICS.md §14.2. Throws MuscleSolveError only for a state
-    /// where a pennated fiber has no length.
+    /// The evaluation chain of docs/PHYSICS.md §14.2; closed form, it never throws.
     void calcOutputs(const MuscleInputs& inputs, MuscleOutputs& outputs) const override;
     MuscleOutputs calcOutputs(const MuscleInputs& inputs) const;
 
