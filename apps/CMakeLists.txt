@@ -6,6 +6,7 @@ add_executable(musclesim
     musclesim/main.cpp
     musclesim/CommandLineOptions.cpp
     musclesim/DemoCommand.cpp
+    musclesim/ForwardCommand.cpp
     musclesim/ModelCommand.cpp
     musclesim/ModelOptions.cpp
     musclesim/Outputs.cpp

@@ -62,8 +62,9 @@ HOSTILE_PATHS = [
 ]
 # What is only read may also be a device or the root folder.
 HOSTILE_INPUT_PATHS = HOSTILE_PATHS + ["/dev/null", "/dev/zero", "/"]
-INPUT_PATH_OPTIONS = {"--runs", "--model", "MODEL", "DIR"}
-OUTPUT_PATH_OPTIONS = {"--out", "--plot", "--motion", "--animate", "--stills", "--out-dir"}
+INPUT_PATH_OPTIONS = {"--runs", "--model", "MODEL", "DIR", "SETUP"}
+OUTPUT_PATH_OPTIONS = {"--out", "--plot", "--motion", "--animate", "--stills", "--out-dir",
+                       "--results-dir"}
 # Device nodes an output that replaced what is not a regular file would have destroyed.
 DEVICES = ["/dev/null", "/dev/zero", "/dev/full"]
 
@@ -86,7 +87,21 @@ BASE_COMMANDS = {
                  "--out-dir", "pe"],
     "study": ["study", "--out-dir", "res", "--model", "model.osim"],
     "demo": ["demo", "--out-dir", "de"],
+    "forward": ["forward", "setup.xml", "--results-dir", "fw", "--set",
+                "biceps.max_isometric_force=200"],
 }
+# The forward tool's setup (the case's model, 50 ms, OpenSim's forward-tool accuracy).
+FORWARD_SETUP = """<?xml version="1.0" encoding="UTF-8" ?>
+<OpenSimDocument Version="40600">
+<ForwardTool name="fuzz">
+<model_file>model.osim</model_file>
+<results_directory>Results</results_directory>
+<initial_time>0</initial_time>
+<final_time>0.05</final_time>
+<integrator_error_tolerance>1e-05</integrator_error_tolerance>
+</ForwardTool>
+</OpenSimDocument>
+"""
 RUNS_FILE = "biceps.max_isometric_force,excitation,t_end\n150,\"step:0.01,0.02,0.1,0.9\",0.04\n"
 NON_FINITE = re.compile(r"(?<![A-Za-z_])(-?nan|[-+]?inf(inity)?)(?![A-Za-z_])", re.IGNORECASE)
 TABLE_SUFFIXES = (".csv", ".sto", ".mot", ".txt")
@@ -243,6 +258,8 @@ def prepare(app, case_dir, repo, command, model_file="study_arm.osim"):
     shutil.copy(os.path.join(repo, "models", model_file), os.path.join(case_dir, "model.osim"))
     with open(os.path.join(case_dir, "runs.csv"), "w") as f:
         f.write(RUNS_FILE)
+    with open(os.path.join(case_dir, "setup.xml"), "w") as f:
+        f.write(FORWARD_SETUP)
     os.mkfifo(os.path.join(case_dir, "pipe"))
     os.mkdir(os.path.join(case_dir, "folder"))
     if command == "sweep-merge":

@@ -141,6 +141,10 @@ add_library(musclesim_io
     src/io/OsimFunctions.cpp
     src/io/OsimControllers.cpp
     src/io/ControlsFile.cpp
+    src/io/ControlSetFile.cpp
+    src/io/ForwardSetup.cpp
+    src/io/ForwardTool.cpp
+    src/io/Storage.cpp
     src/io/OsimReader.cpp
     src/io/OsimUpgrade.cpp
     src/io/OsimDocument.cpp
@@ -162,12 +166,13 @@ set_target_properties(musclesim_io PROPERTIES OUTPUT_NAME musclesim_io EXPORT_NA
 target_link_libraries(musclesim_io PUBLIC musclesim_plugin PRIVATE tinyxml2::tinyxml2)
 target_include_directories(musclesim_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 musclesim_set_warnings(musclesim_io)
-# Only these five of the file formats include Simbody; the others would spend ~2 s each loading the
+# Only these seven of the file formats include Simbody; the others would spend ~2 s each loading the
 # ~200 MB precompiled header for nothing, and stay unable to use Simbody without including it.
 target_precompile_headers(musclesim_io REUSE_FROM musclesim_plugin)
 get_target_property(io_sources_without_simbody musclesim_io SOURCES)
 list(REMOVE_ITEM io_sources_without_simbody src/io/AnimatedGif.cpp src/io/ArmScene.cpp
-     src/io/CsvWriter.cpp src/io/ResultTable.cpp src/io/Sto.cpp)
+     src/io/CsvWriter.cpp src/io/ResultTable.cpp src/io/Sto.cpp src/io/ForwardSetup.cpp
+     src/io/ForwardTool.cpp)
 set_source_files_properties(${io_sources_without_simbody} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # The sweep engine (plan, shards, thread pool, summary), above the file formats: the app's

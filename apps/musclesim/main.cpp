@@ -6,6 +6,7 @@
 
 #include "Command.h"
 #include "DemoCommand.h"
+#include "ForwardCommand.h"
 #include "ModelCommand.h"
 #include "PendulumCommand.h"
 #include "Provenance.h"
@@ -28,7 +29,8 @@ const musclesim::app::Command* const kCommands[] = {
     &musclesim::app::kRunCommand,     &musclesim::app::kModelCommand,
     &musclesim::app::kSweepCommand,   &musclesim::app::kSweepMergeCommand,
     &musclesim::app::kStretchCommand, &musclesim::app::kPendulumCommand,
-    &musclesim::app::kStudyCommand,   &musclesim::app::kDemoCommand,
+    &musclesim::app::kForwardCommand, &musclesim::app::kStudyCommand,
+    &musclesim::app::kDemoCommand,
 };
 
 } // namespace

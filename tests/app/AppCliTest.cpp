@@ -18,6 +18,7 @@
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
+#include <tuple>
 
 namespace musclesim {
 namespace {
@@ -997,6 +998,60 @@ TEST_F(AppCli, PendulumDropsTheArmWithAndWithoutReflexes) {
         EXPECT_TRUE(contains(b.output, message)) << options << ": " << b.output;
         EXPECT_FALSE(fs::exists(out + "2")) << options << ": nothing written, not even the folder";
     }
+}
+
+TEST_F(AppCli, ForwardRunsOpenSimsSetupAndWritesItsThreeFiles) {
+    const std::string models = MUSCLESIM_MODELS_DIR;
+    const std::string out = path("forward");
+    const Invocation r = run("forward " + models + "/arm26_Setup_Forward.xml --results-dir " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "1 controller(s) added")) << r.output;
+    const io::StoTable states = io::readSto(out + "/arm26_states.sto");
+    EXPECT_EQ(states.rows.front()[0], 0.0);
+    EXPECT_EQ(states.rows.back()[0], 1.0);
+    // The states file's elbow (0.5 rad, under its 3.x name) and activation (0.01) start it.
+    EXPECT_EQ(states.rows.front()[states.findColumn("/jointset/r_elbow/r_elbow_flex/value")], 0.5);
+    EXPECT_EQ(states.rows.front()[states.findColumn("/forceset/BRA/activation")], 0.01);
+    // The ControlSet's BRA nodes at 0.5 s and 0.75 s: 0.1 and 0.05; at 1 s, 0.02.
+    const io::StoTable controls = io::readSto(out + "/arm26_controls.sto");
+    EXPECT_EQ(controls.rows.back()[controls.findColumn("BRA")], 0.02);
+    const io::StoTable degrees = io::readSto(out + "/arm26_states_degrees.mot");
+    EXPECT_EQ(degrees.getMetadata("datarows"), std::to_string(states.rows.size()));
+
+    // Bad input: exit 1, the file and what is wrong named, nothing written.
+    const std::string setup = path("setup.xml");
+    auto write = [&](const std::string& controls_name, const std::string& states_name) {
+        std::ofstream(setup) << "<OpenSimDocument Version=\"40600\"><ForwardTool name=\"t\">"
+                             << "<model_file>" << models << "/arm26_nowrap.osim</model_file>"
+                             << "<results_directory>res</results_directory>"
+                             << "<ControllerSet><objects><ControlSetController><controls_file>"
+                             << controls_name << "</controls_file></ControlSetController>"
+                             << "</objects></ControllerSet><states_file>" << states_name
+                             << "</states_file></ForwardTool></OpenSimDocument>";
+    };
+    std::ofstream(path("deltoid.xml"))
+        << "<ControlSet><objects><ControlLinear name=\"deltoid.excitation\"><x_nodes>"
+           "<ControlLinearNode><t>0</t><value>0.1</value></ControlLinearNode></x_nodes>"
+           "</ControlLinear></objects></ControlSet>";
+    std::ofstream(path("partial.sto"))
+        << "version=1\nnRows=1\nnColumns=2\ninDegrees=no\nendheader\ntime\tr_elbow_flex\n0\t1\n";
+    const std::vector<std::tuple<std::string, std::string, std::string>> bad = {
+        {"deltoid.xml", "", "names actuator 'deltoid' (a control of"},
+        {models + "/arm26_controls.xml", "partial.sto",
+         "has no column for /jointset/r_shoulder/r_shoulder_elev/value"},
+        {"absent.xml", "", "absent.xml"},
+    };
+    for (const auto& [controls_name, states_name, message] : bad) {
+        write(controls_name, states_name);
+        const Invocation b = run("forward " + setup);
+        EXPECT_EQ(b.exit_code, 1) << b.output;
+        EXPECT_TRUE(contains(b.output, message)) << b.output;
+        EXPECT_FALSE(fs::exists(path("res"))) << controls_name << ": nothing written";
+    }
+    write(models + "/arm26_controls.xml", "partial.sto");
+    const Invocation allowed = run("forward " + setup + " --allow-missing-states");
+    EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+    EXPECT_TRUE(fs::exists(path("res/t_states.sto")));
 }
 
 } // namespace

@@ -98,6 +98,9 @@ ControlsByActuator readPrescribedControls(const std::string& path, int interpola
 }
 
 ControlsByActuator readControlSetControls(const std::string& path) {
+    if (path.find(".sto") == std::string::npos) {
+        return readControlSetFile(path); // OpenSim's own test: any other name is a ControlSet
+    }
     const ColumnFunction make =
         [](std::vector<double> time,
            std::vector<double> values) -> std::shared_ptr<const ExcitationSource> {

@@ -23,16 +23,20 @@ struct Controls {
     std::map<std::string, std::shared_ptr<const ExcitationSource>> excitations;
     std::map<std::string, const XMLElement*> source;
     std::map<std::string, std::string> file; // the controls file a control came from, if any
+    std::map<std::string, const OsimContext*> context; // the file the controller is in
 };
 
 void addControl(ElementReader& r, Controls& controls, const std::string& actuator,
                 std::shared_ptr<const ExcitationSource> excitation, const std::string& file = "") {
     if (controls.source.count(actuator)) {
-        r.fail(r.element(), "actuator '" + actuator + "' is controlled twice (also at line " +
-                                std::to_string(controls.source.at(actuator)->GetLineNum()) +
+        const std::string other =
+            controls.context.at(actuator)->where(controls.source.at(actuator));
+        r.fail(r.element(), "actuator '" + actuator + "' is controlled twice (also at " +
+                                other.substr(0, other.size() - 2) +
                                 "); musclesim takes one control per muscle");
     }
     controls.source[actuator] = r.element();
+    controls.context[actuator] = &r.context();
     controls.excitations[actuator] = std::move(excitation);
     if (!file.empty()) {
         controls.file[actuator] = file;
@@ -131,8 +135,8 @@ void readControlSetController(ElementReader r, Controls& controls) {
     if (r.child("ControlSet")) {
         r.fail(r.element(),
                describe(r.element()) +
-                   " holds an inline ControlSet; musclesim reads a ControlSetController "
-                   "from a .sto controls_file");
+                   " holds an inline ControlSet; musclesim reads a ControlSetController's "
+                   "controls from its controls_file (a .sto table or a ControlSet .xml)");
     }
     if (!name || name->empty()) {
         // OpenSim disables such a controller with a warning; so does musclesim.
@@ -140,12 +144,6 @@ void readControlSetController(ElementReader r, Controls& controls) {
                                           " names no controls_file: it controls nothing");
         r.finish();
         return;
-    }
-    if (name->find(".sto") == std::string::npos) {
-        r.fail(r.element()->FirstChildElement("controls_file"),
-               describe(r.element()) + ": controls_file '" + *name +
-                   "' is not a .sto; musclesim reads a ControlSetController's controls from a "
-                   ".sto table (OpenSim also takes an XML ControlSet file)");
     }
     const std::string file = resolveNamedControlsFile(r);
     ControlsByActuator columns;
@@ -155,7 +153,9 @@ void readControlSetController(ElementReader r, Controls& controls) {
         r.fail(r.element()->FirstChildElement("controls_file"), e.what());
     }
     logMessage(LogLevel::Info, describe(r.element()) + ": controls from " + file +
-                                   " (linear, extrapolated beyond its times)");
+                                   (file.find(".sto") == std::string::npos
+                                        ? " (ControlSet: its ControlLinear nodes)"
+                                        : " (linear, extrapolated beyond its times)"));
     r.finish();
     for (auto& [actuator, function] : columns) {
         addControl(r, controls, actuator,
@@ -246,11 +246,15 @@ void readMusclesimReflex(ElementReader r, const ModelSpec& model, ReflexesByMusc
 
 } // namespace
 
-void readControllerSet(const XMLElement* set, const OsimContext& context,
+void readControllerSet(const std::vector<ControllerSetSource>& sets,
                        const std::map<std::string, const XMLElement*>& muscles, ModelSpec& model) {
     Controls controls;
     ReflexesByMuscle reflexes;
-    if (set) {
+    for (const auto& [set, context_pointer] : sets) {
+        if (!set) {
+            continue;
+        }
+        const OsimContext& context = *context_pointer;
         ElementReader set_reader(set, context);
         for (const XMLElement* e : listObjects(set_reader)) {
             const std::string type = e->Name();
@@ -270,22 +274,24 @@ void readControllerSet(const XMLElement* set, const OsimContext& context,
             }
         }
         set_reader.finish();
+        for (const auto& [name, muscle_reflexes] : reflexes) { // those of this set, and earlier
+            if (!muscles.count(name)) {
+                context.fail(muscle_reflexes.front().second,
+                             describe(muscle_reflexes.front().second) + " names actuator '" + name +
+                                 "', which is not a muscle of the model");
+            }
+        }
     }
     for (const auto& [name, excitation] : controls.excitations) {
         if (!muscles.count(name)) {
             const auto file = controls.file.find(name);
-            context.fail(controls.source.at(name),
-                         "the controller names actuator '" + name + "'" +
-                             (file != controls.file.end() ? " (a column of " + file->second + ")"
-                                                          : std::string()) +
-                             ", which is not a muscle of the model");
-        }
-    }
-    for (const auto& [name, muscle_reflexes] : reflexes) {
-        if (!muscles.count(name)) {
-            context.fail(muscle_reflexes.front().second,
-                         describe(muscle_reflexes.front().second) + " names actuator '" + name +
-                             "', which is not a muscle of the model");
+            controls.context.at(name)->fail(controls.source.at(name),
+                                            "the controller names actuator '" + name + "'" +
+                                                (file == controls.file.end() ? std::string()
+                                                 : file->second.find(".sto") != std::string::npos
+                                                     ? " (a column of " + file->second + ")"
+                                                     : " (a control of " + file->second + ")") +
+                                                ", which is not a muscle of the model");
         }
     }
     for (MuscleSpec& muscle : model.muscles) {

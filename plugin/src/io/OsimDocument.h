@@ -3,6 +3,7 @@
 // whole file, and printing a document in the layout OpenSim 4.5.2 writes. Internal to the io
 // library (the reader and the writer share it).
 
+#include "OsimControllers.h"
 #include "OsimElement.h"
 
 #include <tinyxml2.h>
@@ -22,8 +23,14 @@ tinyxml2::XMLElement* modelElementOf(tinyxml2::XMLElement* root, const std::stri
 /// The bytes of the file at `path`; throws OsimError "<path>: cannot open the <what>".
 std::string readWholeFile(const std::string& path, const char* what);
 
-/// Reads a <Model> element (settings already applied) into a validated ModelSpec.
-ModelSpec readModelElement(const tinyxml2::XMLElement* model, const OsimContext& context);
+/// Reads a <Model> element (settings already applied) into a validated ModelSpec; the
+/// controllers of `added_controllers` (a tool's) join the model's own.
+ModelSpec readModelElement(const tinyxml2::XMLElement* model, const OsimContext& context,
+                           const std::vector<ControllerSetSource>& added_controllers = {});
+/// parseOsimText with a tool's controllers added to the model's.
+ModelSpec parseOsimTextWithControllers(const std::string& xml, const std::string& source_name,
+                                       const std::vector<PropertySetting>& settings,
+                                       const std::vector<ControllerSetSource>& added_controllers);
 
 /// `document` in OpenSim's layout: the XML declaration, one element per line indented by tabs,
 /// a comment on its own line, an element holding only text on one line (the text verbatim),

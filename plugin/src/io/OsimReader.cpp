@@ -571,7 +571,8 @@ void validateModel(const ModelSpec& model, const XMLElement* model_element,
 
 } // namespace
 
-ModelSpec detail::readModelElement(const XMLElement* model_element, const OsimContext& context) {
+ModelSpec detail::readModelElement(const XMLElement* model_element, const OsimContext& context,
+                                   const std::vector<ControllerSetSource>& added_controllers) {
     ElementReader r(model_element, context);
     ModelSpec model;
     model.name = r.name().empty() ? "model" : r.name();
@@ -590,7 +591,9 @@ ModelSpec detail::readModelElement(const XMLElement* model_element, const OsimCo
     if (const XMLElement* set = r.child("ForceSet")) {
         readForceSet(set, context, bodies, model, muscles);
     }
-    detail::readControllerSet(r.child("ControllerSet"), context, muscles, model);
+    std::vector<detail::ControllerSetSource> controllers = {{r.child("ControllerSet"), &context}};
+    controllers.insert(controllers.end(), added_controllers.begin(), added_controllers.end());
+    detail::readControllerSet(controllers, muscles, model);
     if (const XMLElement* set = r.child("ConstraintSet")) {
         refuseConstraintSet(set, context);
     }
@@ -622,8 +625,10 @@ std::shared_ptr<const ExcitationSource> readOsimFunctionFile(const std::string& 
     return parseOsimFunctionText(detail::readWholeFile(path, "function file"), path);
 }
 
-ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
-                        const std::vector<PropertySetting>& settings) {
+ModelSpec
+detail::parseOsimTextWithControllers(const std::string& xml, const std::string& source_name,
+                                     const std::vector<PropertySetting>& settings,
+                                     const std::vector<ControllerSetSource>& added_controllers) {
     tinyxml2::XMLDocument document;
     XMLElement* root = detail::parseOpenSimDocument(document, xml, source_name);
     OsimContext context{source_name, {}};
@@ -631,7 +636,12 @@ ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
     for (const PropertySetting& setting : settings) {
         detail::applySetting(document, model, setting, context);
     }
-    return detail::readModelElement(model, context);
+    return detail::readModelElement(model, context, added_controllers);
+}
+
+ModelSpec parseOsimText(const std::string& xml, const std::string& source_name,
+                        const std::vector<PropertySetting>& settings) {
+    return detail::parseOsimTextWithControllers(xml, source_name, settings, {});
 }
 
 std::string readOsimFileText(const std::string& path) {

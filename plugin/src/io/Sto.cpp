@@ -87,6 +87,18 @@ StoTable readSto(const std::string& path) {
                 table.name = line;
                 continue;
             }
+            // A motion file's SIMM header (OpenSim's .mot): a blank line, a comment, then
+            // "name N", "datacolumns N", "datarows N", "otherdata 1", "range T0 T1".
+            const std::string word = line.substr(0, line.find(' '));
+            if (line.empty() || line[0] == '#') {
+                continue;
+            }
+            if (word == "name" || word == "datacolumns" || word == "datarows" ||
+                word == "otherdata" || word == "range") {
+                table.metadata.emplace_back(
+                    word, line.size() > word.size() ? line.substr(word.size() + 1) : std::string());
+                continue;
+            }
             throw StoError(path + ":" + std::to_string(line_number) + ": header line '" + line +
                            "' is not key=value (and the header has not ended with 'endheader')");
         }
@@ -120,7 +132,14 @@ StoTable readSto(const std::string& path) {
         std::vector<double> row;
         row.reserve(fields.size());
         for (const std::string& field : fields) {
-            const std::optional<double> value = parseNumber(field); // locale-independent
+            // OpenSim's Storage pads its numbers to a width ("%16.8lf"): the blanks around a
+            // number are not part of it.
+            const auto first = field.find_first_not_of(' ');
+            const std::string number =
+                first == std::string::npos
+                    ? field
+                    : field.substr(first, field.find_last_not_of(' ') - first + 1);
+            const std::optional<double> value = parseNumber(number); // locale-independent
             if (!value) {
                 throw StoError(path + ":" + std::to_string(line_number) + ": '" + field +
                                "' is not a number");

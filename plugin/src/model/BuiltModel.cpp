@@ -205,12 +205,20 @@ const MobilizedBody& BuiltModel::getBody(const std::string& name) const {
 
 State BuiltModel::makeInitialState(bool equilibrate,
                                    std::vector<EquilibriumResult>* equilibria) const {
+    return makeInitialState({}, equilibrate, equilibria);
+}
+
+State BuiltModel::makeInitialState(const std::function<void(State&)>& set_states, bool equilibrate,
+                                   std::vector<EquilibriumResult>* equilibria) const {
     State state = m_system.getDefaultState();
     for (const BuiltCoordinate& coordinate : m_coordinates) {
         if (!coordinate.welded) {
             coordinate.body.setOneU(state, 0,
                                     coordinate.locked ? 0.0 : coordinate.default_speed_radps);
         }
+    }
+    if (set_states) {
+        set_states(state);
     }
     m_system.prescribe(state); // prescribed angles at their initial value and speed
     m_system.realize(state, Stage::Velocity);

@@ -94,6 +94,21 @@ void validateOptions(const SimulationOptions& o) {
     const char* kName = "simulation";
     requireParameter(o.t_end_s > 0.0 && std::isfinite(o.t_end_s), kName, "t_end", o.t_end_s,
                      "t_end > 0 s");
+    requireParameter(o.min_step_s >= 0.0 && o.min_step_s < o.max_step_s, kName, "min_step",
+                     o.min_step_s, "0 <= min_step < max_step s");
+    if (o.min_step_s > 0.0 && (o.integrator == IntegratorKind::BogackiShampine ||
+                               o.integrator == IntegratorKind::BogackiShampineRosenbrock)) {
+        throw InvalidParameterError(std::string(kName) +
+                                    ": min_step = " + formatNumber(o.min_step_s) +
+                                    " s is for Simbody's "
+                                    "integrators (rk-merson, rk-feldberg, rk3, cpodes), not " +
+                                    toString(o.integrator));
+    }
+    if (o.record_every_step && o.interpolate_outputs) {
+        throw InvalidParameterError(std::string(kName) +
+                                    ": record_every_step records true integrator states; it "
+                                    "cannot interpolate outputs");
+    }
     requireParameter(o.output_interval_s > 0.0 && std::isfinite(o.output_interval_s), kName,
                      "output_interval", o.output_interval_s, "output_interval > 0 s");
     if (o.calibrate_accuracy) {
@@ -117,6 +132,9 @@ void validateOptions(const SimulationOptions& o) {
 
 /// A run from `t0_s` keeps at most kMaxSampleRows rows; refused before it starts.
 void requireRowsWithinTheLimit(const SimulationOptions& options, double t0_s) {
+    if (options.record_every_step) {
+        return; // a row per step: the step budget bounds them
+    }
     const double rows = std::ceil((options.t_end_s - t0_s) / options.output_interval_s) + 1;
     if (!(rows <= static_cast<double>(kMaxSampleRows))) {
         throw InvalidParameterError(
@@ -425,14 +443,30 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
         const std::vector<double>& row = sample(state);
         requireFiniteRow(row, result.trajectory);
         result.trajectory.appendRow(row);
+        if (options.record_state) {
+            options.record_state(state);
+        }
+    };
+    // OpenSim's Manager's record of a forward run: every accepted step before the end (the end
+    // itself is recorded once, after the loop).
+    const std::function<void(const State&)> after_step_recorded = [&](const State& state) {
+        after_step(state);
+        if (state.getTime() < t_end) {
+            appendSample(state);
+            if (options.progress) {
+                options.progress(state.getTime(), t_end);
+            }
+        }
     };
 
     const auto start = std::chrono::steady_clock::now();
     const auto num_intervals =
         static_cast<long>(std::ceil((t_end - t0) / options.output_interval_s - 1e-9));
     // Room for every row at once, up to a million (a longer table grows as it goes).
-    result.trajectory.reserveRows(
-        std::min<std::size_t>(static_cast<std::size_t>(num_intervals) + 1, 1'000'000));
+    if (!options.record_every_step) {
+        result.trajectory.reserveRows(
+            std::min<std::size_t>(static_cast<std::size_t>(num_intervals) + 1, 1'000'000));
+    }
     JumpSegments segments(model, t0, t_end);
     bool started = false; // until then the stepper has no state of its own to report
     try {
@@ -440,7 +474,14 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
         started = true;
         appendSample(stepper->getState());
         reportClamps(stepper->getState());
-        for (long k = 1; k <= num_intervals; ++k) {
+        if (options.record_every_step) {
+            segments.advanceTo(*stepper, t_end, after_step_recorded);
+            appendSample(stepper->getState());
+            if (options.progress) {
+                options.progress(t_end, t_end);
+            }
+        }
+        for (long k = 1; !options.record_every_step && k <= num_intervals; ++k) {
             const double t_report =
                 std::min(t_end, t0 + static_cast<double>(k) * options.output_interval_s);
             segments.advanceTo(*stepper, t_report, after_step);

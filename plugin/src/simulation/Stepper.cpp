@@ -49,12 +49,18 @@ public:
         if (std::isfinite(options.max_step_s)) {
             m_integrator->setMaximumStepSize(options.max_step_s);
         }
+        if (options.min_step_s > 0.0) {
+            m_integrator->setMinimumStepSize(options.min_step_s);
+        }
     }
     void advanceTo(double t_report_s,
                    const std::function<void(const State&)>& after_step) override {
         for (;;) {
             const Integrator::SuccessfulStepStatus status = m_integrator->stepTo(t_report_s);
-            after_step(m_integrator->getState());
+            // The first return after initialize() takes no step: it hands back the start.
+            if (status != Integrator::StartOfContinuousInterval) {
+                after_step(m_integrator->getState());
+            }
             if (status == Integrator::ReachedReportTime || status == Integrator::EndOfSimulation ||
                 m_integrator->getTime() >= t_report_s) {
                 break;

@@ -44,8 +44,18 @@ std::string resolveControlsFile(const std::string& name, const std::string& mode
 /// non-increasing times or non-finite values.
 ControlsByActuator readPrescribedControls(const std::string& path, int interpolation_method);
 
-/// One ControlLinear per column, as OpenSim's ControlSetController builds them (linear, with
-/// linear extrapolation); a label "X.excitation" controls actuator X.
+/// A ControlSetController's controls file as OpenSim reads it: a name containing ".sto" is a
+/// table, one ControlLinear per column (linear, with linear extrapolation); any other is a
+/// ControlSet .xml (readControlSetFile). A control named "X.excitation" controls actuator X.
 ControlsByActuator readControlSetControls(const std::string& path);
+
+/// A ControlSet .xml (`<OpenSimDocument><ControlSet><objects>`, or a bare `<ControlSet>`), what
+/// OpenSim's CMC and static optimization write: each `ControlLinear` (its `x_nodes`,
+/// `use_steps` and `extrapolate`; OpenSim's node defaults t = 0, value = 0) or `ControlConstant`
+/// (`value`) as the function ControlSetController applies. The bounds, `filter_on`, `kp` and
+/// `kv` only serve optimizers and are read and not applied, as in OpenSim. Throws
+/// ControlsFileError naming the file and line for malformed XML, another control type, a
+/// control without nodes or a name, non-increasing node times, or two controls of one actuator.
+ControlsByActuator readControlSetFile(const std::string& path);
 
 } // namespace musclesim::io

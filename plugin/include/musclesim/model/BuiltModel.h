@@ -18,6 +18,7 @@ cheaper than a constraint), so they read its q and u as before.
 
 #include <Simbody.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -80,6 +81,12 @@ public:
     /// equilibrateMuscles); the results are returned through `equilibria` if given. Delayed
     /// reflex sensors start their histories from this state (as if it had held forever).
     SimTK::State makeInitialState(bool equilibrate,
+                                  std::vector<EquilibriumResult>* equilibria = nullptr) const;
+    /// The same with `set_states` applied to the default state first (its time, coordinates
+    /// and muscle states, e.g. from a states file), before the prescribed motion, the
+    /// equilibrium and the reflexes' histories are made from it.
+    SimTK::State makeInitialState(const std::function<void(SimTK::State&)>& set_states,
+                                  bool equilibrate,
                                   std::vector<EquilibriumResult>* equilibria = nullptr) const;
 
 private:

@@ -97,8 +97,19 @@ struct SimulationOptions {
     /// prescribed angle, a delayed reflex): every evaluation realizes the State. The two agree to
     /// rounding; Simbody's integrators always realize.
     bool evaluate_by_pin_tree_dynamics = true;
+    /// No integrator step shorter than this [s] (0: the integrator's own floor); a run whose
+    /// error control asks for a shorter step stops there. Simbody's integrators only (OpenSim's
+    /// forward tool sets 1e-8 s).
+    double min_step_s = 0.0;
+    /// true: a row at the initial state, one at every accepted integrator step before t_end and
+    /// one at t_end, as OpenSim's Manager records a forward run (output_interval_s then only
+    /// bounds nothing; the step budget bounds the rows). false: a row every output_interval_s.
+    bool record_every_step = false;
     /// Called after each sampled row with (t, t_end) [s]; may be empty.
     std::function<void(double, double)> progress;
+    /// Called with the state of each row as it is recorded (its state variables as the
+    /// integrator has them, raw: unclamped fiber lengths and activations); may be empty.
+    std::function<void(const SimTK::State&)> record_state;
 };
 
 struct IntegratorStatistics {
