@@ -11,7 +11,7 @@ endif()
 message(STATUS "musclesim Python module: for ${Python_EXECUTABLE} (${Python_VERSION})")
 
 pybind11_add_module(musclesim_python
-    src/musclesim_module.cpp src/ClinicalTestBindings.cpp src/Model.cpp src/ModelBindings.cpp
+    src/musclesim_module.cpp src/ClinicalTestBindings.cpp src/ForwardBindings.cpp src/Model.cpp src/ModelBindings.cpp
     src/Result.cpp src/SweepBindings.cpp)
 set_target_properties(musclesim_python PROPERTIES
     OUTPUT_NAME musclesim

@@ -125,3 +125,14 @@ def pendulum_test(
     """The pendulum (drop) test, as `musclesim pendulum` runs it, with its options' names
     (release [deg], duration [s], swing_threshold [deg]): 'passive' and 'reflex', each
     with first_swing_deg, first_reversal_deg, swings, resting_angle_deg and its Result."""
+
+def forward(
+    setup: str,
+    results_dir: Optional[str] = None,
+    write: bool = True,
+    integrator: str = "rk-merson",
+    allow_missing_states: bool = False,
+) -> dict:
+    """Runs an OpenSim forward-tool setup file as `musclesim forward` does: 'states' and
+    'controls' ({OpenSim label: array}, a row per integrator step), 'initial_time',
+    'missing_states', 'completed', 'failure_message', 'steps' and the files 'written'."""

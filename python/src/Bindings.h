@@ -13,5 +13,7 @@ void bindModel(py::module_& m);
 void bindSweep(py::module_& m);
 /// musclesim.stretch_test and musclesim.pendulum_test.
 void bindClinicalTests(py::module_& m);
+/// musclesim.forward.
+void bindForward(py::module_& m);
 
 } // namespace musclesim::python

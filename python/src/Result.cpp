@@ -1,6 +1,7 @@
 #include "Result.h"
 
 #include "musclesim/io/ControlsFile.h"
+#include "musclesim/io/ForwardTool.h"
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/io/ResultTable.h"
 #include "musclesim/physics/MillardMuscle.h"
@@ -53,6 +54,8 @@ void bindErrors(py::module_& m) {
         } catch (const io::OsimError& e) { // a model file musclesim does not read
             PyErr_SetString(input_error.ptr(), e.what());
         } catch (const io::ControlsFileError& e) { // a controls file it cannot use
+            PyErr_SetString(input_error.ptr(), e.what());
+        } catch (const io::ForwardSetupError& e) { // a forward-tool setup it cannot run
             PyErr_SetString(input_error.ptr(), e.what());
         } catch (const std::invalid_argument& e) { // the parsers' and the checks'
             PyErr_SetString(input_error.ptr(), e.what());

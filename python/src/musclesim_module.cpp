@@ -15,4 +15,5 @@ PYBIND11_MODULE(musclesim, m) {
     bindModel(m);
     bindSweep(m);
     bindClinicalTests(m);
+    bindForward(m);
 }

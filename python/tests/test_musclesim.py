@@ -455,3 +455,26 @@ def test_arm26_runs_as_the_app_runs_it_and_takes_thelen_properties(tmp_path):
     with pytest.raises(musclesim.InputError, match="Flen"):
         model.set("BIClong.Flen", 1.0)
         model.simulate(t_end=0.1)
+
+
+def test_forward_is_the_apps_forward_run(tmp_path):
+    setup = os.path.join(MODELS, "arm26_Setup_Forward.xml")
+    out = musclesim.forward(setup, results_dir=str(tmp_path / "py"))
+    assert out["completed"]
+    assert len(out["written"]) == 3
+    subprocess.run([APP, "forward", setup, "--results-dir", str(tmp_path / "app")], check=True,
+                   capture_output=True)
+    for name in ("arm26_states.sto", "arm26_controls.sto", "arm26_states_degrees.mot"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "app" / name).read_bytes()
+    states = out["states"]
+    assert states["time"][0] == 0.0 and states["time"][-1] == 1.0
+    assert len(states["time"]) == out["steps"] + 1  # the start, then every step
+    assert states["/jointset/r_elbow/r_elbow_flex/value"][0] == 0.5  # the states file's
+    assert out["controls"]["BRA"][-1] == 0.02  # the ControlSet's last node
+
+
+def test_forward_refuses_a_setup_it_cannot_run(tmp_path):
+    setup = tmp_path / "setup.xml"
+    setup.write_text('<OpenSimDocument Version="40600"><CMCTool name="c" /></OpenSimDocument>')
+    with pytest.raises(musclesim.InputError, match="not a forward-tool setup"):
+        musclesim.forward(str(setup), write=False)
