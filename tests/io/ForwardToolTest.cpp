@@ -387,6 +387,13 @@ TEST(ForwardTool, RefusesWhatItCannotRunNamingIt) {
         << "version=1\nnRows=1\nnColumns=2\ninDegrees=yes\nendheader\ntime\tr_elbow_flex\n0\t1\n";
     t.states_file = "degrees.sto";
     EXPECT_NE(run(t).find("inDegrees=yes"), std::string::npos) << run(t);
+    std::ofstream(folder.file("nan.sto"))
+        << "version=1\nnRows=1\nnColumns=2\ninDegrees=no\nendheader\ntime\tr_elbow_flex\n0\tnan\n";
+    t.states_file = "nan.sto";
+    EXPECT_NE(run(t).find("r_elbow_flex = nan at t = 0 s"), std::string::npos) << run(t);
+    t = s;
+    t.final_time_s = 1e7; // at most 1 s a step: 1e7 rows, more than the tool keeps
+    EXPECT_NE(run(t).find("at least 1e+07 steps"), std::string::npos) << run(t);
     t = s;
     t.extra = "<use_specified_dt>true</use_specified_dt>";
     EXPECT_NE(run(t).find("use_specified_dt"), std::string::npos);

@@ -15,6 +15,7 @@
 #include <Simbody.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <system_error>
 
@@ -198,7 +199,14 @@ ForwardToolRun runForwardTool(const ForwardSetup& setup, const ForwardToolOption
                 run.missing_states.push_back(v.path);
                 continue;
             }
-            given.push_back({&v, table.rows[row][column]});
+            const double value = table.rows[row][column];
+            if (!std::isfinite(value)) {
+                throw ForwardSetupError(where + ": " + table.labels[column] + " = " +
+                                        formatNumber(value) +
+                                        " at t = " + formatNumber(run.initial_time_s) +
+                                        " s; an initial state must be a finite number");
+            }
+            given.push_back({&v, value});
         }
         if (!run.missing_states.empty()) {
             std::string list;
@@ -220,6 +228,19 @@ ForwardToolRun runForwardTool(const ForwardSetup& setup, const ForwardToolOption
                 where + ": its row at t = " + formatNumber(run.initial_time_s) +
                 " s is not before final_time = " + formatNumber(setup.final_time_s) + " s");
         }
+    }
+
+    const double fewest_steps =
+        std::ceil((setup.final_time_s - run.initial_time_s) / setup.maximum_step_s);
+    if (!(fewest_steps + 1 <= static_cast<double>(kMaxForwardRows))) {
+        throw ForwardSetupError(
+            setup.setup_file + ": " + formatNumber(setup.final_time_s - run.initial_time_s) +
+            " s in steps of at most " + formatNumber(setup.maximum_step_s) + " s is at least " +
+            formatNumber(fewest_steps, 3) +
+            " steps, and the forward tool records each: it keeps "
+            "at most " +
+            std::to_string(kMaxForwardRows) +
+            " rows (give a shorter span or a larger maximum_integrator_step_size)");
     }
 
     std::vector<EquilibriumResult> equilibria;
@@ -258,7 +279,12 @@ ForwardToolRun runForwardTool(const ForwardSetup& setup, const ForwardToolOption
     for (const MuscleForce& m : model->getMuscles()) {
         run.controls.labels.push_back(m.getName());
     }
+    simulation.keep_trajectory = false; // the states and controls are all it writes
     simulation.record_state = [&](const State& state) {
+        if (run.states.rows.size() >= kMaxForwardRows) {
+            throw std::runtime_error("the run reached " + std::to_string(kMaxForwardRows) +
+                                     " recorded steps, the most the forward tool keeps");
+        }
         std::vector<double> states = {state.getTime()};
         for (const StateVariable& v : variables) {
             states.push_back(readState(v, state));

@@ -440,9 +440,11 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
         budget(state);
     };
     auto appendSample = [&](const State& state) {
-        const std::vector<double>& row = sample(state);
-        requireFiniteRow(row, result.trajectory);
-        result.trajectory.appendRow(row);
+        if (options.keep_trajectory) {
+            const std::vector<double>& row = sample(state);
+            requireFiniteRow(row, result.trajectory);
+            result.trajectory.appendRow(row);
+        }
         if (options.record_state) {
             options.record_state(state);
         }
@@ -463,7 +465,7 @@ SimulationResult simulateFrom(const BuiltModel& model, const State& initial_stat
     const auto num_intervals =
         static_cast<long>(std::ceil((t_end - t0) / options.output_interval_s - 1e-9));
     // Room for every row at once, up to a million (a longer table grows as it goes).
-    if (!options.record_every_step) {
+    if (!options.record_every_step && options.keep_trajectory) {
         result.trajectory.reserveRows(
             std::min<std::size_t>(static_cast<std::size_t>(num_intervals) + 1, 1'000'000));
     }

@@ -29,6 +29,11 @@ full path, the path with leading components removed, and the 3.x names (`r_elbow
 
 namespace musclesim::io {
 
+/// The most rows a forward run records (a row per step): a run whose span needs more steps of
+/// the largest allowed size is refused before it starts, and one that reaches it stops there
+/// (its rows kept). OpenSim's longest arm runs take some 10^5 steps.
+constexpr std::size_t kMaxForwardRows = 1'000'000;
+
 /// A problem in a setup file or what it names: the message names the file (and line) and what
 /// is allowed.
 class ForwardSetupError : public std::runtime_error {

@@ -108,8 +108,12 @@ struct SimulationOptions {
     /// Called after each sampled row with (t, t_end) [s]; may be empty.
     std::function<void(double, double)> progress;
     /// Called with the state of each row as it is recorded (its state variables as the
-    /// integrator has them, raw: unclamped fiber lengths and activations); may be empty.
+    /// integrator has them, raw: unclamped fiber lengths and activations); may be empty. It
+    /// may throw to stop the run (the run then ends early with its message).
     std::function<void(const SimTK::State&)> record_state;
+    /// false: the result's trajectory keeps no rows (record_state still sees every state), for
+    /// a caller that records what it needs itself.
+    bool keep_trajectory = true;
 };
 
 struct IntegratorStatistics {
