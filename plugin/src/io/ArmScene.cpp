@@ -140,7 +140,7 @@ Animation makeArmAnimation(const BuiltModel& model, const Trajectory& trajectory
                 if (!point.isActive(state)) {
                     continue; // a conditional point off the path in this pose
                 }
-                muscle.path.push_back(inGround(state, point.body, point.p_BP));
+                muscle.path.push_back(inGround(state, point.body, point.calcLocation(state)));
             }
             muscle.activation =
                 activation_columns[m] ? trajectory.get(row, *activation_columns[m]) : 0.0;

@@ -98,6 +98,12 @@ void listMuscle(Lines& lines, const MuscleSpec& muscle) {
         for (double x : point.location_m) {
             location += " " + formatNumber(x);
         }
+        if (point.isMoving()) { // a MovingPathPoint
+            location = " moving with " + point.moving_coordinate + ": x " +
+                       point.moving_location[0]->describe() + "; y " +
+                       point.moving_location[1]->describe() + "; z " +
+                       point.moving_location[2]->describe();
+        }
         if (!point.condition_coordinate.empty()) { // a ConditionalPathPoint
             location += " (on the path while " + point.condition_coordinate + " is in [" +
                         formatNumber(point.range_min_rad) + ", " +

@@ -246,7 +246,11 @@ PinJointSpec readPinJoint(ElementReader r, const std::map<std::string, const XML
     }
     // Not part of forward dynamics in OpenSim: the range and clamped flag only limit values set
     // by the user, and the constraint flag only matters with constraints (which are refused).
-    c.ignore("range");
+    // The range only clamps a MovingPathPoint's argument in forward dynamics; clamped only
+    // limits values set by the user.
+    const auto range = c.numbers("range", 2, {joint.range_min_rad, joint.range_max_rad});
+    joint.range_min_rad = range[0];
+    joint.range_max_rad = range[1];
     c.ignore("clamped");
     c.ignore("is_free_to_satisfy_constraints");
     c.ignore("motion_type");
@@ -309,6 +313,45 @@ void readCurve(ElementReader r, MillardMuscleParameters& p,
     r.finish();
 }
 
+/// A MovingPathPoint's x_location, y_location and z_location (each a function, OpenSim's
+/// default Constant 0) and their coordinate sockets, which must all name one coordinate (OpenSim
+/// throws otherwise; an unnamed socket differs from a named one).
+void readMovingLocation(ElementReader& point, PathPointSpec& spec) {
+    const char* const kLocations[] = {"x_location", "y_location", "z_location"};
+    const char* const kSockets[] = {"socket_x_coordinate", "socket_y_coordinate",
+                                    "socket_z_coordinate"};
+    std::string sockets[3];
+    for (int k = 0; k < 3; ++k) {
+        sockets[k] = lastPathComponent(point.text(kSockets[k]).value_or(""));
+        spec.moving_location[k] = std::make_shared<ConstantExcitation>(0.0);
+        if (const XMLElement* location = point.child(kLocations[k])) {
+            const XMLElement* function = location->FirstChildElement();
+            if (!function || function->NextSiblingElement()) {
+                point.fail(location, "<" + std::string(kLocations[k]) + "> of " +
+                                         describe(point.element()) +
+                                         " must hold one function (e.g. a SimmSpline)");
+            }
+            ElementReader holder(location, point.context());
+            holder.accept(function);
+            spec.moving_location[k] = readOsimFunction(ElementReader(function, point.context()));
+            holder.finish();
+        }
+    }
+    if (sockets[0] != sockets[1] || sockets[1] != sockets[2]) {
+        point.fail(point.element(), describe(point.element()) +
+                                        ": its x, y and z coordinates are '" + sockets[0] + "', '" +
+                                        sockets[1] + "' and '" + sockets[2] +
+                                        "'; OpenSim requires one coordinate for all three");
+    }
+    if (sockets[0].empty()) { // OpenSim evaluates each function at 0: a fixed point
+        for (int k = 0; k < 3; ++k) {
+            spec.location_m[k] = spec.moving_location[k]->calcValue(0.0);
+        }
+        return;
+    }
+    spec.moving_coordinate = sockets[0];
+}
+
 std::vector<PathPointSpec> readPath(ElementReader r,
                                     const std::map<std::string, const XMLElement*>& bodies) {
     std::vector<PathPointSpec> points;
@@ -319,9 +362,10 @@ std::vector<PathPointSpec> readPath(ElementReader r,
     ElementReader set_reader(set, r.context());
     for (const XMLElement* e : listObjects(set_reader)) {
         const std::string type = e->Name();
-        if (type != "PathPoint" && type != "ConditionalPathPoint") {
+        if (type != "PathPoint" && type != "ConditionalPathPoint" && type != "MovingPathPoint") {
             r.fail(e, "unsupported path point " + describe(e) +
-                          " (musclesim reads PathPoints and ConditionalPathPoints)");
+                          " (musclesim reads PathPoints, ConditionalPathPoints and "
+                          "MovingPathPoints)");
         }
         ElementReader point(e, r.context());
         PathPointSpec spec;
@@ -332,7 +376,11 @@ std::vector<PathPointSpec> readPath(ElementReader r,
             point.fail(e, describe(e) + ": socket_parent_frame '" + frame.value_or("") +
                               "' is not ground or a body of the model");
         }
-        spec.location_m = point.vec3("location", {0, 0, 0});
+        if (type == "MovingPathPoint") {
+            readMovingLocation(point, spec);
+        } else {
+            spec.location_m = point.vec3("location", {0, 0, 0});
+        }
         if (type == "ConditionalPathPoint") {
             const std::string coordinate = point.text("socket_coordinate").value_or("");
             if (coordinate.empty()) {

@@ -52,7 +52,7 @@ bool isReadByAForce(const ModelSpec& spec, const std::string& coordinate) {
             }
         }
         for (const PathPointSpec& point : muscle.path) {
-            if (point.condition_coordinate == coordinate) {
+            if (point.condition_coordinate == coordinate || point.moving_coordinate == coordinate) {
                 return true;
             }
         }
@@ -145,6 +145,20 @@ void BuiltModel::addMuscle(const MuscleSpec& spec) {
             }
             built.range_min_rad = point.range_min_rad;
             built.range_max_rad = point.range_max_rad;
+        }
+        if (point.isMoving()) {
+            for (const BuiltCoordinate& c : m_coordinates) {
+                if (c.coordinate_name == point.moving_coordinate) {
+                    built.moving_pin = c.body;
+                }
+            }
+            for (const PinJointSpec& joint : m_spec.joints) {
+                if (joint.coordinate_name == point.moving_coordinate) {
+                    built.moving_min_rad = joint.range_min_rad;
+                    built.moving_max_rad = joint.range_max_rad;
+                }
+            }
+            built.location_functions = point.moving_location;
         }
         points.push_back(built);
     }

@@ -322,6 +322,35 @@ void validateMuscles(const std::vector<MuscleSpec>& muscles,
             failOnFirst(failMuscle,
                         {outOfRange(kPositionRange, "path point '" + point.name + "' location",
                                     point.location_m)});
+            if (point.isMoving()) {
+                if (!isPinCoordinate(point.moving_coordinate, joints)) {
+                    failMuscle("moving path point '" + point.name + "' follows coordinate '" +
+                               point.moving_coordinate +
+                               "', which is not the coordinate of any pin joint");
+                }
+                for (const PinJointSpec& j : joints) {
+                    if (j.coordinate_name == point.moving_coordinate &&
+                        !(std::isfinite(j.range_min_rad) && std::isfinite(j.range_max_rad) &&
+                          j.range_min_rad <= j.range_max_rad)) {
+                        failMuscle("moving path point '" + point.name + "' follows '" +
+                                   j.coordinate_name + "', whose range " +
+                                   formatNumber(j.range_min_rad) + " to " +
+                                   formatNumber(j.range_max_rad) +
+                                   " rad clamps its argument; allowed: finite, minimum at most "
+                                   "maximum");
+                    }
+                }
+                for (const auto& f : point.moving_location) {
+                    if (!f) {
+                        failMuscle("moving path point '" + point.name +
+                                   "' lacks a location function");
+                    }
+                }
+                if (!point.condition_coordinate.empty()) {
+                    failMuscle("path point '" + point.name +
+                               "' is both moving and conditional (OpenSim has no such point)");
+                }
+            }
             if (!point.condition_coordinate.empty()) {
                 if (!isPinCoordinate(point.condition_coordinate, joints)) {
                     failMuscle("conditional path point '" + point.name + "' reads coordinate '" +

@@ -128,8 +128,8 @@ std::unique_ptr<PinTreeDynamics> PinTreeDynamics::make(const BuiltModel& model) 
                       {},
                       force.makeSolution()};
         for (const PathPoint& point : force.getPath().getPoints()) {
-            if (!point.condition_pin.isEmptyHandle()) {
-                return nullptr; // a conditional point: the path changes with the state
+            if (!point.condition_pin.isEmptyHandle() || point.isMoving()) {
+                return nullptr; // a conditional or moving point: the path changes with q
             }
             muscle.points.push_back({point.body.getMobilizedBodyIndex() - 1, point.p_BP});
         }

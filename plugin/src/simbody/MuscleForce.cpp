@@ -263,8 +263,9 @@ public:
     }
 
     void calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-        m_path.applyTension(state, realizeSolution(state).outputs.tendon_force_N, body_forces);
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+        m_path.applyTension(state, realizeSolution(state).outputs.tendon_force_N, body_forces,
+                            &mobility_forces);
     }
 
     void realizeDynamics(const State& state) const override {

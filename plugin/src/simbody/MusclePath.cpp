@@ -1,5 +1,6 @@
 #include "musclesim/simbody/MusclePath.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace musclesim {
@@ -28,6 +29,43 @@ bool PathPoint::isActive(const State& state) const {
     return q >= range_min_rad - kRangeWidening_rad && q <= range_max_rad + kRangeWidening_rad;
 }
 
+Vec3 PathPoint::calcLocation(const State& state) const {
+    if (!isMoving()) {
+        return p_BP;
+    }
+    const double q = std::clamp(moving_pin.getOneQ(state, 0), moving_min_rad, moving_max_rad);
+    return Vec3(location_functions[0]->calcValue(q), location_functions[1]->calcValue(q),
+                location_functions[2]->calcValue(q));
+}
+
+Vec3 PathPoint::calcLocationDerivative(const State& state) const {
+    if (!isMoving()) {
+        return Vec3(0);
+    }
+    const double q = moving_pin.getOneQ(state, 0); // unclamped, as OpenSim's getdPointdQ
+    return Vec3(location_functions[0]->calcDerivative(q), location_functions[1]->calcDerivative(q),
+                location_functions[2]->calcDerivative(q));
+}
+
+namespace {
+/// A point's location and velocity in Ground: the body's station velocity, plus a moving
+/// point's own velocity in the body, f'(q) q̇, rotated to Ground.
+void findLocationAndVelocityInGround(const PathPoint& point, const State& state, Vec3& p_G,
+                                     Vec3& v_G) {
+    const Vec3 p_BP = point.calcLocation(state);
+    point.body.findStationLocationAndVelocityInGround(state, p_BP, p_G, v_G);
+    if (point.isMoving()) {
+        v_G += point.body.getBodyRotation(state) *
+               (point.calcLocationDerivative(state) * point.moving_pin.getOneU(state, 0));
+    }
+}
+} // namespace
+
+bool MusclePath::hasMovingPoints() const {
+    return std::any_of(m_points.begin(), m_points.end(),
+                       [](const PathPoint& p) { return p.isMoving(); });
+}
+
 MusclePath::MusclePath(std::string name, std::vector<PathPoint> points)
     : m_name(std::move(name)), m_points(std::move(points)) {
     std::size_t fixed = 0;
@@ -48,10 +86,12 @@ MusclePath::MusclePath(std::string name, std::vector<PathPoint> points)
 double MusclePath::calcLength(const State& state) const {
     double length_m = 0.0;
     std::size_t i = nextActive(m_points, state, 0);
-    Vec3 previous_G = m_points[i].body.findStationLocationInGround(state, m_points[i].p_BP);
+    Vec3 previous_G =
+        m_points[i].body.findStationLocationInGround(state, m_points[i].calcLocation(state));
     for (i = nextActive(m_points, state, i + 1); i < m_points.size();
          i = nextActive(m_points, state, i + 1)) {
-        const Vec3 next_G = m_points[i].body.findStationLocationInGround(state, m_points[i].p_BP);
+        const Vec3 next_G =
+            m_points[i].body.findStationLocationInGround(state, m_points[i].calcLocation(state));
         length_m += (next_G - previous_G).norm();
         previous_G = next_G;
     }
@@ -62,12 +102,11 @@ PathKinematics MusclePath::calcKinematics(const State& state) const {
     PathKinematics k{0.0, 0.0};
     Vec3 previous_p_G, previous_v_G;
     std::size_t i = nextActive(m_points, state, 0);
-    m_points[i].body.findStationLocationAndVelocityInGround(state, m_points[i].p_BP, previous_p_G,
-                                                            previous_v_G);
+    findLocationAndVelocityInGround(m_points[i], state, previous_p_G, previous_v_G);
     for (i = nextActive(m_points, state, i + 1); i < m_points.size();
          i = nextActive(m_points, state, i + 1)) {
         Vec3 p_G, v_G;
-        m_points[i].body.findStationLocationAndVelocityInGround(state, m_points[i].p_BP, p_G, v_G);
+        findLocationAndVelocityInGround(m_points[i], state, p_G, v_G);
         const Vec3 segment = p_G - previous_p_G;
         const double length = segment.norm();
         k.length_m += length;
@@ -86,13 +125,13 @@ namespace {
 template <class Visit>
 void forEachPull(const std::vector<PathPoint>& points, const State& state, Visit&& visit) {
     std::size_t previous = nextActive(points, state, 0);
-    Vec3 previous_G =
-        points[previous].body.findStationLocationInGround(state, points[previous].p_BP);
+    Vec3 previous_G = points[previous].body.findStationLocationInGround(
+        state, points[previous].calcLocation(state));
     for (std::size_t i = nextActive(points, state, previous + 1); i < points.size();
          previous = i, i = nextActive(points, state, i + 1)) {
         const PathPoint& a = points[previous];
         const PathPoint& b = points[i];
-        const Vec3 next_G = b.body.findStationLocationInGround(state, b.p_BP);
+        const Vec3 next_G = b.body.findStationLocationInGround(state, b.calcLocation(state));
         const Vec3 segment = next_G - previous_G;
         const double length = segment.norm();
         if (length > 0.0 && a.body.getMobilizedBodyIndex() != b.body.getMobilizedBodyIndex()) {
@@ -103,14 +142,37 @@ void forEachPull(const std::vector<PathPoint>& points, const State& state, Visit
 }
 } // namespace
 
+namespace {
+/// A moving point's generalized force on its pin from force_G at it: (R_GB ∂p/∂q) · F.
+void applyMovingPointForce(const PathPoint& point, const State& state, const Vec3& force_G,
+                           SimTK::Vector& mobility_forces) {
+    const Vec3 dp_dq_G = point.body.getBodyRotation(state) * point.calcLocationDerivative(state);
+    point.moving_pin.applyOneMobilityForce(state, 0, ~dp_dq_G * force_G, mobility_forces);
+}
+} // namespace
+
 void MusclePath::applyTension(const State& state, double tension_N,
-                              SimTK::Vector_<SimTK::SpatialVec>& body_forces_G) const {
+                              SimTK::Vector_<SimTK::SpatialVec>& body_forces_G,
+                              SimTK::Vector* mobility_forces) const {
+    if (!mobility_forces && hasMovingPoints()) {
+        throw std::invalid_argument("path '" + m_name +
+                                    "' has a moving point, whose force acts on its coordinate: "
+                                    "applyTension needs the mobility forces");
+    }
     forEachPull(m_points, state,
                 [&](const PathPoint& a, const Vec3&, const PathPoint& b, const Vec3&,
                     const Vec3& segment, double length) {
                     const Vec3 force_G = (tension_N / length) * segment; // on a, toward b
-                    a.body.applyForceToBodyPoint(state, a.p_BP, force_G, body_forces_G);
-                    b.body.applyForceToBodyPoint(state, b.p_BP, -force_G, body_forces_G);
+                    a.body.applyForceToBodyPoint(state, a.calcLocation(state), force_G,
+                                                 body_forces_G);
+                    b.body.applyForceToBodyPoint(state, b.calcLocation(state), -force_G,
+                                                 body_forces_G);
+                    if (a.isMoving()) {
+                        applyMovingPointForce(a, state, force_G, *mobility_forces);
+                    }
+                    if (b.isMoving()) {
+                        applyMovingPointForce(b, state, -force_G, *mobility_forces);
+                    }
                 });
 }
 
@@ -118,10 +180,11 @@ SimTK::Vector MusclePath::calcMomentArms(const State& state,
                                          const SimTK::SimbodyMatterSubsystem& matter) const {
     SimTK::Vector_<SimTK::SpatialVec> body_forces_G(matter.getNumBodies(),
                                                     SimTK::SpatialVec(Vec3(0), Vec3(0)));
-    applyTension(state, 1.0, body_forces_G);
+    SimTK::Vector mobility_forces(state.getNU(), 0.0);
+    applyTension(state, 1.0, body_forces_G, &mobility_forces);
     SimTK::Vector generalized_forces;
     matter.multiplyBySystemJacobianTranspose(state, body_forces_G, generalized_forces);
-    return generalized_forces;
+    return generalized_forces + mobility_forces;
 }
 
 double MusclePath::calcMomentArmAboutPin(const State& state,
@@ -151,6 +214,15 @@ double MusclePath::calcMomentArmAboutPin(const State& state,
                     }
                     if (isOutboard(b.body)) {
                         arm -= ~(h % (p_b_G - o)) * e;
+                    }
+                    // A moving point also moves with its pin in its body.
+                    if (a.isMoving() && a.moving_pin.getMobilizedBodyIndex() == joint) {
+                        arm +=
+                            ~(a.body.getBodyRotation(state) * a.calcLocationDerivative(state)) * e;
+                    }
+                    if (b.isMoving() && b.moving_pin.getMobilizedBodyIndex() == joint) {
+                        arm -=
+                            ~(b.body.getBodyRotation(state) * b.calcLocationDerivative(state)) * e;
                     }
                 });
     return arm;

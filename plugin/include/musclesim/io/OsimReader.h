@@ -6,9 +6,10 @@ describes musclesim's class of model.
 Read: `Model` (gravity), `BodySet/Body` (mass, mass_center, inertia), `JointSet/PinJoint` (its
 offset frames and coordinate: default value and speed, locked),
 `ForceSet/Millard2012EquilibriumMuscle` (all its properties, its four curve objects, the
-`GeometryPath` path points), `ForceSet/CoordinateLimitForce` (joint limits, every property
-given), `ControllerSet/PrescribedController` with a function per actuator (StepFunction,
-Constant, LinearFunction, PolynomialFunction, Sine, MultiplierFunction, PiecewiseConstantFunction,
+`GeometryPath`'s PathPoints, ConditionalPathPoints and MovingPathPoints),
+`ForceSet/CoordinateLimitForce` (joint limits, every property given),
+`ControllerSet/PrescribedController` with a function per actuator (StepFunction, Constant,
+LinearFunction, PolynomialFunction, Sine, MultiplierFunction, PiecewiseConstantFunction,
 PiecewiseLinearFunction, SimmSpline, GCVSpline), naming its actuators by `<socket_actuators>`
 (4.x) or `<actuator_list>` (older files), and/or a `controls_file`; and `ControlSetController`
 with a `.sto` controls file (io/ControlsFile.h). A property absent from the file takes OpenSim

@@ -85,6 +85,10 @@ struct PinJointSpec {
     double default_value_rad = 0.0;   ///< initial angle
     double default_speed_radps = 0.0; ///< initial angular speed
     bool locked = false;              ///< held at default_value_rad (speed 0)
+    /// The coordinate's range [rad] (OpenSim's default [-10, 10]): what a MovingPathPoint's
+    /// argument is clamped to; no limit on the motion (OpenSim's forward dynamics has none).
+    double range_min_rad = -10.0;
+    double range_max_rad = 10.0;
     /// Non-null: the angle follows this function of time exactly (a motor moves the joint;
     /// default_value_rad and default_speed_radps are then unused). Not with `locked`.
     std::shared_ptr<const PrescribedAngle> prescribed_angle;
@@ -99,6 +103,13 @@ struct PathPointSpec {
     std::string condition_coordinate;
     double range_min_rad = 0.0;
     double range_max_rad = 0.0;
+    /// Not empty: OpenSim's MovingPathPoint, whose location in its body is
+    /// (f_x(q), f_y(q), f_z(q)) of this pin coordinate's angle q [rad], clamped to the
+    /// coordinate's range; location_m is then unused.
+    std::string moving_coordinate;
+    /// f_x, f_y, f_z [m] of q (ExcitationSource read as a function of one argument, q for t).
+    std::array<std::shared_ptr<const ExcitationSource>, 3> moving_location;
+    bool isMoving() const { return !moving_coordinate.empty(); }
 };
 
 /// A reflex adding to a muscle's excitation (physics/reflexes/ReflexLaw.h), as OpenSim adds a

@@ -25,8 +25,8 @@ between bodies:
 
 It agrees with Simbody's realization to rounding (tests/model/PinTreeDynamicsTest.cpp). make()
 refuses (returns null) what it does not do: a time-varying prescribed angle, a delayed reflex (its
-inputs live in the State's history), a conditional path point (its path changes with the state),
-or a state variable it does not know.
+inputs live in the State's history), a conditional or moving path point (its path changes with the
+state), or a state variable it does not know.
 */
 
 #include "musclesim/integrators/ExplicitDerivative.h"

@@ -1,9 +1,10 @@
 #pragma once
 /** @file
-A muscle's path: straight segments through points fixed on bodies (origin, optional via points,
-insertion), as OpenSim's GeometryPath with PathPoints and ConditionalPathPoints: a conditional
-point is on the path only while its coordinate is in its range, and the segments join the points
-on the path at the state.
+A muscle's path: straight segments through points on bodies (origin, optional via points,
+insertion), as OpenSim's GeometryPath with PathPoints, ConditionalPathPoints and
+MovingPathPoints: a conditional point is on the path only while its coordinate is in its range, a
+moving point's location in its body is a function of a coordinate, and the segments join the
+points on the path at the state.
 
 Frame notation: p_BP is point P's location in body B's frame [m]; quantities "in G" are expressed
 in Ground. The path length L is the sum of segment lengths; its lengthening speed dL/dt the sum of
@@ -12,8 +13,12 @@ pair of consecutive points toward each other: point i receives T·e_i and point 
 with e_i the unit vector from point i to point i+1 (docs/PHYSICS.md §6).
 */
 
+#include "musclesim/physics/Excitation.h"
+
 #include <Simbody.h>
 
+#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,9 +35,23 @@ struct PathPoint {
     SimTK::MobilizedBody condition_pin{};
     double range_min_rad = 0.0;
     double range_max_rad = 0.0;
+    /// Not empty: the pin whose angle q moves the point (OpenSim's MovingPathPoint): its
+    /// location in the body is (f_x, f_y, f_z) of q clamped to [moving_min_rad,
+    /// moving_max_rad] (the coordinate's range), and p_BP is unused. Its velocity in the body,
+    /// f'(q) q̇, and its derivative f'(q) are taken at the unclamped q, as OpenSim takes them.
+    SimTK::MobilizedBody moving_pin{};
+    std::array<std::shared_ptr<const ExcitationSource>, 3> location_functions;
+    double moving_min_rad = 0.0;
+    double moving_max_rad = 0.0;
 
     /// Whether the point is on the path at this state (Stage::Position).
     bool isActive(const SimTK::State& state) const;
+    bool isMoving() const { return !moving_pin.isEmptyHandle(); }
+    /// Its location in the body frame at this state [m] (Stage::Position): p_BP, or a moving
+    /// point's.
+    SimTK::Vec3 calcLocation(const SimTK::State& state) const;
+    /// ∂(location in the body)/∂q [m/rad] at the unclamped q; zero unless moving.
+    SimTK::Vec3 calcLocationDerivative(const SimTK::State& state) const;
 };
 
 /// Length [m] and lengthening speed [m/s] of a path at one state.
@@ -54,9 +73,14 @@ public:
     double calcLength(const SimTK::State& state) const;
     /// L and dL/dt; the state must be realized to Stage::Velocity.
     PathKinematics calcKinematics(const SimTK::State& state) const;
-    /// Adds the forces of tension T [N] along the path to `body_forces_G` (Stage::Position).
+    /// Adds the forces of tension T [N] along the path to `body_forces_G`, and a moving point's
+    /// generalized force on its pin to `mobility_forces` (Stage::Position). A path with a moving
+    /// point needs `mobility_forces`: std::invalid_argument otherwise.
     void applyTension(const SimTK::State& state, double tension_N,
-                      SimTK::Vector_<SimTK::SpatialVec>& body_forces_G) const;
+                      SimTK::Vector_<SimTK::SpatialVec>& body_forces_G,
+                      SimTK::Vector* mobility_forces = nullptr) const;
+    /// Whether some point moves with a coordinate.
+    bool hasMovingPoints() const;
     /// The generalized force per unit tension, r = −∂L/∂u for every mobility u [m or m/rad],
     /// from the system Jacobian transpose (Stage::Position). Entry i is the moment arm about the
     /// i-th generalized speed.
