@@ -9,8 +9,8 @@
 #   BASELINE_APP=/path/to/other/build/bin/musclesim bash benchmarks/same_results.sh [BUILD_DIR]
 #
 # Cases: every model in models/ with every integrator, a delayed reflex (a state with history),
-# the study, a sweep (its summary, record, manifest and every run's table), the stretch test and
-# the pendulum test. Prints one line per case; exit 1 if any differ.
+# the study, a sweep (its summary, record, manifest and every run's table), the stretch test,
+# the pendulum test and the forward tool's example setup. Prints one line per case; exit 1 if any differ.
 set -euo pipefail
 repo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${1:-${repo_dir}/build}"
@@ -94,6 +94,10 @@ compare study_arm_sweep sweep "${repo_dir}/models/study_arm.osim" --threads 2 \
     --grid biceps.max_isometric_force=80:160:3 --grid biceps.fiber_damping=0:0.2:2 --out-dir OUT
 compare spastic_arm_pendulum pendulum "${repo_dir}/models/spastic_arm.osim" --release 90 \
     --out-dir OUT
+for integrator in rk-merson auto; do
+    compare "arm26_forward_${integrator}" forward "${repo_dir}/models/arm26_Setup_Forward.xml" \
+        --integrator "${integrator}" --results-dir OUT
+done
 
 echo "${cases} cases, ${differ} different"
 [[ "${differ}" -eq 0 ]]

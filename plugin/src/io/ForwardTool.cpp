@@ -290,6 +290,11 @@ ForwardToolRun runForwardTool(const ForwardSetup& setup, const ForwardToolOption
             states.push_back(readState(v, state));
         }
         run.states.rows.push_back(std::move(states));
+        // A control that reads the state (a reflex) needs it realized; musclesim's own
+        // integrators hand over states they have not realized.
+        if (state.getSystemStage() < SimTK::Stage::Velocity) {
+            model->getSystem().realize(state, SimTK::Stage::Velocity);
+        }
         std::vector<double> controls = {state.getTime()};
         for (const MuscleForce& m : model->getMuscles()) {
             controls.push_back(m.calcExcitation(state));
