@@ -5,6 +5,8 @@
 // .osim reader takes the element and refuses a coordinate the model lacks, and a run goes through
 // Simbody's realization (the plain-code dynamics does not do changing paths).
 
+#include "support/ElbowArm.h"
+
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/model/ArmModels.h"
 #include "musclesim/model/BuiltModel.h"
@@ -34,19 +36,8 @@ ModelSpec armWithConditionalViaPoint() {
     return spec;
 }
 
-struct Arm {
-    BuiltModel model{armWithConditionalViaPoint()};
-    const MuscleForce& biceps = model.getMuscles().at(0);
-    const BuiltCoordinate& elbow = model.getCoordinates().at(1);
-
-    SimTK::State at(double q, double u = 0.0) const {
-        SimTK::State s = model.getSystem().getDefaultState();
-        elbow.body.setOneQ(s, 0, q);
-        elbow.body.setOneU(s, 0, u);
-        model.getSystem().realize(s, SimTK::Stage::Velocity);
-        return s;
-    }
-    double length(double q) const { return biceps.getPath().calcLength(at(q)); }
+struct Arm : test::ElbowArm {
+    Arm() : ElbowArm(armWithConditionalViaPoint()) {}
     /// The length through the via point and straight, from the points themselves.
     double lengthThrough(double q, bool via) const {
         const SimTK::State s = at(q);

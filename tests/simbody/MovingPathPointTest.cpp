@@ -8,6 +8,7 @@
 // Simbody's realization.
 
 #include "support/CsvTable.h"
+#include "support/ElbowArm.h"
 
 #include "musclesim/io/OsimReader.h"
 #include "musclesim/model/ArmModels.h"
@@ -42,19 +43,8 @@ ModelSpec armWithMovingInsertion() {
     return spec;
 }
 
-struct Arm {
-    BuiltModel model{armWithMovingInsertion()};
-    const MuscleForce& biceps = model.getMuscles().at(0);
-    const BuiltCoordinate& elbow = model.getCoordinates().at(1);
-
-    SimTK::State at(double q, double u = 0.0) const {
-        SimTK::State s = model.getSystem().getDefaultState();
-        elbow.body.setOneQ(s, 0, q);
-        elbow.body.setOneU(s, 0, u);
-        model.getSystem().realize(s, SimTK::Stage::Velocity);
-        return s;
-    }
-    double length(double q) const { return biceps.getPath().calcLength(at(q)); }
+struct Arm : test::ElbowArm {
+    Arm() : ElbowArm(armWithMovingInsertion()) {}
     const PathPoint& insertion() const { return biceps.getPath().getPoints().back(); }
 };
 
