@@ -90,18 +90,27 @@ BASE_COMMANDS = {
     "forward": ["forward", "setup.xml", "--results-dir", "fw", "--set",
                 "biceps.max_isometric_force=200"],
 }
-# The forward tool's setup (the case's model, 50 ms, OpenSim's forward-tool accuracy).
-FORWARD_SETUP = """<?xml version="1.0" encoding="UTF-8" ?>
-<OpenSimDocument Version="40600">
-<ForwardTool name="fuzz">
-<model_file>model.osim</model_file>
-<results_directory>Results</results_directory>
-<initial_time>0</initial_time>
-<final_time>0.05</final_time>
-<integrator_error_tolerance>1e-05</integrator_error_tolerance>
-</ForwardTool>
-</OpenSimDocument>
-"""
+# The forward tool's setup (the case's model, 50 ms, OpenSim's forward-tool accuracy), and the
+# elements a "setup:" case sets to a hostile value in it.
+FORWARD_SETUP_ELEMENTS = {
+    "model_file": "model.osim", "results_directory": "Results", "initial_time": "0",
+    "final_time": "0.05", "integrator_error_tolerance": "1e-05",
+    "minimum_integrator_step_size": "1e-08", "maximum_integrator_step_size": "1",
+    "output_precision": "8", "maximum_number_of_integrator_steps": "20000",
+    "solve_for_equilibrium_for_auxiliary_states": "false", "states_file": "",
+    "use_specified_dt": "false",
+}
+SETUP_PREFIX = "setup: "
+
+
+def forward_setup(element=None, value=None):
+    """The setup file's text, with `element` set to `value` if given."""
+    elements = dict(FORWARD_SETUP_ELEMENTS)
+    if element is not None:
+        elements[element] = value
+    body = "".join(f"<{k}>{v}</{k}>\n" for k, v in elements.items())
+    return ('<?xml version="1.0" encoding="UTF-8" ?>\n<OpenSimDocument Version="40600">\n'
+            f'<ForwardTool name="fuzz">\n{body}</ForwardTool>\n</OpenSimDocument>\n')
 RUNS_FILE = "biceps.max_isometric_force,excitation,t_end\n150,\"step:0.01,0.02,0.1,0.9\",0.04\n"
 NON_FINITE = re.compile(r"(?<![A-Za-z_])(-?nan|[-+]?inf(inity)?)(?![A-Za-z_])", re.IGNORECASE)
 TABLE_SUFFIXES = (".csv", ".sto", ".mot", ".txt")
@@ -254,12 +263,22 @@ def arm26_cases(app, rng, repo):
     return cases
 
 
-def prepare(app, case_dir, repo, command, model_file="study_arm.osim"):
+def setup_cases():
+    """`forward` with each element of its setup file set to hostile numbers and paths."""
+    base = BASE_COMMANDS["forward"]
+    return [("forward", base, f"{SETUP_PREFIX}{element}={value}")
+            for element in FORWARD_SETUP_ELEMENTS
+            for value in HOSTILE_NUMBERS + HOSTILE_INPUT_PATHS[:8]
+            if "\n" not in value]
+
+
+def prepare(app, case_dir, repo, command, model_file="study_arm.osim", what=""):
     shutil.copy(os.path.join(repo, "models", model_file), os.path.join(case_dir, "model.osim"))
     with open(os.path.join(case_dir, "runs.csv"), "w") as f:
         f.write(RUNS_FILE)
-    with open(os.path.join(case_dir, "setup.xml"), "w") as f:
-        f.write(FORWARD_SETUP)
+    setting = what[len(SETUP_PREFIX):].split("=", 1) if what.startswith(SETUP_PREFIX) else []
+    with open(os.path.join(case_dir, "setup.xml"), "w", errors="replace") as f:
+        f.write(forward_setup(*setting) if setting else forward_setup())
     os.mkfifo(os.path.join(case_dir, "pipe"))
     os.mkdir(os.path.join(case_dir, "folder"))
     if command == "sweep-merge":
@@ -318,7 +337,7 @@ def run_case(app, repo, case, model_digests):
     command, args, what = case
     case_dir = tempfile.mkdtemp(prefix="cli_fuzz_")
     try:
-        prepare(app, case_dir, repo, command, model_of(what))
+        prepare(app, case_dir, repo, command, model_of(what), what)
         rc, _, stderr, seconds = run_app(app, args, case_dir)
         return case, rc, judge(rc, stderr, case_dir, model_digests[model_of(what)]), seconds
     finally:
@@ -336,7 +355,7 @@ def main():
     app, repo = os.path.abspath(args.app), os.path.abspath(args.repo)
     rng = random.Random(args.seed)
     model = os.path.join(repo, "models", "study_arm.osim")
-    cases = make_cases(app, rng, model) + arm26_cases(app, rng, repo)
+    cases = make_cases(app, rng, model) + arm26_cases(app, rng, repo) + setup_cases()
     bases = [c for c in cases if c[2] == "the base command line"]
     others = [c for c in cases if c[2] != "the base command line"]
     rng.shuffle(others)
