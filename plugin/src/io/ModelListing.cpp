@@ -71,6 +71,7 @@ void listJoint(Lines& lines, const PinJointSpec& j) {
     lines.add(c + ".default_value", j.default_value_rad, "rad");
     lines.add(c + ".default_speed_value", j.default_speed_radps, "rad/s");
     lines.add(c + ".locked", j.locked);
+    lines.add(c + ".range", std::array<double, 2>{j.range_min_rad, j.range_max_rad}, "rad");
 }
 
 void listMuscle(Lines& lines, const MuscleSpec& muscle) {

@@ -102,8 +102,8 @@ struct SimulationOptions {
     /// forward tool sets 1e-8 s).
     double min_step_s = 0.0;
     /// true: a row at the initial state, one at every accepted integrator step before t_end and
-    /// one at t_end, as OpenSim's Manager records a forward run (output_interval_s then only
-    /// bounds nothing; the step budget bounds the rows). false: a row every output_interval_s.
+    /// one at t_end, as OpenSim's Manager records a forward run (output_interval_s
+    /// is then unused; the step budget bounds the rows). false: a row every output_interval_s.
     bool record_every_step = false;
     /// Called after each sampled row with (t, t_end) [s]; may be empty.
     std::function<void(double, double)> progress;
