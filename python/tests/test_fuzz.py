@@ -155,3 +155,23 @@ def test_clinical_tests_give_finite_measures_or_the_modules_error(speeds, from_,
             run = pendulum[part]["result"]
             if run.completed:
                 expect_finite(run)
+
+
+# Fewer examples: a hostile tolerance makes a run take its whole step budget.
+@settings(FUZZ, max_examples=60)
+@given(initial=numbers, final=durations, tolerance=numbers, max_step=numbers)
+def test_forward_setups_give_finite_states_or_the_modules_error(tmp_path_factory, initial, final,
+                                                                tolerance, max_step):
+    folder = tmp_path_factory.mktemp("forward")
+    setup = folder / "setup.xml"
+    setup.write_text(
+        '<OpenSimDocument Version="40600"><ForwardTool name="f">'
+        f"<model_file>{STUDY_ARM}</model_file><initial_time>{initial!r}</initial_time>"
+        f"<final_time>{min(final, 0.1)!r}</final_time>"
+        f"<integrator_error_tolerance>{tolerance!r}</integrator_error_tolerance>"
+        f"<maximum_integrator_step_size>{max_step!r}</maximum_integrator_step_size>"
+        "</ForwardTool></OpenSimDocument>")
+    run = outcome(lambda: musclesim.forward(str(setup), write=False))
+    if run is not None and run["completed"]:
+        for label, values in run["states"].items():
+            assert np.all(np.isfinite(values)), label
