@@ -347,6 +347,53 @@ TEST(ForwardTool, WritesOpenSimsThreeFiles) {
     EXPECT_EQ(controls.labels[1], "TRIlong");
 }
 
+TEST(ForwardTool, ReadsOpenSim2SetupsAsTheirOwnToolDoes) {
+    // OpenSim 2.x's layout of the same setup as models/arm26_Setup_Forward.xml (OpenSim's own
+    // Forward example is written so): padded values, isDisabled and an empty actuator_list in
+    // the controller, the external-loads kinematics elements of that time, a disabled second
+    // controller. The same run to the last bit.
+    test::TempFolder folder("forward_2x");
+    const std::string models = test::modelPath("");
+    const std::string path = folder.file("setup_2x.xml");
+    std::ofstream(path)
+        << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<OpenSimDocument Version=\"20302\">\n"
+        << "<ForwardTool name=\"arm26\">\n<model_file> " << models << "/arm26_nowrap.osim "
+        << "</model_file>\n<replace_force_set> false </replace_force_set>\n"
+        << "<force_set_files> </force_set_files>\n<results_directory> Results "
+        << "</results_directory>\n<output_precision> 8 </output_precision>\n"
+        << "<initial_time>       0.00000000 </initial_time>\n"
+        << "<final_time>       1.00000000 </final_time>\n"
+        << "<solve_for_equilibrium_for_auxiliary_states> true "
+        << "</solve_for_equilibrium_for_auxiliary_states>\n"
+        << "<maximum_number_of_integrator_steps> 30000 </maximum_number_of_integrator_steps>\n"
+        << "<maximum_integrator_step_size>       1.00000000 </maximum_integrator_step_size>\n"
+        << "<minimum_integrator_step_size>       0.00000001 </minimum_integrator_step_size>\n"
+        << "<integrator_error_tolerance>       0.00001000 </integrator_error_tolerance>\n"
+        << "<AnalysisSet name=\"Analyses\"><objects/><groups/></AnalysisSet>\n"
+        << "<ControllerSet name=\"Controllers\"><objects>\n"
+        << "<ControlSetController><isDisabled> false </isDisabled><actuator_list> "
+        << "</actuator_list><controls_file> " << models << "/arm26_controls.xml "
+        << "</controls_file></ControlSetController>\n"
+        << "<ControlSetController><isDisabled> true </isDisabled><actuator_list> BRA "
+        << "</actuator_list><controls_file> absent.xml </controls_file></ControlSetController>\n"
+        << "</objects><groups/></ControllerSet>\n"
+        << "<external_loads_file> </external_loads_file>\n"
+        << "<external_loads_model_kinematics_file> </external_loads_model_kinematics_file>\n"
+        << "<lowpass_cutoff_frequency_for_load_kinematics>      -1.00000000 "
+        << "</lowpass_cutoff_frequency_for_load_kinematics>\n"
+        << "<states_file> " << models << "/arm26_initial_states.sto </states_file>\n"
+        << "<use_specified_dt> false </use_specified_dt>\n</ForwardTool>\n</OpenSimDocument>\n";
+    const io::ForwardSetup old_setup = io::readForwardSetup(path);
+    EXPECT_EQ(old_setup.num_controllers, 1);
+    EXPECT_EQ(old_setup.maximum_number_of_integrator_steps, 30000);
+    const io::ForwardToolRun old_run = io::runForwardTool(old_setup);
+    const io::ForwardToolRun run =
+        io::runForwardTool(io::readForwardSetup(test::modelPath("arm26_Setup_Forward.xml")));
+    ASSERT_TRUE(run.simulation.completed) << run.simulation.failure_message;
+    EXPECT_EQ(old_run.states.rows, run.states.rows);
+    EXPECT_EQ(old_run.controls.rows, run.controls.rows);
+}
+
 /// The message of what `f` throws ("" if nothing).
 template <class F> std::string errorOf(F&& f) {
     try {

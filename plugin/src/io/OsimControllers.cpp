@@ -128,9 +128,11 @@ void readPrescribedController(ElementReader r, Controls& controls) {
 
 void readControlSetController(ElementReader r, Controls& controls) {
     if (!r.flag("enabled", true) || r.flag("isDisabled", false)) {
-        r.finish();
-        return;
+        return; // a disabled controller adds nothing, whatever it holds
     }
+    // Its controls name the actuators they drive (OpenSim connects each by its control's name);
+    // the actuators it lists only join them, and one without a control gets nothing from it.
+    actuatorsNamedBy(r);
     const auto name = r.text("controls_file");
     if (r.child("ControlSet")) {
         r.fail(r.element(),
