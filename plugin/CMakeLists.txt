@@ -70,6 +70,7 @@ add_library(musclesim_plugin
     src/support/Log.cpp
     src/simbody/CoordinateLimitForce.cpp
     src/simbody/GcvSpline.cpp
+    src/simbody/JointFunction.cpp
     src/simbody/MuscleForce.cpp
     src/simbody/ReflexSensor.cpp
     src/simbody/MusclePath.cpp

@@ -1,5 +1,5 @@
 // What the reader refuses of the elements arm26 brought in, each with the file, the line and what
-// is allowed: a CustomJoint that is not a pin (a translation, a coupled rotation, parallel axes),
+// is allowed: a CustomJoint of several coordinates or with parallel axes,
 // a Thelen2003Muscle OpenSim's class cannot be (a rigid tendon) or with a property out of range,
 // and a ConditionalPathPoint without a coordinate or with a reversed range. Nothing is written:
 // these are reads.
@@ -42,20 +42,24 @@ void expectRefused(const std::string& text, const std::string& message) {
 
 const char kConstant[] = "<Constant name=\"function\">\n\t\t\t\t\t\t\t\t<value>0</value>";
 
-TEST(Arm26Refusals, ACustomJointThatIsNotAPinIsRefusedNamingTheAxis) {
-    // The elbow's first translation moves with a constant 0.01 m: not a pin.
-    expectRefused(arm26With("<TransformAxis name=\"translation1\">", kConstant,
-                            "<Constant name=\"function\">\n\t\t\t\t\t\t\t\t<value>0.01</value>"),
-                  "CustomJoint 'r_shoulder': translation1 is Constant 0.01; musclesim reads a "
-                  "CustomJoint that is a pin");
-    // The coordinate scaled by 2: a coupled rotation.
-    expectRefused(arm26With("<CustomJoint name=\"r_elbow\">", "<coefficients> 1 0</coefficients>",
-                            "<coefficients> 2 0</coefficients>"),
-                  "CustomJoint 'r_elbow': rotation1 is a LinearFunction of 'r_elbow_flex'");
+TEST(Arm26Refusals, ACustomJointOfSeveralCoordinatesOrParallelAxesIsRefused) {
+    // The elbow's rotation a function of both coordinates: one coordinate per joint is read.
+    expectRefused(arm26With("<CustomJoint name=\"r_elbow\">",
+                            "<coordinates>r_elbow_flex</coordinates>",
+                            "<coordinates>r_elbow_flex r_shoulder_elev</coordinates>"),
+                  "CustomJoint 'r_elbow': rotation1 is a function of 'r_elbow_flex' and more");
     // Two rotation axes parallel: OpenSim refuses the transform itself.
     expectRefused(arm26With("<TransformAxis name=\"rotation2\">", "<axis>0 1 0</axis>",
                             "<axis>0.99826135999999999 -0 0.058898020000000002</axis>"),
                   "CustomJoint 'r_shoulder': rotation2 and rotation3 are parallel");
+    // A translation (the shoulder 1 cm off) or a scaled rotation is no pin: such joints are
+    // read as Simbody's function-based mobilizer (tests/model/FunctionBasedJointTest.cpp).
+    const ModelSpec offset = parseOsimText(
+        arm26With("<TransformAxis name=\"translation1\">", kConstant,
+                  "<Constant name=\"function\">\n\t\t\t\t\t\t\t\t<value>0.01</value>"),
+        "arm26.osim");
+    EXPECT_TRUE(offset.joints[0].isFunctionBased());
+    EXPECT_FALSE(offset.joints[1].isFunctionBased());
 }
 
 TEST(Arm26Refusals, AThelenMuscleOpenSimsClassCannotBeIsRefused) {

@@ -328,7 +328,7 @@ std::vector<std::string> writeForwardToolResults(const ForwardSetup& setup,
         const std::string& label = in_degrees.labels[c];
         if (label.rfind("/jointset/", 0) == 0) {
             for (std::vector<double>& row : in_degrees.rows) {
-                row[c] *= SimTK_RADIAN_TO_DEGREE;
+                row[c] *= 180.0 / SimTK::Pi;
             }
         }
     }

@@ -7,6 +7,8 @@
 #include "OsimPropertyTable.h"
 #include "OsimSettings.h"
 
+#include "musclesim/physics/functions/ClosedFormFunctions.h"
+
 #include "musclesim/base/ParameterError.h"
 
 #include <cmath>
@@ -65,6 +67,8 @@ struct TransformAxisRead {
     /// "LinearFunction" with its coefficients, or "Constant" with its value in `coefficients`.
     std::string function = "Constant";
     std::vector<double> coefficients{0.0};
+    /// The function itself, any OpenSim function (null: the default Constant 0).
+    std::shared_ptr<const ExcitationSource> source;
 };
 
 TransformAxisRead readTransformAxis(ElementReader r, const Vec3d& default_axis) {
@@ -75,14 +79,23 @@ TransformAxisRead readTransformAxis(ElementReader r, const Vec3d& default_axis) 
         t.coordinates.push_back(name);
     }
     t.axis = r.vec3("axis", default_axis);
-    for (const char* type : {"LinearFunction", "Constant"}) {
-        if (const XMLElement* f = r.child(type)) {
-            ElementReader function(f, r.context());
-            t.function = type;
-            t.coefficients = t.function == "Constant"
-                                 ? std::vector<double>{function.number("value", 0.0)}
-                                 : function.numberList("coefficients");
-            function.finish();
+    for (const XMLElement* f = r.element()->FirstChildElement(); f; f = f->NextSiblingElement()) {
+        const std::string type = f->Name();
+        if (type == "coordinates" || type == "axis" || type == "function" ||
+            detail::isIgnorableTag(type)) {
+            continue;
+        }
+        if (t.source) {
+            r.fail(f, describe(r.element()) + " holds two functions");
+        }
+        r.accept(f);
+        t.function = type;
+        t.source = readOsimFunction(ElementReader(f, r.context()));
+        ElementReader function(f, r.context());
+        if (type == "Constant") {
+            t.coefficients = {function.number("value", 0.0)};
+        } else if (type == "LinearFunction") {
+            t.coefficients = function.numberList("coefficients");
         }
     }
     if (const XMLElement* f = r.element()->FirstChildElement("function")) {
@@ -96,6 +109,9 @@ TransformAxisRead readTransformAxis(ElementReader r, const Vec3d& default_axis) 
         t.function = t.coordinates.size() == 1 ? "LinearFunction" : "Constant";
         t.coefficients =
             t.coordinates.size() == 1 ? std::vector<double>{1.0, 0.0} : std::vector<double>{0.0};
+        t.source = t.coordinates.size() == 1 ? std::shared_ptr<const ExcitationSource>(
+                                                   std::make_shared<LinearFunction>(t.coefficients))
+                                             : std::make_shared<ConstantExcitation>(0.0);
     }
     r.finish();
     return t;
@@ -108,11 +124,14 @@ double crossNorm(const Vec3d& a, const Vec3d& b) {
     return std::sqrt(x * x + y * y + z * z);
 }
 
-/// A CustomJoint's SpatialTransform, which musclesim reads when it is a pin: one rotation that is
-/// its coordinate itself (LinearFunction 1 q + 0), every other axis Constant 0. Returns that
-/// rotation's axis; refuses every other form with what it found.
-Vec3d readPinSpatialTransform(ElementReader r, const std::string& joint,
-                              const std::string& coordinate) {
+/// A CustomJoint's SpatialTransform of its one coordinate. A pin (one rotation that is the
+/// coordinate itself, LinearFunction 1 q + 0, every other axis Constant 0) sets the joint's axis;
+/// any other form of that coordinate (translations, several rotations, other functions) becomes
+/// the joint's spatial_transform, built as Simbody's function-based mobilizer. Refuses several
+/// coordinates, a transform that moves none, and a function without a second derivative.
+void readSpatialTransform(ElementReader r, PinJointSpec& joint_spec) {
+    const std::string& joint = joint_spec.name;
+    const std::string& coordinate = joint_spec.coordinate_name;
     static const char* const kAxes[] = {"rotation1",    "rotation2",    "rotation3",
                                         "translation1", "translation2", "translation3"};
     static const Vec3d kDefaultAxes[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1},
@@ -136,32 +155,6 @@ Vec3d readPinSpatialTransform(ElementReader r, const std::string& joint,
         axes[k] = readTransformAxis(ElementReader(e, r.context()), kDefaultAxes[k]);
     }
     r.finish();
-    const std::string pin_rule =
-        "; musclesim reads a CustomJoint that is a pin: one rotation axis whose function is its "
-        "coordinate itself (LinearFunction with coefficients 1 0), every other axis Constant 0 "
-        "with no coordinates";
-    int rotation = -1;
-    for (int k = 0; k < 6; ++k) {
-        const TransformAxisRead& t = axes[k];
-        const XMLElement* at = t.element ? t.element : r.element();
-        const bool is_identity = t.function == "LinearFunction" && t.coefficients.size() == 2 &&
-                                 t.coefficients[0] == 1.0 && t.coefficients[1] == 0.0;
-        if (!t.coordinates.empty()) {
-            if (k >= 3 || rotation >= 0 || t.coordinates.size() != 1 ||
-                t.coordinates[0] != coordinate || !is_identity) {
-                r.fail(at, "CustomJoint '" + joint + "': " + kAxes[k] + " is a " + t.function +
-                               " of '" + (t.coordinates.empty() ? "" : t.coordinates[0]) + "'" +
-                               (t.coordinates.size() > 1 ? " and more" : "") + pin_rule);
-            }
-            rotation = k;
-        } else if (t.function != "Constant" || t.coefficients.at(0) != 0.0) {
-            r.fail(at, "CustomJoint '" + joint + "': " + kAxes[k] + " is " + t.function + " " +
-                           formatNumber(t.coefficients.at(0)) + pin_rule);
-        }
-    }
-    if (rotation < 0) {
-        r.fail(r.element(), "CustomJoint '" + joint + "' moves no coordinate" + pin_rule);
-    }
     // OpenSim's own check of each triple: no two axes parallel.
     for (int base : {0, 3}) {
         for (int i = base; i < base + 3; ++i) {
@@ -174,7 +167,57 @@ Vec3d readPinSpatialTransform(ElementReader r, const std::string& joint,
             }
         }
     }
-    return axes[rotation].axis;
+    int moving_axes = 0, pin_rotation = -1;
+    bool is_pin = true;
+    for (int k = 0; k < 6; ++k) {
+        const TransformAxisRead& t = axes[k];
+        const XMLElement* at = t.element ? t.element : r.element();
+        if (!t.coordinates.empty()) {
+            if (t.coordinates.size() != 1 || t.coordinates[0] != coordinate) {
+                r.fail(at, "CustomJoint '" + joint + "': " + kAxes[k] + " is a function of '" +
+                               t.coordinates[0] + "'" +
+                               (t.coordinates.size() > 1 ? " and more" : "") +
+                               "; musclesim reads CustomJoints of one coordinate, the joint's "
+                               "own ('" +
+                               coordinate + "')");
+            }
+            ++moving_axes;
+            const bool is_identity = t.function == "LinearFunction" && t.coefficients.size() == 2 &&
+                                     t.coefficients[0] == 1.0 && t.coefficients[1] == 0.0;
+            is_pin = is_pin && k < 3 && is_identity && pin_rotation < 0;
+            pin_rotation = k;
+        } else if (t.function != "Constant" || t.coefficients.at(0) != 0.0) {
+            is_pin = false;
+        }
+    }
+    if (moving_axes == 0) {
+        r.fail(r.element(), "CustomJoint '" + joint +
+                                "' moves no coordinate: no TransformAxis "
+                                "lists '" +
+                                coordinate + "'");
+    }
+    if (is_pin) {
+        joint_spec.axis = axes[pin_rotation].axis;
+        return;
+    }
+    // Any other form of the one coordinate: Simbody's function-based mobilizer, as OpenSim
+    // builds every CustomJoint. Its velocity map's derivative needs each function's second
+    // derivative.
+    for (int k = 0; k < 6; ++k) {
+        const TransformAxisRead& t = axes[k];
+        TransformAxisSpec spec;
+        spec.axis = t.axis;
+        spec.function = t.source ? t.source : std::make_shared<ConstantExcitation>(0.0);
+        spec.of_coordinate = !t.coordinates.empty();
+        if (spec.of_coordinate && std::isnan(spec.function->calcSecondDerivative(0.0))) {
+            r.fail(t.element ? t.element : r.element(),
+                   "CustomJoint '" + joint + "': " + kAxes[k] + " is a " + t.function +
+                       ", which has no second derivative for the joint's motion (allowed: "
+                       "Constant, LinearFunction, PolynomialFunction, Sine, SimmSpline, "
+                       "GCVSpline, PiecewiseLinearFunction, MultiplierFunction of these)");
+        }
+        joint_spec.spatial_transform.push_back(spec);
+    }
 }
 
 PinJointSpec readPinJoint(ElementReader r, const std::map<std::string, const XMLElement*>& bodies) {
@@ -261,8 +304,7 @@ PinJointSpec readPinJoint(ElementReader r, const std::map<std::string, const XML
         if (!transform) {
             r.fail(r.element(), describe(r.element()) + " has no <SpatialTransform>");
         }
-        joint.axis = readPinSpatialTransform(ElementReader(transform, r.context()), joint.name,
-                                             joint.coordinate_name);
+        readSpatialTransform(ElementReader(transform, r.context()), joint);
     }
     r.finish();
     return joint;

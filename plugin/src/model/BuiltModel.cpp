@@ -1,5 +1,7 @@
 #include "musclesim/model/BuiltModel.h"
 
+#include "musclesim/simbody/JointFunction.h"
+
 #include "musclesim/simbody/PrescribedAngleMotion.h"
 #include "musclesim/simbody/ReflexSensor.h"
 
@@ -105,13 +107,18 @@ void BuiltModel::addJoint(const PinJointSpec& joint) {
         body = b.name == joint.child_body ? &b : body;
     }
     const Body::Rigid rigid(toMassProperties(*body));
-    const bool welded = joint.locked && !isReadByAForce(m_spec, joint.coordinate_name);
+    // A function-based joint's locked pose would need its transform computed here: it stays a
+    // mobilizer held by a prescribed zero speed instead.
+    const bool welded =
+        joint.locked && !joint.isFunctionBased() && !isReadByAForce(m_spec, joint.coordinate_name);
     const bool prescribed = joint.prescribed_angle != nullptr;
     const Transform to_axis(axisFrame(joint.axis));
     const Transform parent_frame = toTransform(joint.parent_frame) * to_axis;
     const Transform child_frame = toTransform(joint.child_frame) * to_axis;
     MobilizedBody mobilized;
-    if (welded) {
+    if (joint.isFunctionBased()) {
+        mobilized = addFunctionBasedJoint(joint, rigid);
+    } else if (welded) {
         // The pin's X_FM at the locked angle, folded into the weld's parent frame.
         mobilized = MobilizedBody::Weld(
             m_bodies.at(joint.parent_body),
@@ -131,6 +138,31 @@ void BuiltModel::addJoint(const PinJointSpec& joint) {
     m_coordinates.push_back({joint.name, joint.coordinate_name, mobilized, joint.locked, prescribed,
                              joint.default_value_rad, welded ? 0.0 : joint.default_speed_radps,
                              welded});
+}
+
+MobilizedBody BuiltModel::addFunctionBasedJoint(const PinJointSpec& joint,
+                                                const Body::Rigid& body) {
+    // As OpenSim builds a CustomJoint: its six axes' functions of the one coordinate (Simbody
+    // owns and deletes them), rotations about body-fixed axes then translations along the
+    // parent frame's.
+    SimTK::Array_<const SimTK::Function*> functions;
+    SimTK::Array_<SimTK::Array_<int>> coordinates;
+    SimTK::Array_<Vec3> axes;
+    for (const TransformAxisSpec& axis : joint.spatial_transform) {
+        functions.push_back(new JointFunction(axis.function, axis.of_coordinate));
+        coordinates.push_back(axis.of_coordinate ? SimTK::Array_<int>(1, 0) : SimTK::Array_<int>());
+        axes.push_back(toVec3(axis.axis));
+    }
+    MobilizedBody::FunctionBased mobilized(
+        m_bodies.at(joint.parent_body), toTransform(joint.parent_frame), body,
+        toTransform(joint.child_frame), 1, functions, coordinates, axes);
+    if (joint.locked) {
+        Motion::Steady(mobilized, 0.0);
+    }
+    if (joint.prescribed_angle) {
+        addPrescribedAngleMotion(mobilized, joint.prescribed_angle);
+    }
+    return mobilized;
 }
 
 void BuiltModel::addMuscle(const MuscleSpec& spec) {
@@ -227,6 +259,8 @@ State BuiltModel::makeInitialState(const std::function<void(State&)>& set_states
     State state = m_system.getDefaultState();
     for (const BuiltCoordinate& coordinate : m_coordinates) {
         if (!coordinate.welded) {
+            // (A pin's default angle is this already; a function-based mobilizer's is 0.)
+            coordinate.body.setOneQ(state, 0, coordinate.default_value_rad);
             coordinate.body.setOneU(state, 0,
                                     coordinate.locked ? 0.0 : coordinate.default_speed_radps);
         }

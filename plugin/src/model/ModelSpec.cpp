@@ -192,6 +192,25 @@ void validateJoint(const PinJointSpec& j, const std::set<std::string>& body_name
          outOfRange(kAngleRange, "parent_frame.orientation", j.parent_frame.orientation_rad),
          outOfRange(kPositionRange, "child_frame.translation", j.child_frame.translation_m),
          outOfRange(kAngleRange, "child_frame.orientation", j.child_frame.orientation_rad)});
+    if (j.isFunctionBased()) {
+        if (j.spatial_transform.size() != 6) {
+            failJoint("its spatial transform has " + std::to_string(j.spatial_transform.size()) +
+                      " axes; a CustomJoint's has six (rotation1-3, translation1-3)");
+        }
+        bool moves = false;
+        for (const TransformAxisSpec& axis : j.spatial_transform) {
+            const double norm =
+                std::sqrt(axis.axis[0] * axis.axis[0] + axis.axis[1] * axis.axis[1] +
+                          axis.axis[2] * axis.axis[2]);
+            if (!isFinite(axis.axis) || !(norm >= 1e-6 && norm <= 1e6) || !axis.function) {
+                failJoint("a spatial-transform axis needs a finite direction and a function");
+            }
+            moves = moves || axis.of_coordinate;
+        }
+        if (!moves) {
+            failJoint("its spatial transform moves no coordinate");
+        }
+    }
     // The axis is normalized where the pin is built; it needs a direction to normalize.
     const double axis_norm =
         std::sqrt(j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] + j.axis[2] * j.axis[2]);

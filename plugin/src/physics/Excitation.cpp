@@ -12,6 +12,10 @@ double ExcitationSource::calcDerivative(double) const {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+double ExcitationSource::calcSecondDerivative(double) const {
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 ConstantExcitation::ConstantExcitation(double value) : m_value(value) {
     requireParameter(std::isfinite(value), "Constant", "value", value, "a finite value");
 }

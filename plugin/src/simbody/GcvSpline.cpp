@@ -73,6 +73,10 @@ double GcvSpline::calcDerivative(double t) const {
     return evaluate(1, t);
 }
 
+double GcvSpline::calcSecondDerivative(double t) const {
+    return evaluate(2, t);
+}
+
 std::string GcvSpline::describe() const {
     return "GCV spline of degree " + std::to_string(getDegree()) + " through " +
            std::to_string(m_x.size()) + " points over [" + formatNumber(m_x.front()) + ", " +

@@ -35,8 +35,7 @@ private:
 
 } // namespace
 
-void addPrescribedAngleMotion(MobilizedBody::Pin& pin,
-                              std::shared_ptr<const PrescribedAngle> angle) {
+void addPrescribedAngleMotion(MobilizedBody& pin, std::shared_ptr<const PrescribedAngle> angle) {
     Motion::Custom(pin, new PrescribedAngleImplementation(std::move(angle)));
 }
 

@@ -93,6 +93,9 @@ private:
     /// The joints in tree order (each once its parent body exists), each with its child body.
     void addJoints();
     void addJoint(const PinJointSpec& joint);
+    /// A CustomJoint that is not a pin: Simbody's function-based mobilizer.
+    SimTK::MobilizedBody addFunctionBasedJoint(const PinJointSpec& joint,
+                                               const SimTK::Body::Rigid& body);
     void addMuscle(const MuscleSpec& muscle);
     /// The muscle's reflexes, each delayed input through its own delay line in the State.
     void addReflexes(MuscleForce& muscle, const MuscleSpec& spec);

@@ -72,6 +72,16 @@ struct OffsetFrameSpec {
     Vec3d orientation_rad{0, 0, 0};
 };
 
+/// One axis of a CustomJoint's SpatialTransform (OpenSim's TransformAxis).
+struct TransformAxisSpec {
+    Vec3d axis{1.0, 0.0, 0.0}; ///< as given (Simbody normalizes it)
+    /// The angle [rad] about the axis (a rotation) or the displacement [m] along it (a
+    /// translation) as a function of the joint's coordinate q [rad] (ExcitationSource read as
+    /// a function of one argument); it needs its second derivative. Null: 0.
+    std::shared_ptr<const ExcitationSource> function;
+    bool of_coordinate = false; ///< false: the function at 0, whatever q is (no coordinate listed)
+};
+
 struct PinJointSpec {
     std::string name;                 ///< e.g. "elbow"
     std::string parent_body;          ///< "ground" or a body name
@@ -81,6 +91,12 @@ struct PinJointSpec {
     /// The rotation axis, the same in both joint frames, as given (not necessarily unit):
     /// (0, 0, 1) for OpenSim's PinJoint, a CustomJoint's rotation axis otherwise.
     Vec3d axis{0.0, 0.0, 1.0};
+    /// Not empty: a CustomJoint that is not a pin, its six axes in OpenSim's order (rotation1-3,
+    /// a body-fixed sequence, then translation1-3 along the parent frame's axes), each a
+    /// function of the one coordinate; built as Simbody's function-based mobilizer, and `axis`
+    /// is then unused.
+    std::vector<TransformAxisSpec> spatial_transform;
+    bool isFunctionBased() const { return !spatial_transform.empty(); }
     std::string coordinate_name;      ///< e.g. "elbow_coord_0"
     double default_value_rad = 0.0;   ///< initial angle
     double default_speed_radps = 0.0; ///< initial angular speed

@@ -25,6 +25,9 @@ public:
     virtual std::string describe() const = 0;
     /// du/dt [1/s] at time t [s]; NaN when the source does not provide it (the default).
     virtual double calcDerivative(double time_s) const;
+    /// d²u/dt² at t; NaN when the source does not provide it (the default). What a function
+    /// needs to drive a joint's spatial transform (its mobilizer's velocity-map derivative).
+    virtual double calcSecondDerivative(double time_s) const;
     /// Times [s] at which u jumps (e.g. a piecewise-constant function's knots), ascending. A
     /// simulation ends an integrator step at each so no step straddles a jump. Empty by default.
     virtual std::vector<double> getDiscontinuityTimes() const { return {}; }
@@ -42,6 +45,9 @@ public:
         : m_source(std::move(source)), m_description(std::move(description)) {}
     double calcValue(double time_s) const override { return m_source->calcValue(time_s); }
     double calcDerivative(double time_s) const override { return m_source->calcDerivative(time_s); }
+    double calcSecondDerivative(double time_s) const override {
+        return m_source->calcSecondDerivative(time_s);
+    }
     std::vector<double> getDiscontinuityTimes() const override {
         return m_source->getDiscontinuityTimes();
     }
@@ -64,6 +70,7 @@ public:
     explicit ConstantExcitation(double value);
     double calcValue(double) const override { return m_value; }
     double calcDerivative(double) const override { return 0.0; }
+    double calcSecondDerivative(double) const override { return 0.0; }
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<ConstantExcitation>(*this);
     }

@@ -30,6 +30,7 @@ public:
               double error_variance = 0.0);
     double calcValue(double time_s) const override;
     double calcDerivative(double time_s) const override;
+    double calcSecondDerivative(double time_s) const override;
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<GcvSpline>(*this);
     }

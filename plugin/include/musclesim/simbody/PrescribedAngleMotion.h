@@ -15,7 +15,7 @@ computes, at Stage::Acceleration, the generalized force that makes the body foll
 namespace musclesim {
 
 /// Makes `pin` follow `angle` (kept alive by the Motion).
-void addPrescribedAngleMotion(SimTK::MobilizedBody::Pin& pin,
+void addPrescribedAngleMotion(SimTK::MobilizedBody& pin,
                               std::shared_ptr<const PrescribedAngle> angle);
 
 /// The torque [N·m] that the motion applies about the pin's axis at `state` (realized to

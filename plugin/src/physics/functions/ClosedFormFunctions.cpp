@@ -91,6 +91,22 @@ double SineFunction::calcValue(double t) const {
     return p.amplitude * std::sin(p.omega * t + p.phase) + p.offset;
 }
 
+double PolynomialFunction::calcSecondDerivative(double t) const {
+    // Horner on the second derivative's coefficients (N − i)(N − i − 1) c_i.
+    const std::size_t degree = m_coefficients.size() - 1;
+    double value = 0.0;
+    for (std::size_t i = 0; i + 1 < degree; ++i) {
+        value =
+            value * t + static_cast<double>((degree - i) * (degree - i - 1)) * m_coefficients[i];
+    }
+    return value;
+}
+
+double SineFunction::calcSecondDerivative(double t) const {
+    const Parameters& p = m_parameters;
+    return p.amplitude * p.omega * p.omega * std::sin(p.omega * t + p.phase + M_PI);
+}
+
 double SineFunction::calcDerivative(double t) const {
     const Parameters& p = m_parameters;
     // OpenSim's n-th derivative A ω^n sin(ω t + φ + n π/2), for n = 1.
@@ -118,6 +134,10 @@ double MultiplierFunction::calcValue(double t) const {
 
 double MultiplierFunction::calcDerivative(double t) const {
     return m_function->calcDerivative(t) * m_scale;
+}
+
+double MultiplierFunction::calcSecondDerivative(double t) const {
+    return m_function->calcSecondDerivative(t) * m_scale;
 }
 
 std::vector<double> MultiplierFunction::getDiscontinuityTimes() const {

@@ -107,6 +107,15 @@ double SimmSpline::calcDerivative(double t) const {
     return m_b[k] + dx * (2.0 * m_c[k] + 3.0 * dx * m_d[k]);
 }
 
+double SimmSpline::calcSecondDerivative(double t) const {
+    const std::size_t n = m_x.size();
+    if (t < m_x[0] || t > m_x[n - 1]) {
+        return 0.0;
+    }
+    const std::size_t k = findPiece(t);
+    return 2.0 * m_c[k] + 6.0 * (t - m_x[k]) * m_d[k];
+}
+
 std::string SimmSpline::describe() const {
     return "spline through " + std::to_string(m_x.size()) + " points over [" +
            formatNumber(m_x.front()) + ", " + formatNumber(m_x.back()) + "] s";

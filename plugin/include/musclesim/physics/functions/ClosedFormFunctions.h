@@ -22,6 +22,7 @@ public:
     explicit LinearFunction(std::vector<double> coefficients);
     double calcValue(double time_s) const override;
     double calcDerivative(double) const override { return m_coefficients[0]; }
+    double calcSecondDerivative(double) const override { return 0.0; }
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<LinearFunction>(*this);
     }
@@ -41,6 +42,7 @@ public:
     explicit PolynomialFunction(std::vector<double> coefficients);
     double calcValue(double time_s) const override;
     double calcDerivative(double time_s) const override;
+    double calcSecondDerivative(double time_s) const override;
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<PolynomialFunction>(*this);
     }
@@ -65,6 +67,7 @@ public:
     explicit SineFunction(const Parameters& parameters);
     double calcValue(double time_s) const override;
     double calcDerivative(double time_s) const override;
+    double calcSecondDerivative(double time_s) const override;
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<SineFunction>(*this);
     }
@@ -82,6 +85,7 @@ public:
     MultiplierFunction(std::shared_ptr<const ExcitationSource> function, double scale);
     double calcValue(double time_s) const override;
     double calcDerivative(double time_s) const override;
+    double calcSecondDerivative(double time_s) const override;
     std::vector<double> getDiscontinuityTimes() const override;
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<MultiplierFunction>(*this);

@@ -22,6 +22,7 @@ public:
     PiecewiseConstantFunction(std::vector<double> x, std::vector<double> y);
     double calcValue(double time_s) const override;
     double calcDerivative(double) const override { return 0.0; }
+    double calcSecondDerivative(double) const override { return 0.0; }
     std::vector<double> getDiscontinuityTimes() const override;
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<PiecewiseConstantFunction>(*this);
@@ -41,6 +42,8 @@ public:
     PiecewiseLinearFunction(std::vector<double> x, std::vector<double> y);
     double calcValue(double time_s) const override;
     double calcDerivative(double time_s) const override;
+    /// 0 inside each piece (and at a knot, where the first derivative jumps).
+    double calcSecondDerivative(double) const override { return 0.0; }
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<PiecewiseLinearFunction>(*this);
     }

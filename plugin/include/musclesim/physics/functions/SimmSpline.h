@@ -19,6 +19,8 @@ public:
     SimmSpline(std::vector<double> x, std::vector<double> y);
     double calcValue(double time_s) const override;
     double calcDerivative(double time_s) const override;
+    /// 0 beyond the data (the linear continuation).
+    double calcSecondDerivative(double time_s) const override;
     std::unique_ptr<ExcitationSource> clone() const override {
         return std::make_unique<SimmSpline>(*this);
     }
