@@ -92,8 +92,13 @@ ModelSpec makeArmModel(const ArmParameters& a) {
     biceps.parameters.optimal_fiber_length = a.optimal_fiber_length_m;
     biceps.parameters.tendon_slack_length = a.tendon_slack_length_m;
     biceps.parameters.pennation_angle_at_optimal = a.pennation_angle_at_optimal_rad;
-    biceps.path = {{"origin", "humerus", {0, a.humerus_length_m - a.origin_from_shoulder_m, 0}},
-                   {"insertion", "radius", {0, a.radius_length_m - a.insertion_from_elbow_m, 0}}};
+    biceps.path.resize(2);
+    biceps.path[0].name = "origin";
+    biceps.path[0].body = "humerus";
+    biceps.path[0].location_m = {0, a.humerus_length_m - a.origin_from_shoulder_m, 0};
+    biceps.path[1].name = "insertion";
+    biceps.path[1].body = "radius";
+    biceps.path[1].location_m = {0, a.radius_length_m - a.insertion_from_elbow_m, 0};
     biceps.excitation = std::make_shared<StepExcitation>(a.excitation);
     model.muscles.push_back(std::move(biceps));
     return model;
