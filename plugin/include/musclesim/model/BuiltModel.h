@@ -1,15 +1,17 @@
 #pragma once
 /** @file
 Builds a Simbody system from a ModelSpec: one MobilizedBody::Pin per joint (X_PF and X_BM from the
-offset frames), a prescribed angle by a position-level Motion (simbody/PrescribedAngleMotion.h),
-gravity, and one MuscleForce per muscle.
+offset frames), or for a CustomJoint that is not a pin a MobilizedBody::FunctionBased of its
+spatial transform (simbody/JointFunction.h), a prescribed angle by a position-level Motion
+(simbody/PrescribedAngleMotion.h), gravity, and one MuscleForce per muscle.
 
 A locked coordinate is a MobilizedBody::Weld at its locked angle (the pin's frames composed with
 that rotation): the same kinematics with no q or u to integrate, which makes every evaluation
 cheaper (no joint to realize, one mobility fewer in the forward dynamics) and the W-method's
 Jacobian smaller (two columns fewer per locked coordinate). A locked coordinate that a reflex or a
 coordinate limit reads keeps its pin, held by a prescribed zero speed (Motion::Steady: exact and
-cheaper than a constraint), so they read its q and u as before.
+cheaper than a constraint), so they read its q and u as before; so does a locked function-based
+joint, always.
 */
 
 #include "musclesim/model/ModelSpec.h"
