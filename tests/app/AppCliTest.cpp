@@ -1048,6 +1048,13 @@ TEST_F(AppCli, ForwardRunsOpenSimsSetupAndWritesItsThreeFiles) {
         EXPECT_TRUE(contains(b.output, message)) << b.output;
         EXPECT_FALSE(fs::exists(path("res"))) << controls_name << ": nothing written";
     }
+    // A results folder that is a file: refused, and the file left as it was.
+    std::ofstream(path("taken")) << "mine";
+    const Invocation taken =
+        run("forward " + models + "/arm26_Setup_Forward.xml --results-dir " + path("taken"));
+    EXPECT_EQ(taken.exit_code, 1) << taken.output;
+    EXPECT_TRUE(contains(taken.output, "results_directory " + path("taken"))) << taken.output;
+    EXPECT_EQ(fileText(path("taken")), "mine");
     write(models + "/arm26_controls.xml", "partial.sto");
     const Invocation allowed = run("forward " + setup + " --allow-missing-states");
     EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
